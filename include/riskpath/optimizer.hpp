@@ -1,0 +1,45 @@
+#pragma once
+// What every optimiser sees: a score function over a box of genes, and what it returns.
+
+#include <cstdint>
+#include <functional>
+#include <vector>
+
+namespace riskpath {
+
+/// A candidate's objective and graded constraint violation (0 iff feasible).
+struct Score {
+  double objective = 0.0;  ///< to minimise; meaningful for feasible candidates
+  double violation = 0.0;  ///< >= 0; 0 iff feasible
+  bool feasible() const { return violation == 0.0; }
+};
+
+/// Feasibility-first order (Deb's rule): feasible before infeasible; feasible by objective,
+/// infeasible by violation.
+bool better(const Score& a, const Score& b);
+
+/// Box bounds on the genes; lower[i] <= upper[i].
+struct Bounds {
+  std::vector<double> lower;
+  std::vector<double> upper;
+  std::size_t dimension() const { return lower.size(); }
+};
+
+using ScoreFunction = std::function<Score(const std::vector<double>&)>;
+
+/// One generation's best, for convergence plots (paper Figures 14, 17, 23).
+struct GenerationRecord {
+  double best_objective = 0.0;  ///< best-ever objective (meaningful if feasible)
+  double best_violation = 0.0;  ///< best-ever violation (0 once a feasible candidate exists)
+  int feasible_count = 0;       ///< feasible individuals in this generation
+};
+
+struct OptimizerResult {
+  std::vector<double> best;   ///< best genes found
+  Score best_score;
+  int generations = 0;        ///< generations run
+  std::int64_t evaluations = 0;  ///< score-function calls
+  std::vector<GenerationRecord> history;  ///< one entry per generation, the initial one first
+};
+
+}  // namespace riskpath

@@ -1,0 +1,39 @@
+#pragma once
+// Scenario files (YAML; JSON loads through the same path): frame, start, heading, risk, vehicle,
+// optimiser. Keys are checked strictly: unknown, misspelt or missing keys are errors.
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <string_view>
+
+#include "riskpath/fitness.hpp"
+#include "riskpath/geo.hpp"
+#include "riskpath/planner.hpp"
+
+namespace riskpath {
+
+enum class Frame { local, geodetic };
+
+struct Scenario {
+  Frame frame = Frame::local;
+  /// Local frames: the start and global-path direction in the user's frame.
+  PlaneFrame plane;
+  /// Geodetic frames: the start and the azimuth of the global path.
+  std::optional<GeoFrame> geo;
+  double heading_deg = 0.0;    ///< as given: local, deg CCW from +X; geodetic, azimuth deg CW from north
+  PlanningProblem problem;     ///< in the path frame
+  OptimizerSettings optimizer;
+  std::string source;          ///< file name (or "<string>") for messages
+};
+
+/// Parses scenario text (YAML, or JSON which is YAML). Throws Error naming the key and the problem.
+Scenario parse_scenario(std::string_view text, std::string_view source = "<string>");
+/// Reads and parses a scenario file. Throws Error on a missing or unreadable file.
+Scenario load_scenario(const std::filesystem::path& file);
+
+const char* to_string(Frame frame);
+const char* to_string(RiskDistance distance);
+const char* to_string(CurvatureModel model);
+
+}  // namespace riskpath
