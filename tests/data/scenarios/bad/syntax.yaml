@@ -1,0 +1,2 @@
+start: [0, 0
+risks: []
