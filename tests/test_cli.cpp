@@ -1,0 +1,254 @@
+// The `riskpath` command line (tools/riskpath.cpp), run as a separate process.
+
+#include <sys/wait.h>
+
+#include <atomic>
+#include <cstdlib>
+#include <filesystem>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <fmt/format.h>
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "output_checks.hpp"
+
+namespace {
+
+using nlohmann::json;
+namespace fs = std::filesystem;
+using riskpath::testing::fresh_temp_dir;
+using riskpath::testing::read_text;
+
+std::vector<std::string> lines_of(const std::string& text) {
+  std::vector<std::string> lines;
+  std::istringstream in(text);
+  for (std::string line; std::getline(in, line);) lines.push_back(line);
+  return lines;
+}
+
+std::string quoted(const fs::path& path) { return "'" + path.string() + "'"; }
+
+/// A file of the source tree, quoted for the shell.
+std::string source(const std::string& relative) { return quoted(fs::path(RISKPATH_SOURCE_DIR) / relative); }
+
+struct CliRun {
+  int exit_code = -1;
+  std::string out;
+  std::string err;
+  json out_json() const { return json::parse(out); }
+  std::vector<std::string> err_lines() const { return lines_of(err); }
+};
+
+/// Runs `riskpath <args>`, capturing stdout and stderr through temporary files removed afterwards.
+CliRun run_cli(const std::string& args) {
+  static std::atomic<int> counter{0};
+  const fs::path capture = fresh_temp_dir(fmt::format("cli-capture-{}", counter++));
+  const fs::path out = capture / "stdout";
+  const fs::path err = capture / "stderr";
+  const std::string command = fmt::format("{} {} >{} 2>{}", quoted(RISKPATH_CLI), args, quoted(out), quoted(err));
+  const int status = std::system(command.c_str());
+  CliRun run{WIFEXITED(status) ? WEXITSTATUS(status) : -1, read_text(out), read_text(err)};
+  fs::remove_all(capture);
+  return run;
+}
+
+/// Scenario 1 planned with --seed 7, once with progress and once quiet (each run once per test binary).
+const CliRun& seeded_plan(bool quiet) {
+  static const CliRun loud = run_cli("plan " + source("examples/paper-scenario-1.yaml") + " --seed 7");
+  static const CliRun silent = run_cli("plan " + source("examples/paper-scenario-1.yaml") + " --seed 7 -q");
+  return quiet ? silent : loud;
+}
+
+/// Metrics of `riskpath evaluate` on the given scenario and x1,x2,x3,x4,h.
+json evaluated_metrics(const std::string& scenario, const std::string& params) {
+  const CliRun run = run_cli("evaluate " + source(scenario) + " -q --params " + params);
+  EXPECT_EQ(run.exit_code, 0) << run.err;
+  return run.out_json().at("metrics");
+}
+
+double metric(const json& metrics, const char* key) { return metrics.at(key).get<double>(); }
+
+/// Exit 1 with exactly one stderr line "riskpath: error: ..." containing `needle`, and no stdout.
+void expect_one_line_error(const CliRun& run, const std::string& needle) {
+  EXPECT_EQ(run.exit_code, 1);
+  EXPECT_TRUE(run.out.empty()) << run.out;
+  const std::vector<std::string> lines = run.err_lines();
+  ASSERT_EQ(lines.size(), 1u) << run.err;
+  EXPECT_EQ(lines[0].rfind("riskpath: error: ", 0), 0u) << lines[0];
+  EXPECT_NE(lines[0].find(needle), std::string::npos) << lines[0];
+}
+
+const std::string published_1 = "0.967,4.281,4.055,8.420,5.227";
+const std::string published_2 = "0.5968,4.280,2.5176,7.5544,4.1640";
+
+/// A published solution and the reference figures of model.md §7 for it.
+struct Reference {
+  std::string center_scenario;  ///< the scenario with risk_distance: center
+  std::string edge_scenario;    ///< the same with risk_distance: edge
+  std::string params;           ///< x1,x2,x3,x4,h
+  double length_m, max_curvature, max_heading_deg, min_distance_m, risk_center, risk_edge;
+  double risk_tolerance;        ///< absolute
+};
+
+/// The published curve is feasible and matches every reference figure (geometry to 1e-4 relative).
+void expect_reference(const Reference& ref) {
+  const json center = evaluated_metrics(ref.center_scenario, ref.params);
+  EXPECT_EQ(center.at("feasible"), true);
+  EXPECT_NEAR(metric(center, "length_m"), ref.length_m, 1e-4 * ref.length_m);
+  EXPECT_NEAR(metric(center, "max_curvature"), ref.max_curvature, 1e-4 * ref.max_curvature);
+  EXPECT_NEAR(metric(center, "max_heading_deg"), ref.max_heading_deg, 1e-4 * ref.max_heading_deg);
+  EXPECT_NEAR(metric(center, "min_distance_m"), ref.min_distance_m, 1e-4 * ref.min_distance_m);
+  EXPECT_NEAR(metric(center, "risk"), ref.risk_center, ref.risk_tolerance);
+  EXPECT_NEAR(metric(evaluated_metrics(ref.edge_scenario, ref.params), "risk"), ref.risk_edge, ref.risk_tolerance);
+}
+
+class CliTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    const ::testing::TestInfo* test = ::testing::UnitTest::GetInstance()->current_test_info();
+    dir_ = fresh_temp_dir(fmt::format("{}-{}", test->test_suite_name(), test->name()));
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  fs::path dir_;  ///< this test's output directory
+};
+
+TEST_F(CliTest, PrintsVersion) {
+  const CliRun run = run_cli("--version");
+  EXPECT_EQ(run.exit_code, 0);
+  EXPECT_EQ(run.out.rfind("riskpath 0.", 0), 0u) << run.out;
+}
+
+TEST_F(CliTest, EachSubcommandHasHelp) {
+  const CliRun plan = run_cli("plan --help");
+  EXPECT_EQ(plan.exit_code, 0);
+  EXPECT_NE(plan.out.find("--seed"), std::string::npos);
+  const CliRun evaluate = run_cli("evaluate --help");
+  EXPECT_EQ(evaluate.exit_code, 0);
+  EXPECT_NE(evaluate.out.find("--params"), std::string::npos);
+}
+
+TEST_F(CliTest, ParseErrorsExitNonZero) {
+  EXPECT_NE(run_cli("plan " + source("examples/paper-scenario-1.yaml") + " --no-such-option").exit_code, 0);
+  EXPECT_NE(run_cli("").exit_code, 0);
+  EXPECT_NE(run_cli("evaluate " + source("examples/paper-scenario-1.yaml")).exit_code, 0);  // no --params
+}
+
+TEST_F(CliTest, PlansPaperScenario1) {
+  const CliRun& run = seeded_plan(false);
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const json result = run.out_json();
+  EXPECT_EQ(result.at("status"), "ok");
+  EXPECT_EQ(result.at("metrics").at("feasible"), true);
+  EXPECT_EQ(result.at("optimizer").at("seed"), 7);
+  const std::vector<std::string> lines = run.err_lines();
+  ASSERT_EQ(lines.size(), 2u) << run.err;  // start and summary
+  EXPECT_EQ(lines[1].rfind("paper-scenario-1.yaml: planned, risk ", 0), 0u) << lines[1];
+}
+
+TEST_F(CliTest, QuietPlanWritesNothingOnStderr) {
+  const CliRun& run = seeded_plan(true);
+  EXPECT_EQ(run.exit_code, 0);
+  EXPECT_EQ(run.err, "");
+}
+
+TEST_F(CliTest, SameSeedGivesTheSamePlan) {
+  json first = seeded_plan(false).out_json();
+  json second = seeded_plan(true).out_json();
+  first.erase("runtime_ms");
+  second.erase("runtime_ms");
+  EXPECT_EQ(first.at("optimizer").at("history"), second.at("optimizer").at("history"));
+  EXPECT_EQ(first.at("params"), second.at("params"));
+  EXPECT_EQ(first.dump(), second.dump());
+}
+
+TEST_F(CliTest, EvaluatesPublishedScenario1) {
+  expect_reference({"tests/data/cli-paper-scenario-1-center.yaml", "examples/paper-scenario-1.yaml", published_1,
+                    23.3322, 0.29291, 44.834, 5.2270, 20.4684, 21.6041, 5e-5});  // risk to 4 decimals
+}
+
+TEST_F(CliTest, EvaluatesPublishedScenario2) {
+  expect_reference({"tests/data/cli-paper-scenario-2-center.yaml", "examples/paper-scenario-2.yaml", published_2,
+                    18.5985, 0.29518, 44.967, 8.8888, 15.3805, 16.2339, 15.3805e-4});
+}
+
+TEST_F(CliTest, EvaluateWritesFilesAndNothingOnStdout) {
+  const CliRun run = run_cli(fmt::format("evaluate {} --params {} --spacing 0.5 --out {} --csv {}",
+                                         source("examples/paper-scenario-1.yaml"), published_1,
+                                         quoted(dir_ / "result.json"), quoted(dir_ / "waypoints.csv")));
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  EXPECT_EQ(run.out, "");
+  const json result = json::parse(read_text(dir_ / "result.json"));
+  const std::vector<std::string> csv = lines_of(read_text(dir_ / "waypoints.csv"));
+  ASSERT_FALSE(csv.empty());
+  EXPECT_EQ(csv[0], "s,x,y,heading_deg,curvature");
+  EXPECT_EQ(csv.size() - 1, result.at("waypoints").size());
+}
+
+TEST_F(CliTest, InfeasiblePlanExitsTwoWithoutAPath) {
+  const fs::path csv = dir_ / "waypoints.csv";
+  const CliRun run = run_cli("plan " + source("tests/data/cli-narrow-corridor.yaml") + " -q --csv " + quoted(csv));
+  EXPECT_EQ(run.exit_code, 2) << run.err;
+  const json result = run.out_json();
+  EXPECT_EQ(result.at("status"), "infeasible");
+  EXPECT_FALSE(result.at("reasons").empty());
+  for (const char* key : {"waypoints", "control_points", "params", "metrics"}) EXPECT_FALSE(result.contains(key)) << key;
+  const std::vector<std::string> lines = run.err_lines();
+  ASSERT_EQ(lines.size(), 1u) << run.err;
+  EXPECT_EQ(lines[0].rfind("riskpath: no feasible path: ", 0), 0u) << lines[0];
+  EXPECT_NE(lines[0].find("--csv"), std::string::npos) << lines[0];
+  EXPECT_FALSE(fs::exists(csv));
+}
+
+TEST_F(CliTest, BadScenarioIsOneLineNamingTheKey) {
+  expect_one_line_error(run_cli("plan " + source("tests/data/cli-bad-speed.yaml")), "speed_mps");
+  expect_one_line_error(run_cli("plan " + source("tests/data/cli-misspelt-key.yaml")), "peek");
+  expect_one_line_error(run_cli("plan " + quoted(dir_ / "no-such-scenario.yaml")), "no-such-scenario.yaml");
+}
+
+TEST_F(CliTest, OutInAMissingDirectoryCreatesNothing) {
+  const fs::path out = dir_ / "missing" / "result.json";
+  expect_one_line_error(run_cli(fmt::format("evaluate {} --params {} --out {}",
+                                            source("examples/paper-scenario-1.yaml"), published_1, quoted(out))),
+                        "cannot write");
+  EXPECT_TRUE(fs::is_empty(dir_));
+}
+
+TEST_F(CliTest, TestVehiclePlansWithGeoJson) {
+  const fs::path out = dir_ / "result.json";
+  const fs::path geojson = dir_ / "path.geojson";
+  const CliRun run = run_cli(fmt::format("plan {} -q --out {} --geojson {}", source("examples/test-vehicle.yaml"),
+                                         quoted(out), quoted(geojson)));
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  EXPECT_EQ(run.out, "");
+  const json result = json::parse(read_text(out));
+  EXPECT_EQ(result.at("status"), "ok");
+  EXPECT_EQ(result.at("frame").at("type"), "geodetic");
+  EXPECT_EQ(result.at("control_points_geodetic").size(), 11u);
+  riskpath::testing::expect_valid_geojson(json::parse(read_text(geojson)));
+}
+
+TEST_F(CliTest, GeoJsonNeedsAGeodeticScenario) {
+  const fs::path geojson = dir_ / "path.geojson";
+  expect_one_line_error(run_cli(fmt::format("evaluate {} --params {} --geojson {}",
+                                            source("examples/paper-scenario-1.yaml"), published_1, quoted(geojson))),
+                        "--geojson");
+  EXPECT_FALSE(fs::exists(geojson));
+}
+
+TEST_F(CliTest, ParamsMustBeFiveFiniteNumbers) {
+  const std::string evaluate = "evaluate " + source("examples/paper-scenario-1.yaml") + " --params ";
+  expect_one_line_error(run_cli(evaluate + "1,2,3,4"), "got 4");
+  expect_one_line_error(run_cli(evaluate + "1,2,abc,4,5"), "x3");
+  expect_one_line_error(run_cli(evaluate + "1,2,3,4,inf"), "h");
+}
+
+TEST_F(CliTest, SpacingMustBePositiveAndFinite) {
+  const std::string evaluate = "evaluate " + source("examples/paper-scenario-1.yaml") + " --params " + published_1;
+  expect_one_line_error(run_cli(evaluate + " --spacing 0"), "--spacing");
+  expect_one_line_error(run_cli(evaluate + " --spacing nan"), "--spacing");
+}
+
+}  // namespace
