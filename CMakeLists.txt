@@ -21,6 +21,7 @@ find_package(fmt REQUIRED)
 
 add_library(riskpath_lib
   src/error.cpp
+  src/bernstein.cpp
   src/bezier.cpp
   src/avoidance_path.cpp
   src/vehicle.cpp

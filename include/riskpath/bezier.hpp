@@ -43,8 +43,9 @@ class BezierCurve {
   double arc_length(double u0 = 0.0, double u1 = 1.0) const;
   /// Parameter u at which the arc length from u = 0 equals s (0 <= s <= arc_length()).
   double parameter_at_length(double s) const;
-  /// Samples at s = 0, spacing, 2 spacing, ..., and the end point; spacing in m, > 0.
-  std::vector<ArcSample> sample_by_arc_length(double spacing) const;
+  /// Samples at s = first_s, first_s + spacing, ... up to the arc length, then the end point;
+  /// spacing in m, > 0; first_s in m, >= 0 (past the end: the end point only).
+  std::vector<ArcSample> sample_by_arc_length(double spacing, double first_s = 0.0) const;
 
   /// The hodograph dB/du as a Bezier curve of degree n-1 (degree 0 not allowed: needs n >= 2).
   BezierCurve derivative_curve() const;
@@ -58,6 +59,8 @@ class BezierCurve {
   CurveExtremum min_distance_to(Vec2 p) const;
 
  private:
+  void advance_to_length(double s, double lo, double total, double& u, double& length_at_u) const;
+
   std::vector<Vec2> points_;
   std::vector<Vec2> d1_;  // hodograph control points, degree n-1
   std::vector<Vec2> d2_;  // second hodograph, degree n-2 (empty for n = 1)

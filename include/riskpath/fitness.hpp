@@ -77,7 +77,7 @@ class Fitness {
   /// The optimiser's view: risk and graded violation of genes (x1, x2, x3, x4, h).
   Score score(const std::vector<double>& genes) const;
   /// Gene bounds: x1..x4 in [x0, x5], h within the corridor.
-  Bounds bounds() const;
+  const Bounds& bounds() const { return bounds_; }
 
   static AvoidanceParams to_params(const std::vector<double>& genes);
   static std::vector<double> to_genes(const AvoidanceParams& params);
@@ -86,6 +86,7 @@ class Fitness {
   PlanningProblem problem_;
   RiskField field_;
   double k_max_;
+  Bounds bounds_;
 };
 
 }  // namespace riskpath

@@ -14,6 +14,10 @@ struct GeoPoint {
   double lat_deg = 0.0;  ///< [-90, 90]
 };
 
+/// Throws Error unless lon is in [-180, 180] and lat in [-90, 90]; the fields are named
+/// "<prefix>lon_deg" and "<prefix>lat_deg" (e.g. prefix "start.").
+void validate(GeoPoint point, std::string_view prefix = {});
+
 /// A plane frame: the path frame's origin and +X direction in the user's local frame.
 struct PlaneFrame {
   Vec2 origin;               ///< start, m, user frame

@@ -1,0 +1,145 @@
+#include "detail/bernstein.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace riskpath::detail {
+namespace {
+
+double binomial(int n, int k) {
+  double r = 1.0;
+  for (int i = 1; i <= k; ++i) r = r * (n - k + i) / i;
+  return r;
+}
+
+// Splits p at t into its Bernstein forms on [0, t] and [t, 1] (de Casteljau).
+void subdivide(const Bernstein& p, double t, Bernstein& left, Bernstein& right) {
+  const std::size_t n = p.size();
+  Bernstein work = p;
+  left.resize(n);
+  right.resize(n);
+  for (std::size_t level = 0; level < n; ++level) {
+    left[level] = work[0];
+    right[n - 1 - level] = work[n - 1 - level];
+    for (std::size_t i = 0; i + 1 < n - level; ++i) work[i] = (1.0 - t) * work[i] + t * work[i + 1];
+  }
+}
+
+int sign_changes(const Bernstein& c) {
+  int changes = 0;
+  double last = 0.0;
+  for (double v : c) {
+    if (v == 0.0) continue;
+    if (last != 0.0 && (v > 0.0) != (last > 0.0)) ++changes;
+    last = v;
+  }
+  return changes;
+}
+
+// The single root of p on [0, 1] where p(0) and p(1) have opposite signs: Illinois regula falsi
+// with bisection steps, to full double precision.
+double bracketed_root(const Bernstein& p) {
+  double a = 0.0;
+  double b = 1.0;
+  double fa = p.front();
+  double fb = p.back();
+  int side = 0;
+  for (int it = 0; it < 200 && b - a > 1e-16; ++it) {
+    double m = (a * fb - b * fa) / (fb - fa);
+    if (!(m > a && m < b) || it % 8 == 7) m = 0.5 * (a + b);
+    const double fm = bernstein_value(p, m);
+    if (fm == 0.0) return m;
+    if ((fm > 0.0) == (fa > 0.0)) {
+      a = m;
+      fa = fm;
+      if (side == -1) fb *= 0.5;
+      side = -1;
+    } else {
+      b = m;
+      fb = fm;
+      if (side == 1) fa *= 0.5;
+      side = 1;
+    }
+  }
+  return 0.5 * (a + b);
+}
+
+struct RootSearch {
+  std::vector<double> roots;
+  int budget = 4000;  // subdivisions, a guard against pathological inputs
+};
+
+void isolate(const Bernstein& p, double lo, double hi, RootSearch& search) {
+  const int changes = sign_changes(p);
+  if (changes == 0) return;
+  const double width = hi - lo;
+  if (changes == 1 && p.front() != 0.0 && p.back() != 0.0) {
+    search.roots.push_back(lo + width * bracketed_root(p));
+    return;
+  }
+  if (width < 1e-13 || --search.budget <= 0) {
+    search.roots.push_back(lo + 0.5 * width);
+    return;
+  }
+  Bernstein left;
+  Bernstein right;
+  subdivide(p, 0.5, left, right);
+  const double mid = lo + 0.5 * width;
+  isolate(left, lo, mid, search);
+  isolate(right, mid, hi, search);
+}
+
+}  // namespace
+
+double bernstein_value(const Bernstein& c, double u) {
+  // de Casteljau with a small fixed buffer for the degrees used here.
+  double work[32];
+  const std::size_t n = c.size();
+  if (n > 32) {
+    Bernstein w = c;
+    for (std::size_t level = 1; level < n; ++level)
+      for (std::size_t i = 0; i + level < n; ++i) w[i] = (1.0 - u) * w[i] + u * w[i + 1];
+    return w[0];
+  }
+  std::copy(c.begin(), c.end(), work);
+  for (std::size_t level = 1; level < n; ++level)
+    for (std::size_t i = 0; i + level < n; ++i) work[i] = (1.0 - u) * work[i] + u * work[i + 1];
+  return work[0];
+}
+
+Bernstein bernstein_derivative(const Bernstein& c) {
+  const int n = static_cast<int>(c.size()) - 1;
+  if (n <= 0) return {0.0};
+  Bernstein d(n);
+  for (int i = 0; i < n; ++i) d[i] = n * (c[i + 1] - c[i]);
+  return d;
+}
+
+Bernstein bernstein_product(const Bernstein& p, const Bernstein& q) {
+  const int m = static_cast<int>(p.size()) - 1;
+  const int n = static_cast<int>(q.size()) - 1;
+  Bernstein r(m + n + 1, 0.0);
+  for (int i = 0; i <= m; ++i) {
+    const double bi = binomial(m, i);
+    for (int j = 0; j <= n; ++j) r[i + j] += bi * binomial(n, j) * p[i] * q[j];
+  }
+  for (int k = 0; k <= m + n; ++k) r[k] /= binomial(m + n, k);
+  return r;
+}
+
+Bernstein bernstein_combine(double a, const Bernstein& p, double b, const Bernstein& q) {
+  Bernstein r(p.size());
+  for (std::size_t i = 0; i < p.size(); ++i) r[i] = a * p[i] + b * q[i];
+  return r;
+}
+
+std::vector<double> bernstein_roots(const Bernstein& c) {
+  RootSearch search;
+  isolate(c, 0.0, 1.0, search);
+  std::vector<double> inside;
+  for (double r : search.roots)
+    if (r > 0.0 && r < 1.0) inside.push_back(r);
+  return inside;
+}
+
+}  // namespace riskpath::detail

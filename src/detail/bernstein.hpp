@@ -1,0 +1,26 @@
+#pragma once
+// Polynomials in Bernstein form on [0, 1]: products, derivatives, subdivision and robust real-root
+// isolation (Descartes' rule of signs for the Bernstein basis). Bernstein coefficients keep
+// accuracy near the ends of [0, 1], where the avoidance curve's curvature spikes live.
+
+#include <vector>
+
+namespace riskpath::detail {
+
+/// p(u) = sum_i c[i] C(n,i) (1-u)^(n-i) u^i, n = c.size() - 1.
+using Bernstein = std::vector<double>;
+
+/// p(u) by de Casteljau's algorithm.
+double bernstein_value(const Bernstein& c, double u);
+/// p'(u) in Bernstein form (degree n-1); the derivative of a constant is {0}.
+Bernstein bernstein_derivative(const Bernstein& c);
+/// p q in Bernstein form (degree m + n).
+Bernstein bernstein_product(const Bernstein& p, const Bernstein& q);
+/// a p + b q for polynomials of the same degree.
+Bernstein bernstein_combine(double a, const Bernstein& p, double b, const Bernstein& q);
+/// All roots of p in the open interval (0, 1), ascending. Multiple or clustered roots may be
+/// reported once or a few times within ~1e-13 of each other; a polynomial that is identically
+/// zero has no isolated roots and gives none.
+std::vector<double> bernstein_roots(const Bernstein& c);
+
+}  // namespace riskpath::detail

@@ -1,0 +1,181 @@
+#include "riskpath/fitness.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include <fmt/format.h>
+
+#include "riskpath/error.hpp"
+
+namespace riskpath {
+namespace {
+
+constexpr double rad_to_deg = 180.0 / std::numbers::pi;
+// Added to the graded violation of a limit that is broken only at its boundary (e.g. x1 == x0),
+// so that the violation is > 0 exactly when a limit is broken.
+constexpr double boundary_violation = 1e-12;
+// A cusp (infinite curvature) counts as this much relative excess.
+constexpr double max_relative_excess = 1e6;
+
+double excess(double value, double bound) {
+  if (!(value <= bound * (1.0 + max_relative_excess))) return max_relative_excess;  // also NaN, inf
+  return value > bound ? value / bound - 1.0 + boundary_violation : 0.0;
+}
+
+}  // namespace
+
+void validate(const PlanningProblem& problem) {
+  validate(problem.vehicle);
+  const Vec2 r = problem.risk.position;
+  require_finite("risk.position.x", r.x);
+  require_finite("risk.position.y", r.y);
+  require_greater("risk.peak", problem.risk.peak, 0.0);
+  require_greater("risk.decay", problem.risk.decay, 0.0);
+  if (problem.corridor) {
+    require_at_least("corridor.left_m", problem.corridor->left_m, 0.0);
+    require_at_least("corridor.right_m", problem.corridor->right_m, 0.0);
+  }
+  const double radius = problem.vehicle.radius_m;
+  if (!(r.x > 0.0)) {
+    throw Error(fmt::format("risk.position = ({}, {}) m in the path frame: the risk must lie ahead of the start "
+                            "along the global path (x > 0)", r.x, r.y));
+  }
+  if (norm(r) <= radius) {
+    throw Error(fmt::format("risk.position = ({}, {}) m: the start is {:.3f} m from the risk centre, inside the "
+                            "vehicle circle (vehicle.radius_m = {})", r.x, r.y, norm(r), radius));
+  }
+  // Within the heading limit the path stays under the tent y <= min(x, 2 x_r - x) tan(theta_max)
+  // (and over its mirror); it can pass above the circle only if the circle lies strictly below the
+  // tent, and below only if strictly above its mirror.
+  const double theta = problem.vehicle.max_heading_rad;
+  const double best_clearance = r.x * std::sin(theta) + std::abs(r.y) * std::cos(theta);
+  if (!(best_clearance > radius)) {
+    throw Error(fmt::format("risk.position = ({}, {}) m: too close to avoid; within the heading limit of {} deg no "
+                            "path can keep the vehicle circle (vehicle.radius_m = {}) clear of the risk centre",
+                            r.x, r.y, theta * rad_to_deg, radius));
+  }
+}
+
+std::string Violation::describe() const {
+  if (limit == "max_curvature") return fmt::format("max curvature {:.6g} > {:.6g} 1/m", value, bound);
+  if (limit == "max_heading") return fmt::format("max heading {:.6g} > {:.6g} deg", value, bound);
+  if (limit == "min_distance")
+    return fmt::format("min distance to the risk centre {:.6g} <= vehicle radius {:.6g} m", value, bound);
+  if (limit == "ordering")
+    return fmt::format("control points out of order: x0 < x1 < x2 and x3 < x4 < x5 need every gap > 0, smallest "
+                       "gap {:.6g} m", value);
+  if (limit == "corridor") return fmt::format("lateral offset |h| {:.6g} > corridor {:.6g} m", value, bound);
+  return fmt::format("{} {:.6g} breaks {:.6g}", limit, value, bound);
+}
+
+namespace {
+
+Bounds make_bounds(const PlanningProblem& problem) {
+  const PathAnchor a{0.0, problem.risk.position.x};
+  Corridor c;
+  if (problem.corridor) {
+    c = *problem.corridor;
+  } else {
+    c.left_m = c.right_m = (a.x_mirror - a.x_start) * std::tan(problem.vehicle.max_heading_rad);
+  }
+  return {{a.x_start, a.x_start, a.x_start, a.x_start, -c.right_m}, {a.x_mirror, a.x_mirror, a.x_mirror, a.x_mirror, c.left_m}};
+}
+
+}  // namespace
+
+Fitness::Fitness(const PlanningProblem& problem)
+    : problem_(problem),
+      field_((validate(problem), problem.risk), problem.vehicle.radius_m, problem.risk_distance),
+      k_max_(riskpath::max_curvature(problem.vehicle)),
+      bounds_(make_bounds(problem)) {}
+
+PathAnchor Fitness::anchor() const { return {0.0, problem_.risk.position.x}; }
+
+
+namespace {
+
+// Checks one candidate against every limit. Fills `metrics` (all but the risk), appends the broken
+// limits to `violations` when given, and returns the graded violation. Without `violations` (the
+// optimiser's view) a candidate out of order is not examined further: it ranks behind every
+// ordered one by a violation of 1 + its ordering violation.
+double check_limits(const Fitness& fitness, const AvoidancePath& path, PathMetrics& m, std::vector<Violation>* violations) {
+  const PlanningProblem& problem = fitness.problem();
+  const Vehicle& vehicle = problem.vehicle;
+  const AvoidanceParams& p = path.params();
+  const PathAnchor a = path.anchor();
+  double graded = 0.0;
+  const auto broken = [&](const char* limit, double value, double bound) {
+    if (violations) violations->push_back({limit, value, bound});
+  };
+
+  // Fit4: x0 < x1 < x2 and x3 < x4 < x5.
+  const double gaps[] = {p.x1 - a.x_start, p.x2 - p.x1, p.x4 - p.x3, a.x_mirror - p.x4};
+  const double scale = a.x_mirror - a.x_start;
+  double ordering = 0.0;
+  for (double g : gaps)
+    if (!(g > 0.0)) ordering += (std::isnan(g) ? 1.0 : -g / scale) + boundary_violation;
+  if (ordering > 0.0) {
+    if (!violations) return 1.0 + ordering;
+    broken("ordering", *std::min_element(std::begin(gaps), std::end(gaps)), 0.0);
+  }
+  graded += ordering;
+
+  const Bounds& b = fitness.bounds();
+  if (p.h > b.upper[4] || p.h < b.lower[4]) {
+    const double bound = p.h > 0 ? b.upper[4] : -b.lower[4];
+    broken("corridor", std::abs(p.h), bound);
+    graded += excess(std::abs(p.h), std::max(bound, 1e-9));
+  }
+
+  m.length_m = path.length();
+  m.travel_time_s = m.length_m / vehicle.speed_mps;
+  m.max_curvature = path.max_abs_curvature().value;
+  m.max_lateral_accel_mps2 = lateral_accel(vehicle, m.max_curvature);
+  m.max_heading_rad = path.max_abs_heading().value;
+  m.min_distance_m = path.min_distance_to(problem.risk.position).value;
+
+  // Fit1: max |k| <= k_max.
+  if (!(m.max_curvature <= fitness.max_curvature())) {
+    broken("max_curvature", m.max_curvature, fitness.max_curvature());
+    graded += excess(m.max_curvature, fitness.max_curvature());
+  }
+  // Fit2: max |theta| <= theta_max.
+  if (!(m.max_heading_rad <= vehicle.max_heading_rad)) {
+    broken("max_heading", m.max_heading_rad * rad_to_deg, vehicle.max_heading_rad * rad_to_deg);
+    graded += excess(m.max_heading_rad, vehicle.max_heading_rad);
+  }
+  // Fit3: every path point farther than R_V from the risk centre.
+  if (!(m.min_distance_m > vehicle.radius_m)) {
+    broken("min_distance", m.min_distance_m, vehicle.radius_m);
+    graded += (std::isnan(m.min_distance_m) ? 1.0 : 1.0 - m.min_distance_m / vehicle.radius_m) + boundary_violation;
+  }
+  return graded;
+}
+
+}  // namespace
+
+Evaluation Fitness::evaluate(const AvoidanceParams& params) const {
+  Evaluation e;
+  const AvoidancePath path(anchor(), params);
+  e.violation = check_limits(*this, path, e.metrics, &e.violations);
+  e.metrics.risk = field_.path_risk(path);
+  return e;
+}
+
+Score Fitness::score(const std::vector<double>& genes) const {
+  const AvoidancePath path(anchor(), to_params(genes));
+  PathMetrics m;
+  const double violation = check_limits(*this, path, m, nullptr);
+  // The risk only ranks feasible candidates (Deb's rule), so it is not computed for the others.
+  return {violation == 0.0 ? field_.path_risk(path) : 0.0, violation};
+}
+
+AvoidanceParams Fitness::to_params(const std::vector<double>& g) {
+  if (g.size() != 5) throw Error(fmt::format("genes: {} values given, the avoidance path has 5 (x1, x2, x3, x4, h)", g.size()));
+  return {g[0], g[1], g[2], g[3], g[4]};
+}
+
+std::vector<double> Fitness::to_genes(const AvoidanceParams& p) { return {p.x1, p.x2, p.x3, p.x4, p.h}; }
+
+}  // namespace riskpath

@@ -1,0 +1,143 @@
+// Fitness and constraint report (paper §5.2.2, model.md §5) and problem validation.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+#include <random>
+
+#include "riskpath/error.hpp"
+#include "riskpath/fitness.hpp"
+
+namespace riskpath {
+namespace {
+
+constexpr double deg = 180.0 / std::numbers::pi;
+
+PlanningProblem paper_problem(Vec2 risk) {
+  PlanningProblem p;
+  p.risk = {risk, 1.0, 0.02};
+  p.vehicle.max_lateral_accel_mps2 = 4.0;  // 0.4 g with g = 10
+  p.vehicle.curvature_model = CurvatureModel::paper;
+  return p;
+}
+
+bool has_violation(const Evaluation& e, const std::string& limit) {
+  for (const Violation& v : e.violations)
+    if (v.limit == limit) return true;
+  return false;
+}
+
+TEST(FitnessTest, PublishedScenario1IsFeasibleUnderThePapersLimit) {
+  const Fitness f(paper_problem({10, 0}));
+  const Evaluation e = f.evaluate({0.967, 4.281, 4.055, 8.420, 5.227});
+  EXPECT_TRUE(e.feasible());
+  EXPECT_EQ(e.violation, 0.0);
+  EXPECT_NEAR(e.metrics.risk, 21.6041, 5e-5);  // edge distance, the default
+  EXPECT_DOUBLE_EQ(e.paper_fitness(), e.metrics.risk);
+  EXPECT_NEAR(e.metrics.length_m, 23.3322, 1e-4);
+  EXPECT_NEAR(e.metrics.travel_time_s, 5.83, 5e-3);  // paper: 5.83 s at 4 m/s
+  EXPECT_NEAR(e.metrics.max_heading_rad * deg, 44.834, 1e-3);
+  EXPECT_NEAR(e.metrics.max_lateral_accel_mps2, 16 * 0.29291, 1e-4);
+}
+
+TEST(FitnessTest, PublishedScenario1BreaksTheConsistentLimit) {
+  PlanningProblem p = paper_problem({10, 0});
+  p.vehicle.curvature_model = CurvatureModel::lateral_accel;
+  p.vehicle.max_lateral_accel_mps2 = 0.4 * standard_gravity_mps2;
+  const Evaluation e = Fitness(p).evaluate({0.967, 4.281, 4.055, 8.420, 5.227});
+  ASSERT_FALSE(e.feasible());
+  ASSERT_EQ(e.violations.size(), 1u);
+  EXPECT_EQ(e.violations[0].limit, "max_curvature");
+  EXPECT_NEAR(e.violations[0].value, 0.29291, 1e-5);
+  EXPECT_NEAR(e.violations[0].bound, 0.2452, 1e-4);
+  EXPECT_GT(e.violation, 0.0);
+  EXPECT_EQ(e.paper_fitness(), 0.0);
+}
+
+TEST(FitnessTest, EachLimitIsReportedWithValueAndBound) {
+  const Fitness f(paper_problem({10, 0}));
+  // Too close: h = 1 passes 1 m from the centre, inside the 2.7 m circle.
+  const Evaluation close = f.evaluate({1.0, 4.0, 5.0, 8.0, 1.0});
+  EXPECT_TRUE(has_violation(close, "min_distance"));
+  // Out of order: x1 > x2 (Fit4).
+  const Evaluation order = f.evaluate({4.0, 1.0, 5.0, 8.0, 5.0});
+  EXPECT_TRUE(has_violation(order, "ordering"));
+  // Steep: a 7 m offset within 10 m needs more than 45 deg.
+  const Evaluation steep = f.evaluate({1.0, 2.0, 3.0, 9.0, 7.0});
+  EXPECT_TRUE(has_violation(steep, "max_heading"));
+  EXPECT_TRUE(has_violation(steep, "max_curvature"));
+  for (const Evaluation* e : {&close, &order, &steep}) {
+    EXPECT_FALSE(e->feasible());
+    EXPECT_GT(e->violation, 0.0);
+    for (const Violation& v : e->violations) EXPECT_FALSE(v.describe().empty());
+  }
+  // Outside an explicit corridor.
+  PlanningProblem narrow = paper_problem({10, 0});
+  narrow.corridor = Corridor{3.0, 3.0};
+  EXPECT_TRUE(has_violation(Fitness(narrow).evaluate({0.967, 4.281, 4.055, 8.420, 5.227}), "corridor"));
+}
+
+TEST(FitnessTest, BoundaryCasesCountAsBroken) {
+  const Fitness f(paper_problem({10, 0}));
+  // x1 == x0 breaks the strict x0 < x1 of Fit4, however slightly.
+  const Evaluation e = f.evaluate({0.0, 4.281, 4.055, 8.420, 5.227});
+  EXPECT_TRUE(has_violation(e, "ordering"));
+  EXPECT_GT(e.violation, 0.0);
+}
+
+TEST(FitnessTest, ScoreAgreesWithTheFullReport) {
+  const Fitness f(paper_problem({8, -6}));
+  std::mt19937_64 rng(99);
+  const Bounds& b = f.bounds();
+  int feasible = 0;
+  for (int i = 0; i < 400; ++i) {
+    std::vector<double> genes(5);
+    for (int j = 0; j < 5; ++j) genes[j] = std::uniform_real_distribution<double>(b.lower[j], b.upper[j])(rng);
+    // Half the candidates ordered, so that some are feasible.
+    if (i % 2 == 0) {
+      std::sort(genes.begin(), genes.begin() + 2);
+      std::sort(genes.begin() + 2, genes.begin() + 4);
+    }
+    const Score s = f.score(genes);
+    const Evaluation e = f.evaluate(Fitness::to_params(genes));
+    EXPECT_EQ(s.feasible(), e.feasible()) << i;
+    if (e.feasible()) {
+      ++feasible;
+      EXPECT_EQ(s.objective, e.metrics.risk) << i;
+    }
+  }
+  EXPECT_GT(feasible, 0);
+}
+
+TEST(FitnessTest, DefaultBoundsFollowTheHeadingLimit) {
+  const Fitness f(paper_problem({10, 0}));
+  const Bounds& b = f.bounds();
+  ASSERT_EQ(b.dimension(), 5u);
+  for (int i = 0; i < 4; ++i) {
+    EXPECT_EQ(b.lower[i], 0.0);
+    EXPECT_EQ(b.upper[i], 10.0);
+  }
+  EXPECT_NEAR(b.upper[4], 10.0, 1e-12);  // 10 m tan 45 deg
+  EXPECT_NEAR(b.lower[4], -10.0, 1e-12);
+}
+
+TEST(FitnessTest, ValidationRejectsUnavoidableRisks) {
+  const auto message = [](Vec2 risk) {
+    try {
+      validate(paper_problem(risk));
+    } catch (const Error& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_NE(message({-5, 0}).find("ahead of the start"), std::string::npos);
+  EXPECT_NE(message({0, 5}).find("ahead of the start"), std::string::npos);
+  EXPECT_NE(message({1, 0}).find("inside the vehicle circle"), std::string::npos);
+  // 3 m ahead on the path: within 45 deg no path clears 2.7 m (3 sin 45 = 2.12).
+  EXPECT_NE(message({3, 0}).find("too close to avoid"), std::string::npos);
+  EXPECT_EQ(message({10, 0}), "");
+  EXPECT_EQ(message({3, 3}), "");  // beside the path: stay on it
+}
+
+}  // namespace
+}  // namespace riskpath

@@ -1,0 +1,107 @@
+// The planner end to end on the paper's scenarios (model.md §7) and independent re-checks.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "riskpath/planner.hpp"
+
+namespace riskpath {
+namespace {
+
+PlanningProblem paper_problem(Vec2 risk) {
+  PlanningProblem p;
+  p.risk = {risk, 1.0, 0.02};
+  p.vehicle.max_lateral_accel_mps2 = 4.0;  // 0.4 g with g = 10, as the paper's 0.31
+  p.vehicle.curvature_model = CurvatureModel::paper;
+  return p;
+}
+
+// Dense, independent re-check of a planned path: 20001 samples per quintic.
+void expect_within_limits(const PlanResult& r, const PlanningProblem& problem, double k_max) {
+  const AvoidancePath path({0.0, problem.risk.position.x}, r.params);
+  for (const BezierCurve* q : {&path.first(), &path.second()}) {
+    for (int i = 0; i <= 20000; ++i) {
+      const double u = i / 20000.0;
+      ASSERT_LE(std::abs(q->curvature(u)), k_max * (1 + 1e-12)) << "u " << u;
+      ASSERT_LE(std::abs(q->heading(u)), problem.vehicle.max_heading_rad * (1 + 1e-12)) << "u " << u;
+      ASSERT_GT(distance(q->point(u), problem.risk.position), problem.vehicle.radius_m) << "u " << u;
+    }
+  }
+}
+
+struct PaperCase {
+  const char* name;
+  Vec2 risk;
+  double published_edge;    // model.md §7, risk of the published points, K edge to edge
+  double published_center;  // the same, K centre to centre
+};
+
+void PrintTo(const PaperCase& c, std::ostream* os) { *os << c.name; }
+
+class PaperScenario : public ::testing::TestWithParam<PaperCase> {};
+
+TEST_P(PaperScenario, EverySeedBeatsThePublishedPath) {
+  const PaperCase& c = GetParam();
+  const PlanningProblem problem = paper_problem(c.risk);
+  const double k_max = max_curvature(problem.vehicle);
+  std::vector<double> risks;
+  for (std::uint64_t seed = 1; seed <= 10; ++seed) {
+    OptimizerSettings s;
+    s.iga.seed = seed;
+    const PlanResult r = plan(problem, s);
+    ASSERT_EQ(r.status, PlanStatus::planned) << c.name << " seed " << seed;
+    EXPECT_TRUE(r.reasons.empty());
+    EXPECT_LT(r.evaluation.metrics.risk, c.published_edge) << c.name << " seed " << seed;
+    expect_within_limits(r, problem, k_max);
+    risks.push_back(r.evaluation.metrics.risk);
+  }
+  std::sort(risks.begin(), risks.end());
+  ::testing::Test::RecordProperty("median_risk", std::to_string(risks[4]));
+}
+
+TEST_P(PaperScenario, BeatsThePublishedPathUnderTheCentreConvention) {
+  const PaperCase& c = GetParam();
+  PlanningProblem problem = paper_problem(c.risk);
+  problem.risk_distance = RiskDistance::center;
+  for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+    OptimizerSettings s;
+    s.iga.seed = seed;
+    const PlanResult r = plan(problem, s);
+    ASSERT_EQ(r.status, PlanStatus::planned);
+    EXPECT_LT(r.evaluation.metrics.risk, c.published_center) << c.name << " seed " << seed;
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Paper, PaperScenario,
+                         ::testing::Values(PaperCase{"scenario1", {10, 0}, 21.6041, 20.4684},
+                                           PaperCase{"scenario2", {8, -6}, 16.2339, 15.3805}),
+                         [](const auto& info) { return std::string(info.param.name); });
+
+TEST(PlannerTest, SameSeedSameResult) {
+  const PlanningProblem problem = paper_problem({10, 0});
+  OptimizerSettings s;
+  s.iga.seed = 77;
+  s.iga.generations = 40;
+  const PlanResult a = plan(problem, s);
+  const PlanResult b = plan(problem, s);
+  EXPECT_EQ(a.optimizer.best, b.optimizer.best);
+  EXPECT_EQ(a.evaluation.metrics.risk, b.evaluation.metrics.risk);
+  ASSERT_EQ(a.optimizer.history.size(), b.optimizer.history.size());
+  for (std::size_t i = 0; i < a.optimizer.history.size(); ++i)
+    EXPECT_EQ(a.optimizer.history[i].best_objective, b.optimizer.history[i].best_objective);
+}
+
+TEST(PlannerTest, ANarrowCorridorIsInfeasibleWithReasons) {
+  PlanningProblem problem = paper_problem({10, 0});
+  problem.corridor = Corridor{0.5, 0.5};  // cannot clear the 2.7 m circle
+  OptimizerSettings s;
+  s.iga.generations = 30;
+  const PlanResult r = plan(problem, s);
+  EXPECT_EQ(r.status, PlanStatus::infeasible);
+  ASSERT_FALSE(r.reasons.empty());
+  EXPECT_NE(r.reasons.front().find("min distance"), std::string::npos) << r.reasons.front();
+}
+
+}  // namespace
+}  // namespace riskpath
