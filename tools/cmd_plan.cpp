@@ -1,0 +1,204 @@
+// riskpath plan / evaluate: plan the avoidance path of a scenario, or report on one given curve,
+// and write the result JSON, waypoint CSV and GeoJSON.
+
+#include <array>
+#include <charconv>
+#include <cmath>
+#include <cstdint>
+#include <filesystem>
+#include <limits>
+#include <memory>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+
+#include "cli.hpp"
+#include "riskpath/error.hpp"
+#include "riskpath/result_io.hpp"
+
+namespace riskpath::cli {
+namespace {
+
+
+using nlohmann::json;
+
+/// Options both subcommands share.
+struct CommonArgs {
+  std::string scenario;
+  std::string out;
+  std::string csv;
+  std::string geojson;
+  double spacing_m = OutputOptions{}.spacing_m;
+  bool quiet = false;
+};
+
+void add_common_options(CLI::App& command, CommonArgs& args) {
+  command.add_option("scenario", args.scenario, "Scenario file (YAML or JSON)")->required();
+  command.add_option("--out", args.out, "Write the result JSON to this file instead of stdout");
+  command.add_option("--csv", args.csv, "Write the waypoints as CSV to this file");
+  command.add_option("--geojson", args.geojson, "Write the path as GeoJSON to this file (geodetic scenarios)");
+  command.add_option("--spacing", args.spacing_m, "Waypoint spacing along the path, m")->capture_default_str();
+  command.add_flag("-q,--quiet", args.quiet, "No progress or summary on stderr (errors still go there)");
+}
+
+/// A run's inputs after the checks that need no planning.
+struct Run {
+  Scenario scenario;
+  OutputOptions options;
+  std::string name;  ///< the scenario's file name, for messages
+};
+
+Run load(const CommonArgs& args) {
+  require_greater("--spacing", args.spacing_m, 0.0);
+  Run run{load_scenario(args.scenario), OutputOptions{args.spacing_m},
+          std::filesystem::path(args.scenario).filename().string()};
+  if (!args.geojson.empty() && run.scenario.frame != Frame::geodetic) {
+    throw Error(fmt::format("--geojson needs a geodetic scenario ({} has frame: {})", run.name,
+                            to_string(run.scenario.frame)));
+  }
+  return run;
+}
+
+/// Parses "x1,x2,x3,x4,h": exactly five finite numbers.
+AvoidanceParams parse_params(const std::string& text) {
+  static constexpr std::array<const char*, 5> names = {"x1", "x2", "x3", "x4", "h"};
+  std::vector<std::string> parts;
+  for (std::size_t begin = 0;;) {
+    const std::size_t comma = text.find(',', begin);
+    parts.push_back(text.substr(begin, comma - begin));
+    if (comma == std::string::npos) break;
+    begin = comma + 1;
+  }
+  if (parts.size() != names.size()) {
+    throw Error(fmt::format("--params = \"{}\": needs 5 comma-separated numbers x1,x2,x3,x4,h, got {}", text,
+                            parts.size()));
+  }
+  std::array<double, 5> values{};
+  for (std::size_t i = 0; i < parts.size(); ++i) {
+    const std::string& part = parts[i];
+    const char* first = part.data();
+    const char* last = first + part.size();
+    while (first < last && *first == ' ') ++first;
+    while (last > first && last[-1] == ' ') --last;
+    const auto [end, ec] = std::from_chars(first, last, values[i]);
+    if (ec != std::errc() || end != last || first == last) {
+      throw Error(fmt::format("--params {} = \"{}\": not a number", names[i], part));
+    }
+    require_finite(fmt::format("--params {}", names[i]), values[i]);
+  }
+  return {values[0], values[1], values[2], values[3], values[4]};
+}
+
+double number_or_nan(const json& value) {
+  return value.is_number() ? value.get<double>() : std::numeric_limits<double>::quiet_NaN();
+}
+
+/// "risk 21.35 (edge), length 23.10 m, max |k| ... min distance 5.10 m", from a result JSON with a path.
+std::string metrics_summary(const json& result) {
+  const json& m = result.at("metrics");
+  const json& limits = result.at("limits");
+  return fmt::format(
+      "risk {:.2f} ({}), length {:.2f} m, max |k| {:.4f} of {:.4f} 1/m, max heading {:.1f} of {:.1f} deg, "
+      "min distance {:.2f} m",
+      number_or_nan(m.at("risk")), result.at("risk").at("distance").get<std::string>(),
+      number_or_nan(m.at("length_m")), number_or_nan(m.at("max_curvature")),
+      number_or_nan(limits.at("max_curvature")), number_or_nan(m.at("max_heading_deg")),
+      number_or_nan(limits.at("max_heading_deg")), number_or_nan(m.at("min_distance_m")));
+}
+
+/// The files of one run, all computed before any is written.
+struct Output {
+  std::string json_text;
+  std::vector<std::pair<std::string, std::string>> files;  ///< (path, content) besides the JSON
+};
+
+/// The result JSON, plus the CSV and GeoJSON of the curve `params` where they were asked for.
+Output make_output(const CommonArgs& args, const Run& run, const json& result,
+                   const std::optional<AvoidanceParams>& params) {
+  Output output{result.dump(2) + "\n", {}};
+  if (!params) return output;
+  const AvoidancePath path(Fitness(run.scenario.problem).anchor(), *params);
+  if (!args.csv.empty()) output.files.emplace_back(args.csv, waypoints_csv(run.scenario, path, run.options));
+  if (!args.geojson.empty()) {
+    output.files.emplace_back(args.geojson, path_geojson(run.scenario, path, run.options).dump(2) + "\n");
+  }
+  return output;
+}
+
+/// Writes the JSON (to --out, or stdout) and the other files.
+void write_outputs(const CommonArgs& args, const Output& output) {
+  std::vector<std::pair<std::string, std::string>> files = output.files;
+  if (!args.out.empty()) files.insert(files.begin(), {args.out, output.json_text});
+  cli::write_outputs(files, args.out.empty() ? output.json_text : std::string());
+}
+
+void log(const CommonArgs& args, const std::string& line) { cli::log(args.quiet, line); }
+
+int run_plan(const CommonArgs& args, std::optional<std::uint64_t> seed) {
+  Run run = load(args);
+  OptimizerSettings& settings = run.scenario.optimizer;
+  if (seed) settings.iga.seed = *seed;
+  log(args, fmt::format("{}: planning with {}, population {}, {} generations, seed {}", run.name,
+                        to_string(settings.algorithm), settings.iga.population, settings.iga.generations,
+                        settings.iga.seed));
+
+  const PlanResult result = plan(run.scenario.problem, settings);
+  const json result_json = plan_to_json(run.scenario, result, run.options);
+  if (result.status != PlanStatus::planned) {
+    write_outputs(args, make_output(args, run, result_json, std::nullopt));
+    std::string skipped;
+    if (!args.csv.empty()) skipped += " --csv";
+    if (!args.geojson.empty()) skipped += " --geojson";
+    std::cerr << fmt::format("riskpath: no feasible path: {}{}\n", fmt::join(result.reasons, "; "),
+                             skipped.empty() ? "" : fmt::format(" (not written:{})", skipped));
+    return exit_infeasible;
+  }
+  write_outputs(args, make_output(args, run, result_json, result.params));
+  log(args, fmt::format("{}: planned, {}, {} evaluations, {:.1f} ms", run.name, metrics_summary(result_json),
+                        result.optimizer.evaluations, result.runtime_ms));
+  return exit_ok;
+}
+
+int run_evaluate(const CommonArgs& args, const std::string& params_text) {
+  Run run = load(args);
+  const AvoidanceParams params = parse_params(params_text);
+  const json result_json = evaluation_to_json(run.scenario, params, run.options);
+  write_outputs(args, make_output(args, run, result_json, params));
+
+  std::string verdict = "feasible";
+  if (result_json.at("status") != "ok") {
+    std::vector<std::string> broken;
+    for (const json& v : result_json.at("metrics").at("violations")) broken.push_back(v.at("message"));
+    verdict = fmt::format("infeasible ({})", fmt::join(broken, "; "));
+  }
+  log(args, fmt::format("{}: evaluated, {}, {}", run.name, verdict, metrics_summary(result_json)));
+  return exit_ok;
+}
+
+}  // namespace
+
+Command add_plan(CLI::App& app) {
+  auto args = std::make_shared<CommonArgs>();
+  auto seed = std::make_shared<std::uint64_t>(0);
+  CLI::App* command = app.add_subcommand("plan", "Plan the lowest-risk feasible avoidance path");
+  add_common_options(*command, *args);
+  CLI::Option* seed_option = command->add_option("--seed", *seed, "Random seed (overrides optimizer.seed)");
+  return {command, [args, seed, seed_option] {
+            return run_plan(*args, seed_option->count() ? std::optional(*seed) : std::nullopt);
+          }};
+}
+
+Command add_evaluate(CLI::App& app) {
+  auto args = std::make_shared<CommonArgs>();
+  auto params = std::make_shared<std::string>();
+  CLI::App* command = app.add_subcommand("evaluate", "Report on one given curve, feasible or not");
+  add_common_options(*command, *args);
+  command->add_option("--params", *params, "The curve's free variables x1,x2,x3,x4,h (m, path frame)")->required();
+  return {command, [args, params] { return run_evaluate(*args, *params); }};
+}
+
+}  // namespace riskpath::cli
