@@ -44,9 +44,10 @@ target_link_libraries(riskpath_lib
   PRIVATE ${GeographicLib_LIBRARIES} yaml-cpp fmt::fmt)
 target_compile_options(riskpath_lib PRIVATE -Wall -Wextra -Wpedantic)
 
-add_executable(riskpath tools/riskpath.cpp tools/cli.cpp tools/cmd_plan.cpp)
+add_executable(riskpath tools/riskpath.cpp tools/cli.cpp tools/cmd_plan.cpp tools/cmd_plot.cpp tools/plot.cpp)
 target_link_libraries(riskpath PRIVATE riskpath::riskpath CLI11::CLI11 fmt::fmt)
-target_compile_definitions(riskpath PRIVATE RISKPATH_VERSION="${PROJECT_VERSION}")
+target_compile_definitions(riskpath PRIVATE RISKPATH_VERSION="${PROJECT_VERSION}"
+  RISKPATH_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 target_compile_options(riskpath PRIVATE -Wall -Wextra -Wpedantic)
 
 if(RISKPATH_BUILD_TESTS)

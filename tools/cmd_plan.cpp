@@ -17,6 +17,7 @@
 #include <fmt/ranges.h>
 
 #include "cli.hpp"
+#include "plot.hpp"
 #include "riskpath/error.hpp"
 #include "riskpath/result_io.hpp"
 
@@ -32,6 +33,7 @@ struct CommonArgs {
   std::string out;
   std::string csv;
   std::string geojson;
+  std::string plot;
   double spacing_m = OutputOptions{}.spacing_m;
   bool quiet = false;
 };
@@ -41,6 +43,7 @@ void add_common_options(CLI::App& command, CommonArgs& args) {
   command.add_option("--out", args.out, "Write the result JSON to this file instead of stdout");
   command.add_option("--csv", args.csv, "Write the waypoints as CSV to this file");
   command.add_option("--geojson", args.geojson, "Write the path as GeoJSON to this file (geodetic scenarios)");
+  command.add_option("--plot", args.plot, "Draw the figure of the result to this file (.png, .svg, .pdf)");
   command.add_option("--spacing", args.spacing_m, "Waypoint spacing along the path, m")->capture_default_str();
   command.add_flag("-q,--quiet", args.quiet, "No progress or summary on stderr (errors still go there)");
 }
@@ -129,11 +132,12 @@ Output make_output(const CommonArgs& args, const Run& run, const json& result,
   return output;
 }
 
-/// Writes the JSON (to --out, or stdout) and the other files.
-void write_outputs(const CommonArgs& args, const Output& output) {
+/// Writes the JSON (to --out, or stdout) and the other files, then the figure (--plot, titled `name`).
+void write_outputs(const CommonArgs& args, const Output& output, const std::string& name) {
   std::vector<std::pair<std::string, std::string>> files = output.files;
   if (!args.out.empty()) files.insert(files.begin(), {args.out, output.json_text});
   cli::write_outputs(files, args.out.empty() ? output.json_text : std::string());
+  if (!args.plot.empty()) render_plot_text(output.json_text, args.plot, args.quiet, name);
 }
 
 void log(const CommonArgs& args, const std::string& line) { cli::log(args.quiet, line); }
@@ -149,7 +153,7 @@ int run_plan(const CommonArgs& args, std::optional<std::uint64_t> seed) {
   const PlanResult result = plan(run.scenario.problem, settings);
   const json result_json = plan_to_json(run.scenario, result, run.options);
   if (result.status != PlanStatus::planned) {
-    write_outputs(args, make_output(args, run, result_json, std::nullopt));
+    write_outputs(args, make_output(args, run, result_json, std::nullopt), run.name);
     std::string skipped;
     if (!args.csv.empty()) skipped += " --csv";
     if (!args.geojson.empty()) skipped += " --geojson";
@@ -157,7 +161,7 @@ int run_plan(const CommonArgs& args, std::optional<std::uint64_t> seed) {
                              skipped.empty() ? "" : fmt::format(" (not written:{})", skipped));
     return exit_infeasible;
   }
-  write_outputs(args, make_output(args, run, result_json, result.params));
+  write_outputs(args, make_output(args, run, result_json, result.params), run.name);
   log(args, fmt::format("{}: planned, {}, {} evaluations, {:.1f} ms", run.name, metrics_summary(result_json),
                         result.optimizer.evaluations, result.runtime_ms));
   return exit_ok;
@@ -167,7 +171,7 @@ int run_evaluate(const CommonArgs& args, const std::string& params_text) {
   Run run = load(args);
   const AvoidanceParams params = parse_params(params_text);
   const json result_json = evaluation_to_json(run.scenario, params, run.options);
-  write_outputs(args, make_output(args, run, result_json, params));
+  write_outputs(args, make_output(args, run, result_json, params), run.name);
 
   std::string verdict = "feasible";
   if (result_json.at("status") != "ok") {

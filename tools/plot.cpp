@@ -1,0 +1,120 @@
+#include "plot.hpp"
+
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <cerrno>
+#include <cstdlib>
+#include <cstring>
+#include <vector>
+
+#include <fmt/format.h>
+
+#include "cli.hpp"
+#include "riskpath/error.hpp"
+#include "riskpath/result_io.hpp"
+
+extern char** environ;
+
+namespace riskpath::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr const char* install_hint = "apt-get install python3-matplotlib python3-numpy";
+
+std::string env_or(const char* name, const std::string& fallback) {
+  const char* value = std::getenv(name);
+  return value && *value ? value : fallback;
+}
+
+/// A child's exit status (as from waitpid) and everything it wrote to stdout and stderr.
+struct ChildOutput {
+  int status = 0;
+  std::string text;
+};
+
+/// Runs argv[0] with `argv`, stdin from /dev/null, stdout and stderr captured.
+ChildOutput run_captured(const std::vector<std::string>& argv) {
+  int fds[2];
+  if (::pipe2(fds, O_CLOEXEC) != 0) throw Error(fmt::format("cannot run {}: {}", argv[0], std::strerror(errno)));
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addopen(&actions, 0, "/dev/null", O_RDONLY, 0);
+  posix_spawn_file_actions_adddup2(&actions, fds[1], 1);
+  posix_spawn_file_actions_adddup2(&actions, fds[1], 2);
+  std::vector<char*> args;
+  for (const std::string& arg : argv) args.push_back(const_cast<char*>(arg.c_str()));
+  args.push_back(nullptr);
+  pid_t pid = 0;
+  const int spawned = ::posix_spawn(&pid, args[0], &actions, nullptr, args.data(), environ);
+  posix_spawn_file_actions_destroy(&actions);
+  ::close(fds[1]);
+  if (spawned != 0) {
+    ::close(fds[0]);
+    throw Error(fmt::format("cannot run {}: {}", argv[0], std::strerror(spawned)));
+  }
+  ChildOutput out;
+  char buffer[4096];
+  for (ssize_t n; (n = ::read(fds[0], buffer, sizeof buffer)) != 0;) {
+    if (n > 0) out.text.append(buffer, static_cast<std::size_t>(n));
+    else if (errno != EINTR) break;
+  }
+  ::close(fds[0]);
+  while (::waitpid(pid, &out.status, 0) < 0 && errno == EINTR) {
+  }
+  return out;
+}
+
+/// The last non-empty line of `text` (the script's one-line message; warnings may precede it).
+std::string last_line(const std::string& text) {
+  const std::size_t end = text.find_last_not_of("\r\n ");
+  if (end == std::string::npos) return {};
+  const std::size_t newline = text.find_last_of('\n', end);
+  const std::size_t begin = newline == std::string::npos ? 0 : newline + 1;
+  return text.substr(begin, end + 1 - begin);
+}
+
+/// Removes a file when it goes out of scope.
+struct RemoveOnExit {
+  fs::path file;
+  ~RemoveOnExit() {
+    std::error_code ignored;
+    fs::remove(file, ignored);
+  }
+};
+
+}  // namespace
+
+void render_plot(const fs::path& json_file, const fs::path& out_file, bool quiet, const std::string& title) {
+  const std::string python = env_or("RISKPATH_PYTHON", "/usr/bin/python3");
+  const std::string script = env_or("RISKPATH_PLOT_SCRIPT", RISKPATH_SOURCE_DIR "/tools/plot_result.py");
+  if (::access(python.c_str(), X_OK) != 0) {
+    throw Error(fmt::format("figures need {} with matplotlib ({}): {}", python, std::strerror(errno), install_hint));
+  }
+  if (!fs::is_regular_file(script)) {
+    throw Error(fmt::format("plot script {} not found (set RISKPATH_PLOT_SCRIPT)", script));
+  }
+  std::vector<std::string> argv = {python, script, json_file.string(), "--out", out_file.string()};
+  if (!title.empty()) argv.insert(argv.end(), {"--title", title});
+  const ChildOutput child = run_captured(argv);
+  if (WIFSIGNALED(child.status)) throw Error(fmt::format("{}: killed by signal {}", script, WTERMSIG(child.status)));
+  if (!WIFEXITED(child.status) || WEXITSTATUS(child.status) != 0) {
+    const std::string message = last_line(child.text);
+    throw Error(message.empty() ? fmt::format("{}: exited with status {}", script, WEXITSTATUS(child.status))
+                                : message);
+  }
+  log(quiet, fmt::format("wrote {}", out_file.string()));
+}
+
+void render_plot_text(const std::string& json_text, const fs::path& out_file, bool quiet, const std::string& title) {
+  static std::atomic<unsigned> counter{0};
+  const RemoveOnExit temp{fs::temp_directory_path() / fmt::format("riskpath-plot-{}-{}.json", ::getpid(), counter++)};
+  write_file_atomic(temp.file, json_text);
+  render_plot(temp.file, out_file, quiet, title);
+}
+
+}  // namespace riskpath::cli

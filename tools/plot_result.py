@@ -1,0 +1,602 @@
+#!/usr/bin/python3
+"""Figures of riskpath results: the paper's plots from a result JSON or a comparison JSON.
+
+A result JSON (`riskpath plan` / `evaluate`) gives one sheet of four panels: the plan view with the
+risk field, curvature and heading against arc length with their limits, and the best fitness per
+generation. A comparison JSON (`riskpath compare`) gives the risk of every run per optimiser and
+each optimiser's median-run path on one plan view. The kind is told by the keys (`algorithms`).
+
+Run by /usr/bin/python3 (Debian's python3-matplotlib, python3-numpy). On bad input it prints one
+line on stderr and exits 1; the output is written whole (temporary file, then rename) or not at all.
+"""
+
+import argparse
+import json
+import math
+import os
+import sys
+import tempfile
+from dataclasses import dataclass
+from pathlib import Path
+
+FIGURE_SIZE_IN = (12.0, 9.0)
+DPI = 100  # 1200 x 900 px
+FORMATS = {".png": "png", ".svg": "svg", ".pdf": "pdf"}
+INSTALL_HINT = "apt-get install python3-matplotlib python3-numpy"
+LIMIT_STYLE = {"color": "tab:red", "linestyle": "--", "linewidth": 1.2}
+BROKEN_STYLE = {"color": "red", "marker": "x", "s": 40, "linewidths": 1.5, "zorder": 6}
+PATH_COLOR = "tab:blue"
+
+
+class InputError(Exception):
+    """A problem with the input or output, reported as one line."""
+
+
+# ---------------------------------------------------------------------------------------- input
+
+
+class Reader:
+    """Typed access to a JSON object; a missing or mistyped key raises InputError naming it."""
+
+    def __init__(self, data, source, prefix=""):
+        self.data = data
+        self.source = source
+        self.prefix = prefix  # where `data` sits in the document, e.g. "algorithms[2]."
+
+    def child(self, value, name):
+        """A Reader of `value`, found at `name` (e.g. "waypoints[3]") below this one."""
+        return Reader(value, self.source, f"{self.prefix}{name}.")
+
+    def get(self, dotted, kind="number", optional=False):
+        value = self.data
+        keys = dotted.split(".")
+        for depth, key in enumerate(keys):
+            if not isinstance(value, dict) or key not in value:
+                if optional:
+                    return None
+                raise InputError(f"{self.source}: missing key '{self.prefix}{'.'.join(keys[:depth + 1])}'")
+            value = value[key]
+        if value is None and optional:
+            return None
+        if not _is_kind(value, kind):
+            raise InputError(f"{self.source}: '{self.prefix}{dotted}' must be {_KIND_NAMES[kind]}, "
+                             f"got {json.dumps(value)[:40]}")
+        return value
+
+    def pair(self, dotted):
+        """An [x, y] pair of numbers."""
+        value = self.get(dotted, "list")
+        if len(value) != 2 or not all(_is_kind(c, "number") for c in value):
+            raise InputError(f"{self.source}: '{self.prefix}{dotted}' must be [x, y] numbers")
+        return value
+
+    def points(self, dotted, optional=False):
+        """A list of [x, y] number pairs."""
+        value = self.get(dotted, "list", optional)
+        if value is None:
+            return None
+        if not all(isinstance(p, list) and len(p) == 2 and all(_is_kind(c, "number") for c in p) for p in value):
+            raise InputError(f"{self.source}: '{self.prefix}{dotted}' must be a list of [x, y] number pairs")
+        return value
+
+
+_KIND_NAMES = {"number": "a number", "string": "a string", "list": "a list", "dict": "an object",
+               "bool": "true or false"}
+
+
+def _is_kind(value, kind):
+    if kind == "number":
+        return isinstance(value, (int, float)) and not isinstance(value, bool) and math.isfinite(value)
+    return isinstance(value, {"string": str, "list": list, "dict": dict, "bool": bool}[kind])
+
+
+def load_json(file):
+    try:
+        with open(file, encoding="utf-8") as f:
+            data = json.load(f)
+    except FileNotFoundError:
+        raise InputError(f"{file}: no such file") from None
+    except OSError as e:
+        raise InputError(f"{file}: cannot read: {e.strerror}") from None
+    except (json.JSONDecodeError, UnicodeDecodeError) as e:
+        raise InputError(f"{file}: not valid JSON: {e}") from None
+    if not isinstance(data, dict):
+        raise InputError(f"{file}: not a riskpath result or comparison (the JSON is not an object)")
+    return data
+
+
+@dataclass(frozen=True)
+class Field:
+    """The risk point, its potential field P = peak exp(-decay K) and the vehicle's limits."""
+
+    x: float  # path frame, m
+    y: float
+    peak: float
+    decay: float  # 1/m
+    edge: bool  # K = centre distance - R_V (edge) or the centre distance (center)
+    radius: float  # R_V, m
+    max_curvature: float  # 1/m
+    max_heading_deg: float
+
+    def at_distance(self, distance, np):
+        k = distance - self.radius if self.edge else distance
+        return self.peak * np.exp(-self.decay * k)
+
+
+def read_field(r):
+    distance = r.get("risk.distance", "string")
+    if distance not in ("edge", "center"):
+        raise InputError(f"{r.source}: 'risk.distance' must be \"edge\" or \"center\", got \"{distance}\"")
+    position = r.pair("risk.position")
+    return Field(position[0], position[1], r.get("risk.peak"), r.get("risk.decay"), distance == "edge",
+                 r.get("limits.radius_m"), r.get("limits.max_curvature"), r.get("limits.max_heading_deg"))
+
+
+@dataclass(frozen=True)
+class View:
+    """Path frame -> the plan view's axes: a rotation by `angle` (rad, CCW) and a shift."""
+
+    angle: float
+    origin: tuple
+    xlabel: str
+    ylabel: str
+    note: str
+
+    def apply(self, x, y, np):
+        c, s = math.cos(self.angle), math.sin(self.angle)
+        x, y = np.asarray(x, dtype=float), np.asarray(y, dtype=float)
+        return self.origin[0] + c * x - s * y, self.origin[1] + s * x + c * y
+
+
+def read_view(r):
+    """Geodetic: metres east/north of the start (path +X is the azimuth b clockwise from north, so
+    east = x sin b - y cos b, north = x cos b + y sin b: a rotation by 90 deg - b). Local: the
+    scenario's own x, y (a rotation by the heading, plus the origin)."""
+    kind = r.get("frame.type", "string")
+    if kind == "geodetic":
+        azimuth = r.get("frame.azimuth_deg")
+        lon, lat = r.get("frame.origin.lon_deg"), r.get("frame.origin.lat_deg")
+        note = (f"origin (start) {abs(lon):.6f}°{'E' if lon >= 0 else 'W'} {abs(lat):.6f}°{'N' if lat >= 0 else 'S'}, "
+                f"global path azimuth {azimuth:g}°")
+        return View(math.radians(90.0 - azimuth), (0.0, 0.0), "east of the start (m)", "north of the start (m)", note)
+    if kind == "local":
+        heading = r.get("frame.heading_deg")
+        origin = r.pair("frame.origin")
+        trivial = heading == 0 and origin == [0, 0]
+        note = "path frame" if trivial else f"scenario frame: start ({origin[0]:g}, {origin[1]:g}) m, heading {heading:g}°"
+        return View(math.radians(heading), tuple(origin), "x (m)", "y (m)", note)
+    raise InputError(f"{r.source}: 'frame.type' must be \"local\" or \"geodetic\", got \"{kind}\"")
+
+
+@dataclass(frozen=True)
+class Path_:
+    """A sampled avoidance path (path frame) and its control points."""
+
+    s: list
+    x: list
+    y: list
+    heading_deg: list
+    curvature: list
+    control: list  # 11 [x, y]
+
+
+def read_path(r):
+    """The path of a result, or None for an infeasible plan (which carries none)."""
+    waypoints = r.get("waypoints", "list", optional=True)
+    if waypoints is None:
+        if r.get("status", "string") == "ok":
+            raise InputError(f"{r.source}: missing key 'waypoints'")
+        return None
+    if not waypoints:
+        raise InputError(f"{r.source}: 'waypoints' is empty")
+    columns = {key: [] for key in ("s", "x", "y", "heading_deg", "curvature")}
+    for i, w in enumerate(waypoints):
+        point = r.child(w, f"waypoints[{i}]")
+        for key, values in columns.items():
+            values.append(point.get(key))
+    control = r.points("control_points")
+    if len(control) != 11:
+        raise InputError(f"{r.source}: 'control_points' must hold 11 points, got {len(control)}")
+    return Path_(control=control, **columns)
+
+
+@dataclass(frozen=True)
+class Result:
+    title: str
+    status: str
+    field: Field
+    view: View
+    path: object  # Path_ or None
+    metrics: object  # dict or None
+    reasons: list
+    optimizer: object  # dict or None
+
+
+def read_result(r, title):
+    status = r.get("status", "string")
+    field, view = read_field(r), read_view(r)
+    path = read_path(r)
+    metrics = None
+    if path is not None:
+        metrics = {key: r.get(f"metrics.{key}") for key in
+                   ("risk", "length_m", "max_curvature", "max_heading_deg", "min_distance_m")}
+        metrics["violations"] = [r.child(v, f"metrics.violations[{i}]").get("message", "string")
+                                 for i, v in enumerate(r.get("metrics.violations", "list"))]
+    optimizer = None
+    if r.get("optimizer", "dict", optional=True) is not None:
+        history = r.get("optimizer.history", "list")
+        if not all(h is None or _is_kind(h, "number") for h in history):
+            raise InputError(f"{r.source}: 'optimizer.history' must hold numbers or null")
+        optimizer = {"algorithm": r.get("optimizer.algorithm", "string"), "seed": r.get("optimizer.seed"),
+                     "population": r.get("optimizer.population"), "history": history}
+    reasons = r.get("reasons", "list", optional=True) or []
+    return Result(title, status, field, view, path, metrics, [str(x) for x in reasons], optimizer)
+
+
+@dataclass(frozen=True)
+class Algorithm:
+    name: str
+    risks: list  # feasible runs only
+    runs: int
+    feasible_share: float
+    median: object  # number or None
+    median_path: object  # list of [x, y] or None
+
+
+@dataclass(frozen=True)
+class Comparison:
+    title: str
+    budget: float
+    runs: float
+    best_known: object  # (risk, method) or None
+    field: Field
+    view: View
+    algorithms: list
+
+
+def read_comparison(r, title):
+    algorithms = []
+    for i, a in enumerate(r.get("algorithms", "list")):
+        entry = r.child(a, f"algorithms[{i}]")
+        runs = entry.get("runs", "list")
+        risks = [entry.child(run, f"runs[{j}]").get("risk", optional=True) for j, run in enumerate(runs)]
+        algorithms.append(Algorithm(entry.get("name", "string"), [x for x in risks if x is not None], len(runs),
+                                    entry.get("summary.feasible_share"), entry.get("summary.median", optional=True),
+                                    entry.points("median_path", optional=True)))
+    if not algorithms:
+        raise InputError(f"{r.source}: 'algorithms' is empty")
+    best = None
+    if r.get("best_known", "dict", optional=True) is not None:
+        best = (r.get("best_known.risk"), r.get("best_known.method", "string", optional=True) or "")
+    name = r.get("scenario", "string")
+    return Comparison(title or name, r.get("budget_evaluations"), r.get("runs"), best, read_field(r), read_view(r),
+                      algorithms)
+
+
+# -------------------------------------------------------------------------------------- drawing
+
+
+def plan_extent(points, field, pad):
+    """Bounding box (x0, x1, y0, y1) of view points and the risk's keep-out circle, padded."""
+    xs = [p[0] for p in points] + [field[0] - field[2], field[0] + field[2]]
+    ys = [p[1] for p in points] + [field[1] - field[2], field[1] + field[2]]
+    return min(xs) - pad, max(xs) + pad, min(ys) - pad, max(ys) + pad
+
+
+def draw_field(ax, fig, f, view, extent, np):
+    """The risk field as a filled contour over (a generous margin around) the extent, with colorbar."""
+    cx, cy = view.apply(f.x, f.y, np)
+    w, h = extent[1] - extent[0], extent[3] - extent[2]
+    size = max(w, h)
+    gx = np.linspace(extent[0] - size, extent[1] + size, 400)
+    gy = np.linspace(extent[2] - size, extent[3] + size, 400)
+    xx, yy = np.meshgrid(gx, gy)
+    p = f.at_distance(np.hypot(xx - cx, yy - cy), np)
+    visible = f.at_distance(np.hypot(*np.meshgrid(np.linspace(extent[0], extent[1], 50) - cx,
+                                                   np.linspace(extent[2], extent[3], 50) - cy)), np)
+    levels = np.linspace(visible.min(), visible.max(), 13)
+    filled = ax.contourf(xx, yy, p, levels=levels, cmap="YlOrRd", alpha=0.55, extend="both", zorder=0)
+    label = "risk P = A·exp(−α(d − R_V))" if f.edge else "risk P = A·exp(−α d)"
+    fig.colorbar(filled, ax=ax, label=f"{label}, d: distance to the risk (m)", format="%.3f", fraction=0.04,
+                 aspect=25, pad=0.01)
+    ax.plot(cx, cy, marker="X", color="darkred", markersize=11, linestyle="none", zorder=7,
+            label=f"risk point (A {f.peak:g}, α {f.decay:g} 1/m)")
+    ax.add_patch(circle((cx, cy), f.radius, edgecolor="darkred", facecolor="none", linestyle=":", linewidth=1.2,
+                        label=f"keep-out: R_V {f.radius:g} m around the risk"))
+    return float(cx), float(cy)
+
+
+def circle(centre, radius, **style):
+    from matplotlib.patches import Circle
+    return Circle(centre, radius, **style)
+
+
+def draw_global_path(ax, view, x_start, x_end, np):
+    margin = 0.15 * (x_end - x_start)
+    gx, gy = view.apply([x_start - margin, x_end + margin], [0.0, 0.0], np)
+    ax.plot(gx, gy, color="dimgray", linestyle="-.", linewidth=1.3, zorder=2, label="global path")
+
+
+def finish_plan_axes(ax, view, extent, title):
+    ax.set_xlim(extent[0], extent[1])
+    ax.set_ylim(extent[2], extent[3])
+    ax.set_aspect("equal", adjustable="datalim")
+    ax.set_xlabel(view.xlabel)
+    ax.set_ylabel(view.ylabel)
+    ax.set_title(f"{title}\n{view.note}", fontsize=10)
+    ax.grid(True, alpha=0.3)
+    ax.legend(loc="best", fontsize=8, framealpha=0.85)
+
+
+def broken_masks(path, f, np):
+    """Per waypoint: which limit it breaks (|k| > k_max, |heading| > limit, distance <= R_V)."""
+    k = np.abs(np.asarray(path.curvature))
+    heading = np.abs(np.asarray(path.heading_deg))
+    d = np.hypot(np.asarray(path.x) - f.x, np.asarray(path.y) - f.y)
+    return {"curvature": k > f.max_curvature, "heading": heading > f.max_heading_deg, "distance": d <= f.radius}
+
+
+def draw_result_plan(ax, fig, result, np):
+    f, view, path = result.field, result.view, result.path
+    x_end = path.control[10][0] if path else 2.0 * f.x
+    x_start = path.control[0][0] if path else 0.0
+    points = list(zip(*view.apply([x_start, x_end], [0.0, 0.0], np)))
+    if path:
+        points += list(zip(*view.apply([p[0] for p in path.control], [p[1] for p in path.control], np)))
+    extent = plan_extent(points, (*view.apply(f.x, f.y, np), f.radius), pad=0.1 * (x_end - x_start) + 1.0)
+    centre = draw_field(ax, fig, f, view, extent, np)
+    draw_global_path(ax, view, x_start, x_end, np)
+    if path is None:
+        ax.text(0.5, 0.5, "no feasible path\n" + "\n".join(result.reasons), transform=ax.transAxes, ha="center",
+                va="center", fontsize=12, color="darkred", bbox={"facecolor": "white", "alpha": 0.85})
+    else:
+        draw_path(ax, path, f, view, centre, np)
+    finish_plan_axes(ax, view, extent, "Plan view, to scale")
+
+
+def draw_path(ax, path, f, view, centre, np):
+    """Avoidance path, control polygon, vehicle circle at the closest approach, broken limits."""
+    px, py = view.apply(path.x, path.y, np)
+    ax.plot(px, py, color=PATH_COLOR, linewidth=2.4, zorder=4, label="avoidance path")
+    cx, cy = view.apply([p[0] for p in path.control], [p[1] for p in path.control], np)
+    ax.plot(cx, cy, color="black", linewidth=0.8, linestyle="--", marker="o", markersize=4, zorder=3,
+            label="control polygon P0..P10")
+    for i, (x, y) in enumerate(zip(cx, cy)):
+        ax.annotate(f"P{i}", (x, y), textcoords="offset points", xytext=(3, 4), fontsize=7)
+    d = np.hypot(np.asarray(path.x) - f.x, np.asarray(path.y) - f.y)
+    i = int(np.argmin(d))
+    ax.add_patch(circle((px[i], py[i]), f.radius, edgecolor=PATH_COLOR, facecolor=PATH_COLOR, alpha=0.18,
+                        linewidth=1.5, zorder=5, label=f"vehicle circle R_V at the closest approach"))
+    ax.plot([px[i], centre[0]], [py[i], centre[1]], color=PATH_COLOR, linewidth=1.0, linestyle=":", zorder=5)
+    ax.annotate(f"{d[i]:.2f} m", ((px[i] + centre[0]) / 2, (py[i] + centre[1]) / 2), textcoords="offset points",
+                xytext=(4, -10), fontsize=8, color=PATH_COLOR)
+    for limit, mask in broken_masks(path, f, np).items():
+        if mask.any():
+            ax.scatter(px[mask], py[mask], label=f"breaks the {limit} limit", **BROKEN_STYLE)
+
+
+def draw_profile(ax, path, values, limit, ylabel, title, mask, np):
+    """A quantity against arc length with its ±limit dashed and labelled; samples breaking it in red.
+    `limit` is (value, name, unit)."""
+    value, name, unit = limit
+    for sign, va in ((1, "bottom"), (-1, "top")):
+        ax.axhline(sign * value, **LIMIT_STYLE)
+        ax.annotate(f"{'+' if sign > 0 else '−'}{name} {value:.4g}{unit}", xy=(0.99, sign * value),
+                    xycoords=("axes fraction", "data"), ha="right", va=va, fontsize=8, color=LIMIT_STYLE["color"])
+    ax.axhline(0.0, color="gray", linewidth=0.6)
+    if path is None:
+        ax.text(0.5, 0.5, "no feasible path", transform=ax.transAxes, ha="center", va="center", color="darkred")
+    else:
+        s, v = np.asarray(path.s), np.asarray(values)
+        ax.plot(s, v, color=PATH_COLOR, linewidth=1.6)
+        if mask.any():
+            ax.scatter(s[mask], v[mask], label="breaks the limit", **BROKEN_STYLE)
+            ax.legend(loc="lower left", fontsize=8)
+        ax.set_xlim(0.0, float(s[-1]))
+        value = max(value, float(np.abs(v).max()))
+    ax.set_ylim(-1.25 * value, 1.25 * value)
+    ax.set_xlabel("arc length s (m)")
+    ax.set_ylabel(ylabel)
+    ax.set_title(title, fontsize=10)
+    ax.grid(True, alpha=0.3)
+
+
+def draw_history(ax, result, np):
+    opt = result.optimizer
+    ax.set_title("Best risk per generation", fontsize=10)
+    if opt is None:
+        ax.text(0.5, 0.5, "no optimiser history\n(evaluated curve)", transform=ax.transAxes, ha="center",
+                va="center", fontsize=11, color="dimgray")
+        ax.set_xticks([])
+        ax.set_yticks([])
+        return
+    history = np.array([np.nan if h is None else h for h in opt["history"]], dtype=float)
+    generations = np.arange(len(history))
+    ax.set_title(f"Best risk per generation ({opt['algorithm']}, population {opt['population']:g}, "
+                 f"seed {opt['seed']:g})", fontsize=10)
+    ax.set_xlabel("generation (0 = initial)")
+    ax.set_ylabel("best feasible risk")
+    ax.grid(True, alpha=0.3)
+    feasible = np.isfinite(history)
+    if not feasible.any():
+        ax.set_xlim(0, max(len(history) - 1, 1))
+        ax.set_yticks([])
+        ax.text(0.5, 0.5, "no feasible candidate\nin any generation", transform=ax.transAxes, ha="center",
+                va="center", color="darkred")
+        return
+    ax.step(generations, history, where="post", color=PATH_COLOR, linewidth=1.6, label="best-ever risk")
+    first = int(np.argmax(feasible))
+    if first > 0:
+        ax.axvspan(0, first, color="gray", alpha=0.2, label=f"no feasible yet (to generation {first})")
+    ax.annotate(f"final {history[-1]:.4f}", (generations[-1], history[-1]), textcoords="offset points",
+                xytext=(-70, 10), fontsize=8)
+    ax.legend(loc="upper right", fontsize=8)
+
+
+def result_summary(result):
+    if result.metrics is None:
+        return f"{result.title}: no feasible path ({'; '.join(result.reasons)})"
+    m, f = result.metrics, result.field
+    verdict = "feasible" if not m["violations"] else "infeasible: " + "; ".join(m["violations"])
+    return (f"{result.title}: {verdict}\nrisk {m['risk']:.4f} (K {'edge' if f.edge else 'center'}), "
+            f"length {m['length_m']:.2f} m, max |k| {m['max_curvature']:.4f} of {f.max_curvature:.4f} 1/m, "
+            f"max heading {m['max_heading_deg']:.1f}° of {f.max_heading_deg:g}°, "
+            f"min distance {m['min_distance_m']:.2f} m (R_V {f.radius:g} m)")
+
+
+def wide(extent_points):
+    xs, ys = [p[0] for p in extent_points], [p[1] for p in extent_points]
+    return (max(xs) - min(xs)) >= (max(ys) - min(ys))
+
+
+def result_figure(plt, result, np):
+    """Wide plan views take the top row; tall ones (e.g. heading north) the left column."""
+    f, view, path = result.field, result.view, result.path
+    x_end = path.control[10][0] if path else 2.0 * f.x
+    ends = list(zip(*view.apply([0.0, x_end], [0.0, 0.0], np)))
+    fig = plt.figure(figsize=FIGURE_SIZE_IN, dpi=DPI, layout="constrained")
+    if wide(ends):
+        grid = fig.add_gridspec(2, 3, height_ratios=[1.35, 1.0])
+        axes = [fig.add_subplot(grid[0, :])] + [fig.add_subplot(grid[1, i]) for i in range(3)]
+    else:
+        grid = fig.add_gridspec(3, 2, width_ratios=[1.0, 1.2])
+        axes = [fig.add_subplot(grid[:, 0])] + [fig.add_subplot(grid[i, 1]) for i in range(3)]
+    masks = broken_masks(path, f, np) if path else {"curvature": None, "heading": None}
+    draw_result_plan(axes[0], fig, result, np)
+    draw_profile(axes[1], path, path.curvature if path else None, (f.max_curvature, "k_max", " 1/m"), "curvature k (1/m)",
+                 "Curvature against arc length", masks["curvature"], np)
+    draw_profile(axes[2], path, path.heading_deg if path else None, (f.max_heading_deg, "limit", "°"), "heading (deg)",
+                 "Heading relative to the global path", masks["heading"], np)
+    draw_history(axes[3], result, np)
+    fig.suptitle(result_summary(result), fontsize=11)
+    return fig
+
+
+def comparison_figure(plt, comparison, np):
+    """Top: every optimiser's median-run path on one plan view; bottom: risk of every feasible run."""
+    c, f, view = comparison, comparison.field, comparison.view
+    fig = plt.figure(figsize=FIGURE_SIZE_IN, dpi=DPI, layout="constrained")
+    grid = fig.add_gridspec(2, 1, height_ratios=[1.2, 1.0])
+    plan, box = fig.add_subplot(grid[0]), fig.add_subplot(grid[1])
+    x_end = 2.0 * f.x
+    points = list(zip(*view.apply([0.0, x_end], [0.0, 0.0], np)))
+    for a in c.algorithms:
+        if a.median_path:
+            points += list(zip(*view.apply([p[0] for p in a.median_path], [p[1] for p in a.median_path], np)))
+    extent = plan_extent(points, (*view.apply(f.x, f.y, np), f.radius), pad=0.1 * x_end + 1.0)
+    draw_field(plan, fig, f, view, extent, np)
+    draw_global_path(plan, view, 0.0, x_end, np)
+    colors = plt.rcParams["axes.prop_cycle"].by_key()["color"]
+    for i, a in enumerate(c.algorithms):
+        if a.median_path:
+            px, py = view.apply([p[0] for p in a.median_path], [p[1] for p in a.median_path], np)
+            plan.plot(px, py, color=colors[i % len(colors)], linewidth=2.0, zorder=4,
+                      label=f"{a.name}: median run, risk {a.median:.4f}" if a.median is not None else a.name)
+    finish_plan_axes(plan, view, extent, "Median-run path of each optimiser")
+    draw_risk_boxes(box, c, colors, np)
+    fig.suptitle(f"{c.title}: {len(c.algorithms)} optimisers, {c.runs:g} runs each, "
+                 f"{c.budget:g} evaluations per run", fontsize=11)
+    return fig
+
+
+def draw_risk_boxes(ax, c, colors, np):
+    """Box plot of each optimiser's feasible-run risks with the runs as jittered points."""
+    rng = np.random.default_rng(0)
+    for i, a in enumerate(c.algorithms, start=1):
+        color = colors[(i - 1) % len(colors)]
+        if not a.risks:
+            ax.text(i, 0.5, "no feasible run", transform=ax.get_xaxis_transform(), ha="center", color="darkred")
+            continue
+        ax.boxplot([a.risks], positions=[i], widths=0.5, showfliers=False,
+                   medianprops={"color": color, "linewidth": 2})
+        ax.scatter(i + rng.uniform(-0.15, 0.15, len(a.risks)), a.risks, s=14, color=color, alpha=0.7, zorder=3)
+    ax.set_xticks(range(1, len(c.algorithms) + 1))
+    ax.set_xticklabels([f"{a.name}\n{a.feasible_share * 100:.0f}% feasible ({len(a.risks)} of {a.runs})"
+                        for a in c.algorithms])
+    ax.set_xlim(0.4, len(c.algorithms) + 0.6)
+    if c.best_known is not None:
+        risk, method = c.best_known
+        ax.axhline(risk, color="black", linestyle="--", linewidth=1.0,
+                   label=f"best known {risk:.4f}" + (f" ({method})" if method else ""))
+        ax.legend(loc="best", fontsize=8)
+    ax.set_ylabel("risk of a feasible run (lower is better)")
+    ax.set_title("Risk per optimiser (infeasible runs excluded)", fontsize=10)
+    ax.grid(True, axis="y", alpha=0.3)
+
+
+# ----------------------------------------------------------------------------------------- main
+
+
+def load_plotting():
+    """matplotlib (Agg) and numpy, or InputError saying what to install."""
+    try:
+        import matplotlib
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+        import numpy as np
+    except ImportError as e:
+        raise InputError(f"{sys.executable} cannot import {e.name or 'matplotlib'}: {INSTALL_HINT}") from None
+    return plt, np
+
+
+def output_format(out):
+    fmt = FORMATS.get(out.suffix.lower())
+    if fmt is None:
+        raise InputError(f"{out}: unsupported figure format '{out.suffix}' (use .png, .svg or .pdf)")
+    return fmt
+
+
+def save_atomic(fig, out, fmt):
+    """Saves to a temporary file beside `out`, then renames it: whole or not at all."""
+    directory = out.parent if str(out.parent) else Path(".")
+    try:
+        fd, temp = tempfile.mkstemp(prefix=f".{out.name}.", suffix=".tmp", dir=directory)
+    except OSError as e:
+        raise InputError(f"{out}: cannot write: {e.strerror}") from None
+    try:
+        umask = os.umask(0)
+        os.umask(umask)
+        os.fchmod(fd, 0o666 & ~umask)
+        with os.fdopen(fd, "wb") as f:
+            fig.savefig(f, format=fmt, dpi=DPI, metadata={"Software": "riskpath"} if fmt == "png" else None)
+        os.replace(temp, out)
+    except OSError as e:
+        Path(temp).unlink(missing_ok=True)
+        raise InputError(f"{out}: cannot write: {e.strerror}") from None
+    except BaseException:
+        Path(temp).unlink(missing_ok=True)
+        raise
+
+
+def render(json_file, out, title):
+    fmt = output_format(out)
+    plt, np = load_plotting()
+    data = load_json(json_file)
+    reader = Reader(data, Path(json_file).name)
+    if "algorithms" in data:
+        fig = comparison_figure(plt, read_comparison(reader, title), np)
+    elif "status" in data:
+        fig = result_figure(plt, read_result(reader, title or Path(json_file).name), np)
+    else:
+        raise InputError(f"{reader.source}: not a riskpath result (no 'status') or comparison (no 'algorithms')")
+    save_atomic(fig, out, fmt)
+    plt.close(fig)
+
+
+def main(argv=None):
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser.add_argument("json_file", help="result JSON (plan/evaluate) or comparison JSON (compare)")
+    parser.add_argument("-o", "--out", help="figure file, .png, .svg or .pdf (default: JSON_FILE with .png)")
+    parser.add_argument("--title", default="", help="name shown in the title (default: the scenario or file name)")
+    args = parser.parse_args(argv)
+    out = Path(args.out) if args.out else Path(args.json_file).with_suffix(".png")
+    try:
+        render(args.json_file, out, args.title)
+    except InputError as e:
+        print(e, file=sys.stderr)
+        return 1
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
