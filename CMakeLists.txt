@@ -18,6 +18,8 @@ find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(fmt REQUIRED)
+find_package(Pagmo REQUIRED)
+find_package(NLopt CONFIG REQUIRED PATHS /usr/lib/x86_64-linux-gnu/cmake/nlopt_cxx NO_DEFAULT_PATH)
 
 add_library(riskpath_lib
   src/error.cpp
@@ -33,6 +35,11 @@ add_library(riskpath_lib
   src/geo.cpp
   src/scenario.cpp
   src/result_io.cpp
+  src/pagmo_problem.cpp
+  src/baselines.cpp
+  src/cubic_baseline.cpp
+  src/best_known.cpp
+  src/compare.cpp
 )
 add_library(riskpath::riskpath ALIAS riskpath_lib)
 set_target_properties(riskpath_lib PROPERTIES OUTPUT_NAME riskpath)
@@ -41,10 +48,11 @@ target_include_directories(riskpath_lib
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src ${GeographicLib_INCLUDE_DIRS})
 target_link_libraries(riskpath_lib
   PUBLIC nlohmann_json::nlohmann_json
-  PRIVATE ${GeographicLib_LIBRARIES} yaml-cpp fmt::fmt)
+  PRIVATE ${GeographicLib_LIBRARIES} yaml-cpp fmt::fmt Pagmo::pagmo NLopt::nlopt_cxx)
 target_compile_options(riskpath_lib PRIVATE -Wall -Wextra -Wpedantic)
 
-add_executable(riskpath tools/riskpath.cpp tools/cli.cpp tools/cmd_plan.cpp tools/cmd_plot.cpp tools/plot.cpp)
+add_executable(riskpath tools/riskpath.cpp tools/cli.cpp tools/cmd_plan.cpp tools/cmd_plot.cpp tools/plot.cpp
+  tools/cmd_compare.cpp)
 target_link_libraries(riskpath PRIVATE riskpath::riskpath CLI11::CLI11 fmt::fmt)
 target_compile_definitions(riskpath PRIVATE RISKPATH_VERSION="${PROJECT_VERSION}"
   RISKPATH_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")

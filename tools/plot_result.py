@@ -24,7 +24,8 @@ DPI = 100  # 1200 x 900 px
 FORMATS = {".png": "png", ".svg": "svg", ".pdf": "pdf"}
 INSTALL_HINT = "apt-get install python3-matplotlib python3-numpy"
 LIMIT_STYLE = {"color": "tab:red", "linestyle": "--", "linewidth": 1.2}
-BROKEN_STYLE = {"color": "red", "marker": "x", "s": 40, "linewidths": 1.5, "zorder": 6}
+BROKEN_STYLE = {"color": "red", "s": 40, "linewidths": 1.5, "zorder": 6}
+BROKEN_MARKERS = {"curvature": "x", "heading": "+", "distance": "1"}
 PATH_COLOR = "tab:blue"
 
 
@@ -265,8 +266,8 @@ def read_comparison(r, title):
                                     entry.points("median_path", optional=True)))
     if not algorithms:
         raise InputError(f"{r.source}: 'algorithms' is empty")
-    best = None
-    if r.get("best_known", "dict", optional=True) is not None:
+    best = None  # absent, or its risk null: no best-known line
+    if r.get("best_known.risk", optional=True) is not None:
         best = (r.get("best_known.risk"), r.get("best_known.method", "string", optional=True) or "")
     name = r.get("scenario", "string")
     return Comparison(title or name, r.get("budget_evaluations"), r.get("runs"), best, read_field(r), read_view(r),
@@ -317,7 +318,7 @@ def draw_global_path(ax, view, x_start, x_end, np):
     ax.plot(gx, gy, color="dimgray", linestyle="-.", linewidth=1.3, zorder=2, label="global path")
 
 
-def finish_plan_axes(ax, view, extent, title):
+def finish_plan_axes(ax, view, extent, title, legend_below=False):
     ax.set_xlim(extent[0], extent[1])
     ax.set_ylim(extent[2], extent[3])
     ax.set_aspect("equal", adjustable="datalim")
@@ -325,7 +326,10 @@ def finish_plan_axes(ax, view, extent, title):
     ax.set_ylabel(view.ylabel)
     ax.set_title(f"{title}\n{view.note}", fontsize=10)
     ax.grid(True, alpha=0.3)
-    ax.legend(loc="best", fontsize=8, framealpha=0.85)
+    if legend_below:
+        ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.07), ncol=2, fontsize=8)
+    else:
+        ax.legend(loc="best", fontsize=8, framealpha=0.85)
 
 
 def broken_masks(path, f, np):
@@ -336,7 +340,7 @@ def broken_masks(path, f, np):
     return {"curvature": k > f.max_curvature, "heading": heading > f.max_heading_deg, "distance": d <= f.radius}
 
 
-def draw_result_plan(ax, fig, result, np):
+def draw_result_plan(ax, fig, result, legend_below, np):
     f, view, path = result.field, result.view, result.path
     x_end = path.control[10][0] if path else 2.0 * f.x
     x_start = path.control[0][0] if path else 0.0
@@ -351,7 +355,7 @@ def draw_result_plan(ax, fig, result, np):
                 va="center", fontsize=12, color="darkred", bbox={"facecolor": "white", "alpha": 0.85})
     else:
         draw_path(ax, path, f, view, centre, np)
-    finish_plan_axes(ax, view, extent, "Plan view, to scale")
+    finish_plan_axes(ax, view, extent, "Plan view, to scale", legend_below)
 
 
 def draw_path(ax, path, f, view, centre, np):
@@ -372,7 +376,8 @@ def draw_path(ax, path, f, view, centre, np):
                 xytext=(4, -10), fontsize=8, color=PATH_COLOR)
     for limit, mask in broken_masks(path, f, np).items():
         if mask.any():
-            ax.scatter(px[mask], py[mask], label=f"breaks the {limit} limit", **BROKEN_STYLE)
+            ax.scatter(px[mask], py[mask], label=f"breaks the {limit} limit", marker=BROKEN_MARKERS[limit],
+                       **BROKEN_STYLE)
 
 
 def draw_profile(ax, path, values, limit, ylabel, title, mask, np):
@@ -390,7 +395,7 @@ def draw_profile(ax, path, values, limit, ylabel, title, mask, np):
         s, v = np.asarray(path.s), np.asarray(values)
         ax.plot(s, v, color=PATH_COLOR, linewidth=1.6)
         if mask.any():
-            ax.scatter(s[mask], v[mask], label="breaks the limit", **BROKEN_STYLE)
+            ax.scatter(s[mask], v[mask], label="breaks the limit", marker="x", **BROKEN_STYLE)
             ax.legend(loc="lower left", fontsize=8)
         ax.set_xlim(0.0, float(s[-1]))
         value = max(value, float(np.abs(v).max()))
@@ -455,14 +460,15 @@ def result_figure(plt, result, np):
     x_end = path.control[10][0] if path else 2.0 * f.x
     ends = list(zip(*view.apply([0.0, x_end], [0.0, 0.0], np)))
     fig = plt.figure(figsize=FIGURE_SIZE_IN, dpi=DPI, layout="constrained")
-    if wide(ends):
+    tall = not wide(ends)
+    if not tall:
         grid = fig.add_gridspec(2, 3, height_ratios=[1.35, 1.0])
         axes = [fig.add_subplot(grid[0, :])] + [fig.add_subplot(grid[1, i]) for i in range(3)]
     else:
         grid = fig.add_gridspec(3, 2, width_ratios=[1.0, 1.2])
         axes = [fig.add_subplot(grid[:, 0])] + [fig.add_subplot(grid[i, 1]) for i in range(3)]
     masks = broken_masks(path, f, np) if path else {"curvature": None, "heading": None}
-    draw_result_plan(axes[0], fig, result, np)
+    draw_result_plan(axes[0], fig, result, tall, np)
     draw_profile(axes[1], path, path.curvature if path else None, (f.max_curvature, "k_max", " 1/m"), "curvature k (1/m)",
                  "Curvature against arc length", masks["curvature"], np)
     draw_profile(axes[2], path, path.heading_deg if path else None, (f.max_heading_deg, "limit", "°"), "heading (deg)",
