@@ -29,8 +29,11 @@ add_library(riskpath_lib
   src/vehicle.cpp
   src/risk_field.cpp
   src/fitness.cpp
+  src/path_scorer.cpp
+  src/gauss_legendre.cpp
   src/optimizer.cpp
   src/iga.cpp
+  src/local_refine.cpp
   src/planner.cpp
   src/geo.cpp
   src/scenario.cpp
@@ -40,6 +43,10 @@ add_library(riskpath_lib
   src/cubic_baseline.cpp
   src/best_known.cpp
   src/compare.cpp
+  src/bicycle.cpp
+  src/tracker.cpp
+  src/simulation.cpp
+  src/simulation_io.cpp
 )
 add_library(riskpath::riskpath ALIAS riskpath_lib)
 set_target_properties(riskpath_lib PROPERTIES OUTPUT_NAME riskpath)
@@ -52,7 +59,7 @@ target_link_libraries(riskpath_lib
 target_compile_options(riskpath_lib PRIVATE -Wall -Wextra -Wpedantic)
 
 add_executable(riskpath tools/riskpath.cpp tools/cli.cpp tools/cmd_plan.cpp tools/cmd_plot.cpp tools/plot.cpp
-  tools/cmd_compare.cpp)
+  tools/cmd_simulate.cpp tools/cmd_compare.cpp)
 target_link_libraries(riskpath PRIVATE riskpath::riskpath CLI11::CLI11 fmt::fmt)
 target_compile_definitions(riskpath PRIVATE RISKPATH_VERSION="${PROJECT_VERSION}"
   RISKPATH_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")

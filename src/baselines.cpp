@@ -1,6 +1,8 @@
 #include "riskpath/baselines.hpp"
 
+#include <algorithm>
 #include <chrono>
+#include <utility>
 #include <functional>
 
 #include <fmt/format.h>
@@ -28,6 +30,7 @@ constexpr unsigned dimension = 5;             // x1, x2, x3, x4, h
 constexpr unsigned sa_bin_size = 20;          // simulated_annealing: moves per range adjustment and gene
 constexpr unsigned gaco_kernel = 63;          // gaco: solution archive, <= population
 constexpr unsigned population_seed_offset = 1000003;
+constexpr std::size_t fallback_candidates = 8;  // final-population members tried after the champion
 
 /// How one pagmo algorithm is set up from the budget.
 struct Spec {
@@ -111,9 +114,23 @@ BaselineRun run_baseline(const std::string& algorithm, const PlanningProblem& pr
   BaselineRun run;
   run.algorithm = spec.name;
   run.settings = fmt::format("population {}, {} {}", spec.population, generations, spec.generation_word);
+  // The champion is re-checked with the full report before it is scored. Fitness::score is a fast
+  // check that may pass a curve the full report rejects; then, as the planner does with its
+  // archive, the next best members of the final population are tried (not counted as evaluations).
   run.params = Fitness::to_params(pop.champion_x());
-  // The champion is re-checked with the full report before it is scored.
   run.evaluation = fitness.evaluate(run.params);
+  std::vector<std::size_t> order(pop.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  const auto key = [&](std::size_t i) {
+    const std::vector<double>& f = pop.get_f()[i];
+    return std::pair(f.size() > 1 ? f[1] : 0.0, f[0]);  // feasibility first, then objective
+  };
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return key(a) < key(b); });
+  for (std::size_t k = 0; k < std::min<std::size_t>(order.size(), fallback_candidates) && !run.feasible(); ++k) {
+    const AvoidanceParams candidate = Fitness::to_params(pop.get_x()[order[k]]);
+    const Evaluation e = fitness.evaluate(candidate);
+    if (e.feasible()) run.params = candidate, run.evaluation = e;
+  }
   run.evaluations = static_cast<std::int64_t>(pop.get_problem().get_fevals());
   run.time_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   return run;

@@ -98,7 +98,9 @@ BestKnown best_known(const PlanningProblem& problem, std::int64_t budget, unsign
   if (budget < 200) throw_field_error("best_known budget", static_cast<double>(budget), "must be >= 200");
   const Fitness fitness(problem);
   const std::int64_t long_budget = long_run_factor * budget;
-  const OptimizerSettings iga = settings_for_budget(OptimizerSettings{}, long_budget);
+  OptimizerSettings paper;
+  paper.algorithm = Algorithm::iga;
+  const OptimizerSettings iga = settings_for_budget(paper, long_budget);
 
   struct Start {
     std::string name;

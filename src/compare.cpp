@@ -35,6 +35,14 @@ std::int64_t iga_children(const IgaParams& p) {
   return n - std::max<std::int64_t>(2, elite + roulette);
 }
 
+/// The GA stage of the default planner: the IGA's operators with the fast population and generations.
+IgaParams fast_stage(const OptimizerSettings& s) {
+  IgaParams p = s.iga;
+  p.population = s.fast.population;
+  p.generations = s.fast.generations;
+  return p;
+}
+
 std::optional<Algorithm> planner_named(const std::string& name) {
   for (Algorithm a : planner_algorithms())
     if (name == to_string(a)) return a;
@@ -129,7 +137,7 @@ std::string cell(double value, int digits) { return std::isfinite(value) ? fmt::
 
 }  // namespace
 
-std::vector<Algorithm> planner_algorithms() { return {Algorithm::iga}; }
+std::vector<Algorithm> planner_algorithms() { return {Algorithm::iga, Algorithm::fast}; }
 
 std::vector<std::string> comparison_algorithms() {
   std::vector<std::string> names;
@@ -146,6 +154,7 @@ std::int64_t iga_evaluations(const IgaParams& params) {
 std::int64_t default_budget(const OptimizerSettings& settings) {
   switch (settings.algorithm) {
     case Algorithm::iga: return iga_evaluations(settings.iga);
+    case Algorithm::fast: return iga_evaluations(fast_stage(settings)) + settings.fast.local.max_evaluations;
   }
   throw Error("default_budget: unknown algorithm");
 }
@@ -165,6 +174,22 @@ OptimizerSettings settings_for_budget(const OptimizerSettings& base, std::int64_
       s.iga.stop_after_stall = 0;
       return s;
     }
+    case Algorithm::fast: {
+      // The COBYLA stage keeps its evaluations; the GA stage gets the rest.
+      const IgaParams stage = fast_stage(base);
+      const std::int64_t children = iga_children(stage);
+      const std::int64_t rest = budget - stage.population - base.fast.local.max_evaluations;
+      const std::int64_t generations = children > 0 ? rest / children : 0;
+      if (generations < 1) {
+        throw Error(fmt::format("evaluation budget {} too small for fast: needs at least {} (population {} + {} "
+                                "children + {} COBYLA evaluations)",
+                                budget, stage.population + children + base.fast.local.max_evaluations,
+                                stage.population, children, base.fast.local.max_evaluations));
+      }
+      s.fast.generations = static_cast<int>(std::min<std::int64_t>(generations, 1000000));
+      s.iga.stop_after_stall = 0;
+      return s;
+    }
   }
   throw Error("settings_for_budget: unknown algorithm");
 }
@@ -178,13 +203,17 @@ RunRecord run_algorithm(const std::string& algorithm, const Scenario& scenario, 
   if (const std::optional<Algorithm> planner = planner_named(algorithm)) {
     OptimizerSettings s = scenario.optimizer;
     s.algorithm = *planner;
+    s.time_budget_ms = 0.0;  // an evaluation budget, not a deadline
     s = settings_for_budget(s, budget);
     s.iga.seed = seed;
     const PlanResult p = plan(problem, s);
     r = record_of(fitness, p.params, p.evaluation);
     r.evaluations = p.optimizer.evaluations;
     r.time_ms = p.runtime_ms;
-    how = fmt::format("population {}, {} generations", s.iga.population, s.iga.generations);
+    how = *planner == Algorithm::iga
+              ? fmt::format("population {}, {} generations", s.iga.population, s.iga.generations)
+              : fmt::format("GA population {}, {} generations, then COBYLA <= {} evaluations", s.fast.population,
+                            s.fast.generations, s.fast.local.max_evaluations);
   } else if (algorithm == cubic_baseline_name) {
     const CubicGaParams p = cubic_params_for_budget(budget, seed);
     const auto start = std::chrono::steady_clock::now();

@@ -6,22 +6,14 @@
 
 #include <fmt/format.h>
 
+#include "detail/path_scorer.hpp"
+#include "detail/violation.hpp"
 #include "riskpath/error.hpp"
 
 namespace riskpath {
 namespace {
 
 constexpr double rad_to_deg = 180.0 / std::numbers::pi;
-// Added to the graded violation of a limit that is broken only at its boundary (e.g. x1 == x0),
-// so that the violation is > 0 exactly when a limit is broken.
-constexpr double boundary_violation = 1e-12;
-// A cusp (infinite curvature) counts as this much relative excess.
-constexpr double max_relative_excess = 1e6;
-
-double excess(double value, double bound) {
-  if (!(value <= bound * (1.0 + max_relative_excess))) return max_relative_excess;  // also NaN, inf
-  return value > bound ? value / bound - 1.0 + boundary_violation : 0.0;
-}
 
 }  // namespace
 
@@ -88,44 +80,46 @@ Fitness::Fitness(const PlanningProblem& problem)
     : problem_(problem),
       field_((validate(problem), problem.risk), problem.vehicle.radius_m, problem.risk_distance),
       k_max_(riskpath::max_curvature(problem.vehicle)),
-      bounds_(make_bounds(problem)) {}
+      bounds_(make_bounds(problem)),
+      scorer_(std::make_shared<const detail::PathScorer>(detail::ScorerSetup{
+          .x_start = 0.0,
+          .x_mirror = problem.risk.position.x,
+          .h_lower = bounds_.lower[4],
+          .h_upper = bounds_.upper[4],
+          .max_curvature = k_max_,
+          .max_heading_rad = problem.vehicle.max_heading_rad,
+          .radius_m = problem.vehicle.radius_m,
+          .risk = problem.risk.position,
+          .decay = problem.risk.decay,
+          .risk_scale = field_.value(problem.risk.position),
+      })) {}
 
 PathAnchor Fitness::anchor() const { return {0.0, problem_.risk.position.x}; }
 
 
 namespace {
 
-// Checks one candidate against every limit. Fills `metrics` (all but the risk), appends the broken
-// limits to `violations` when given, and returns the graded violation. Without `violations` (the
-// optimiser's view) a candidate out of order is not examined further: it ranks behind every
-// ordered one by a violation of 1 + its ordering violation.
-double check_limits(const Fitness& fitness, const AvoidancePath& path, PathMetrics& m, std::vector<Violation>* violations) {
+// Checks one candidate against every limit with the curve's exact extrema. Fills `metrics` (all
+// but the risk), appends the broken limits to `violations`, and returns the graded violation.
+double check_limits(const Fitness& fitness, const AvoidancePath& path, PathMetrics& m, std::vector<Violation>& violations) {
   const PlanningProblem& problem = fitness.problem();
   const Vehicle& vehicle = problem.vehicle;
   const AvoidanceParams& p = path.params();
   const PathAnchor a = path.anchor();
   double graded = 0.0;
-  const auto broken = [&](const char* limit, double value, double bound) {
-    if (violations) violations->push_back({limit, value, bound});
-  };
+  const auto broken = [&](const char* limit, double value, double bound) { violations.push_back({limit, value, bound}); };
 
   // Fit4: x0 < x1 < x2 and x3 < x4 < x5.
   const double gaps[] = {p.x1 - a.x_start, p.x2 - p.x1, p.x4 - p.x3, a.x_mirror - p.x4};
-  const double scale = a.x_mirror - a.x_start;
-  double ordering = 0.0;
-  for (double g : gaps)
-    if (!(g > 0.0)) ordering += (std::isnan(g) ? 1.0 : -g / scale) + boundary_violation;
-  if (ordering > 0.0) {
-    if (!violations) return 1.0 + ordering;
-    broken("ordering", *std::min_element(std::begin(gaps), std::end(gaps)), 0.0);
-  }
+  const double ordering = detail::ordering_violation(gaps, a.x_mirror - a.x_start);
+  if (ordering > 0.0) broken("ordering", *std::min_element(std::begin(gaps), std::end(gaps)), 0.0);
   graded += ordering;
 
   const Bounds& b = fitness.bounds();
   if (p.h > b.upper[4] || p.h < b.lower[4]) {
     const double bound = p.h > 0 ? b.upper[4] : -b.lower[4];
     broken("corridor", std::abs(p.h), bound);
-    graded += excess(std::abs(p.h), std::max(bound, 1e-9));
+    graded += detail::excess(std::abs(p.h), std::max(bound, 1e-9));
   }
 
   m.length_m = path.length();
@@ -138,17 +132,17 @@ double check_limits(const Fitness& fitness, const AvoidancePath& path, PathMetri
   // Fit1: max |k| <= k_max.
   if (!(m.max_curvature <= fitness.max_curvature())) {
     broken("max_curvature", m.max_curvature, fitness.max_curvature());
-    graded += excess(m.max_curvature, fitness.max_curvature());
+    graded += detail::excess(m.max_curvature, fitness.max_curvature());
   }
   // Fit2: max |theta| <= theta_max.
   if (!(m.max_heading_rad <= vehicle.max_heading_rad)) {
     broken("max_heading", m.max_heading_rad * rad_to_deg, vehicle.max_heading_rad * rad_to_deg);
-    graded += excess(m.max_heading_rad, vehicle.max_heading_rad);
+    graded += detail::excess(m.max_heading_rad, vehicle.max_heading_rad);
   }
   // Fit3: every path point farther than R_V from the risk centre.
   if (!(m.min_distance_m > vehicle.radius_m)) {
     broken("min_distance", m.min_distance_m, vehicle.radius_m);
-    graded += (std::isnan(m.min_distance_m) ? 1.0 : 1.0 - m.min_distance_m / vehicle.radius_m) + boundary_violation;
+    graded += detail::clearance_violation(m.min_distance_m, vehicle.radius_m);
   }
   return graded;
 }
@@ -158,18 +152,12 @@ double check_limits(const Fitness& fitness, const AvoidancePath& path, PathMetri
 Evaluation Fitness::evaluate(const AvoidanceParams& params) const {
   Evaluation e;
   const AvoidancePath path(anchor(), params);
-  e.violation = check_limits(*this, path, e.metrics, &e.violations);
+  e.violation = check_limits(*this, path, e.metrics, e.violations);
   e.metrics.risk = field_.path_risk(path);
   return e;
 }
 
-Score Fitness::score(const std::vector<double>& genes) const {
-  const AvoidancePath path(anchor(), to_params(genes));
-  PathMetrics m;
-  const double violation = check_limits(*this, path, m, nullptr);
-  // The risk only ranks feasible candidates (Deb's rule), so it is not computed for the others.
-  return {violation == 0.0 ? field_.path_risk(path) : 0.0, violation};
-}
+Score Fitness::score(const std::vector<double>& genes) const { return scorer_->score(to_params(genes)); }
 
 AvoidanceParams Fitness::to_params(const std::vector<double>& g) {
   if (g.size() != 5) throw Error(fmt::format("genes: {} values given, the avoidance path has 5 (x1, x2, x3, x4, h)", g.size()));

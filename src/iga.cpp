@@ -1,6 +1,7 @@
 #include "riskpath/iga.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <random>
 
@@ -26,6 +27,7 @@ void validate(const IgaParams& p) {
   in_range("optimizer.improvement_share", p.improvement_share, 0.0, 1.0);
   in_range("optimizer.dominant_probability", p.dominant_probability, 0.0, 1.0);
   in_range("optimizer.stop_after_stall", p.stop_after_stall, 0, 1000000);
+  in_range("optimizer.time_budget_ms", p.time_budget_ms, 0.0, 1e9);
 }
 
 namespace {
@@ -118,6 +120,8 @@ OptimizerResult run_iga(const ScoreFunction& score, const Bounds& bounds, const 
   const std::size_t n_children = n - n_parents;
   const std::size_t cut = dim / 2;  // crossover point: (x1, x2 | x3, x4, h) for the avoidance path
 
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                                               std::chrono::duration<double, std::milli>(params.time_budget_ms));
   Random rng(params.seed);
   OptimizerResult result;
   const auto evaluate = [&](Individual& ind) {
@@ -200,6 +204,10 @@ OptimizerResult run_iga(const ScoreFunction& score, const Bounds& bounds, const 
     result.generations = gen;
     record();
     if (params.stop_after_stall > 0 && stall >= params.stop_after_stall) break;
+    if (params.time_budget_ms > 0.0 && gen < params.generations && std::chrono::steady_clock::now() >= deadline) {
+      result.converged = false;
+      break;
+    }
   }
   result.best = best.genes;
   result.best_score = best.score;

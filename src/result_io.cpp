@@ -40,27 +40,6 @@ const GeoFrame& require_geo(const Scenario& scenario) {
   return *scenario.geo;
 }
 
-json frame_json(const Scenario& scenario) {
-  if (scenario.geo) {
-    const GeoPoint origin = scenario.geo->origin();
-    return {{"type", to_string(Frame::geodetic)},
-            {"origin", {{"lon_deg", number(origin.lon_deg)}, {"lat_deg", number(origin.lat_deg)}}},
-            {"azimuth_deg", number(scenario.geo->azimuth_deg())}};
-  }
-  return {{"type", to_string(Frame::local)},
-          {"origin", xy(scenario.plane.origin)},
-          {"heading_deg", number(scenario.heading_deg)}};
-}
-
-json limits_json(const Vehicle& vehicle) {
-  return {{"max_curvature", number(max_curvature(vehicle))},
-          {"max_heading_deg", number(vehicle.max_heading_rad * deg_per_rad)},
-          {"radius_m", number(vehicle.radius_m)},
-          {"max_lateral_accel_mps2", number(vehicle.max_lateral_accel_mps2)},
-          {"speed_mps", number(vehicle.speed_mps)},
-          {"curvature_model", to_string(vehicle.curvature_model)}};
-}
-
 json risk_json(const Scenario& scenario) {
   const RiskPoint& risk = scenario.problem.risk;
   json out = {{"position", xy(risk.position)},
@@ -142,18 +121,41 @@ json optimizer_json(const Scenario& scenario, const OptimizerResult& result) {
   for (const GenerationRecord& g : result.history) {
     history.push_back(g.best_violation == 0.0 ? number(g.best_objective) : json(nullptr));
   }
-  const IgaParams& iga = scenario.optimizer.iga;
-  return {{"algorithm", to_string(scenario.optimizer.algorithm)},
-          {"seed", iga.seed},
-          {"population", iga.population},
+  const OptimizerSettings& settings = scenario.optimizer;
+  const bool fast = settings.algorithm == Algorithm::fast;
+  return {{"algorithm", to_string(settings.algorithm)},
+          {"seed", settings.iga.seed},
+          {"population", fast ? settings.fast.population : settings.iga.population},
           {"generations", result.generations},
           {"evaluations", result.evaluations},
+          {"converged", result.converged},
           {"history", std::move(history)}};
 }
 
 void check_spacing(const OutputOptions& options) { require_greater("spacing_m", options.spacing_m, 0.0); }
 
 }  // namespace
+
+json frame_json(const Scenario& scenario) {
+  if (scenario.geo) {
+    const GeoPoint origin = scenario.geo->origin();
+    return {{"type", to_string(Frame::geodetic)},
+            {"origin", {{"lon_deg", number(origin.lon_deg)}, {"lat_deg", number(origin.lat_deg)}}},
+            {"azimuth_deg", number(scenario.geo->azimuth_deg())}};
+  }
+  return {{"type", to_string(Frame::local)},
+          {"origin", xy(scenario.plane.origin)},
+          {"heading_deg", number(scenario.heading_deg)}};
+}
+
+json limits_json(const Vehicle& vehicle) {
+  return {{"max_curvature", number(max_curvature(vehicle))},
+          {"max_heading_deg", number(vehicle.max_heading_rad * deg_per_rad)},
+          {"radius_m", number(vehicle.radius_m)},
+          {"max_lateral_accel_mps2", number(vehicle.max_lateral_accel_mps2)},
+          {"speed_mps", number(vehicle.speed_mps)},
+          {"curvature_model", to_string(vehicle.curvature_model)}};
+}
 
 json plan_to_json(const Scenario& scenario, const PlanResult& result, const OutputOptions& options) {
   check_spacing(options);

@@ -291,15 +291,18 @@ Vehicle read_vehicle(const YAML::Node& node) {
 }
 
 OptimizerSettings read_optimizer(const YAML::Node& node) {
-  const MapReader map(
-      node, "optimizer",
-      {"algorithm", "population", "generations", "elite_fraction", "roulette_fraction", "mutation_rate",
-       "local_radius_m", "stall_generations", "improvement_share", "dominant_probability", "stop_after_stall", "seed"});
+  const MapReader map(node, "optimizer",
+                      {"algorithm", "population", "generations", "elite_fraction", "roulette_fraction",
+                       "mutation_rate", "local_radius_m", "stall_generations", "improvement_share",
+                       "dominant_probability", "stop_after_stall", "seed", "local_evaluations", "local_step_m",
+                       "time_budget_ms"});
   OptimizerSettings settings;
-  settings.algorithm = map.enumeration_or("algorithm", settings.algorithm, {Algorithm::iga});
+  settings.algorithm = map.enumeration_or("algorithm", settings.algorithm, {Algorithm::fast, Algorithm::iga});
   IgaParams& iga = settings.iga;
-  map.integer_into("population", iga.population);
-  map.integer_into("generations", iga.generations);
+  // population and generations size the chosen algorithm's GA (the default planner's GA stage).
+  const bool fast = settings.algorithm == Algorithm::fast;
+  map.integer_into("population", fast ? settings.fast.population : iga.population);
+  map.integer_into("generations", fast ? settings.fast.generations : iga.generations);
   map.number_into("elite_fraction", iga.elite_fraction);
   map.number_into("roulette_fraction", iga.roulette_fraction);
   map.number_into("mutation_rate", iga.mutation_rate);
@@ -309,7 +312,65 @@ OptimizerSettings read_optimizer(const YAML::Node& node) {
   map.number_into("dominant_probability", iga.dominant_probability);
   map.integer_into("stop_after_stall", iga.stop_after_stall);
   map.integer_into("seed", iga.seed);
+  map.integer_into("local_evaluations", settings.fast.local.max_evaluations);
+  map.number_into("local_step_m", settings.fast.local.initial_step);
+  map.number_into("time_budget_ms", settings.time_budget_ms);
   return settings;
+}
+
+Sensor read_sensor(const YAML::Node& node) {
+  const MapReader map(node, "sensor", {"range_m", "noise_m", "seed"});
+  Sensor sensor;
+  if (map.has("range_m")) sensor.range_m = map.positive("range_m");
+  map.number_into("noise_m", sensor.noise_m);
+  require_at_least(map.field("noise_m"), sensor.noise_m, 0.0);
+  map.integer_into("seed", sensor.seed);
+  return sensor;
+}
+
+std::vector<RiskUpdate> read_risk_updates(const YAML::Node& node, const Scenario& scenario) {
+  if (!node.IsSequence()) throw Error(fmt::format("risk_updates: expected a list of {{t_s, position}}, got {}", kind(node)));
+  std::vector<RiskUpdate> updates;
+  for (std::size_t i = 0; i < node.size(); ++i) {
+    const MapReader map(node[i], fmt::format("risk_updates[{}]", i), {"t_s", "position"});
+    RiskUpdate update;
+    update.t_s = map.number("t_s");
+    require_at_least(map.field("t_s"), update.t_s, 0.0);
+    if (!updates.empty() && update.t_s < updates.back().t_s) {
+      throw_field_error(map.field("t_s"), update.t_s, fmt::format("must be >= the previous update's {}", updates.back().t_s));
+    }
+    update.position = read_path_point(scenario, map.required("position"), map.field("position"));
+    updates.push_back(update);
+  }
+  return updates;
+}
+
+SimulationSettings read_simulation(const YAML::Node& node) {
+  const MapReader map(node, "simulation",
+                      {"dt_s", "duration_s", "start_before_m", "tracker", "lookahead_m", "max_steer_rate_deg_s",
+                       "planning_latency_s", "clearance_margin_m", "replan_offset_m", "replan_heading_deg",
+                       "rejoin_tolerance_m", "rejoin_heading_deg", "brake_decel_mps2", "run_out_m"});
+  SimulationSettings s;
+  map.number_into("dt_s", s.dt_s);
+  map.number_into("duration_s", s.duration_s);
+  map.number_into("start_before_m", s.start_before_m);
+  s.tracker = map.enumeration_or("tracker", s.tracker, {TrackerKind::pure_pursuit});
+  map.number_into("lookahead_m", s.pure_pursuit.lookahead_m);
+  if (map.has("max_steer_rate_deg_s")) s.max_steer_rate_rad_s = deg_to_rad(map.positive("max_steer_rate_deg_s"));
+  map.number_into("planning_latency_s", s.planning_latency_s);
+  map.number_into("clearance_margin_m", s.clearance_margin_m);
+  map.number_into("replan_offset_m", s.replan_offset_m);
+  if (map.has("replan_heading_deg")) {
+    const double deg = map.number("replan_heading_deg");
+    if (!(deg >= 0.0 && deg < 90.0)) throw_field_error(map.field("replan_heading_deg"), deg, "must be in [0, 90)");
+    s.replan_heading_rad = deg_to_rad(deg);
+  }
+  map.number_into("rejoin_tolerance_m", s.rejoin_tolerance_m);
+  s.rejoin_heading_rad = read_limit_angle(map, "rejoin_heading_deg", s.rejoin_heading_rad);
+  map.number_into("brake_decel_mps2", s.brake_decel_mps2);
+  map.number_into("run_out_m", s.run_out_m);
+  validate(s);  // names the other keys as written (the degree keys are checked above)
+  return s;
 }
 
 YAML::Node load_yaml(std::string_view text) {
@@ -323,8 +384,9 @@ YAML::Node load_yaml(std::string_view text) {
 Scenario read_scenario(std::string_view text) {
   const YAML::Node root = load_yaml(text);
   if (root.IsNull()) throw Error("scenario is empty");
-  static const std::vector<std::string_view> top_keys{"frame",         "start",    "heading_deg", "risks",
-                                                      "risk_distance", "corridor", "vehicle",     "optimizer"};
+  static const std::vector<std::string_view> top_keys{
+      "frame",     "start",     "heading_deg", "risks",        "risk_distance",
+      "corridor",  "vehicle",   "optimizer",   "sensor",       "risk_updates", "simulation"};
   if (!root.IsMap()) {
     throw Error(fmt::format("the top level must be a mapping with keys {}, got {}", join(top_keys), kind(root)));
   }
@@ -339,8 +401,11 @@ Scenario read_scenario(std::string_view text) {
   if (top.has("corridor")) problem.corridor = read_corridor(top.get("corridor"));
   problem.vehicle = read_vehicle(top.required("vehicle"));
   if (top.has("optimizer")) scenario.optimizer = read_optimizer(top.get("optimizer"));
+  if (top.has("sensor")) scenario.sensor = read_sensor(top.get("sensor"));
+  if (top.has("risk_updates")) scenario.risk_updates = read_risk_updates(top.get("risk_updates"), scenario);
+  if (top.has("simulation")) scenario.simulation = read_simulation(top.get("simulation"));
 
-  validate(scenario.optimizer.iga);
+  validate(scenario.optimizer);
   validate(problem);
   return scenario;
 }

@@ -90,7 +90,8 @@ TEST(Baselines, EachStaysWithinTheBudgetAndReportsItsStatusHonestly) {
 }
 
 TEST(IgaBudget, GenerationsFollowFromTheBudget) {
-  const OptimizerSettings paper;
+  OptimizerSettings paper;
+  paper.algorithm = Algorithm::iga;
   EXPECT_EQ(default_budget(paper), 10100);  // 100 + 200 x 50
   EXPECT_EQ(settings_for_budget(paper, 10100).iga.generations, 200);
   EXPECT_EQ(settings_for_budget(paper, 10149).iga.generations, 200);
@@ -101,6 +102,16 @@ TEST(IgaBudget, GenerationsFollowFromTheBudget) {
     EXPECT_EQ(r.optimizer.evaluations, iga_evaluations(s.iga));
     EXPECT_LE(r.optimizer.evaluations, budget);
     EXPECT_GT(r.optimizer.evaluations, budget - 50);
+  }
+  // The default planner: its COBYLA stage keeps its evaluations, the GA stage gets the rest.
+  OptimizerSettings fast;
+  fast.algorithm = Algorithm::fast;
+  EXPECT_EQ(default_budget(fast), fast.fast.population + 30 * 20 + fast.fast.local.max_evaluations);
+  for (std::int64_t budget : {1000, 5000}) {
+    const OptimizerSettings s = settings_for_budget(fast, budget);
+    const PlanResult r = plan(scenario_1().problem, s);
+    EXPECT_LE(r.optimizer.evaluations, budget);
+    EXPECT_GT(r.optimizer.evaluations, budget - 20 - fast.fast.local.max_evaluations);
   }
 }
 

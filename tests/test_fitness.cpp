@@ -103,10 +103,42 @@ TEST(FitnessTest, ScoreAgreesWithTheFullReport) {
     EXPECT_EQ(s.feasible(), e.feasible()) << i;
     if (e.feasible()) {
       ++feasible;
-      EXPECT_EQ(s.objective, e.metrics.risk) << i;
+      // The score's 16-node Gauss-Legendre risk against the adaptive integral: within 1e-3 on
+      // arbitrary candidates (see the near-optimum test for the accuracy that decides plans).
+      EXPECT_NEAR(s.objective / e.metrics.risk, 1.0, 1e-3) << i;
+      EXPECT_LE(s.margin, 0.0) << i;
+    } else {
+      EXPECT_GT(s.margin, 0.0) << i;
     }
   }
   EXPECT_GT(feasible, 0);
+}
+
+TEST(FitnessTest, ScoreIsAccurateNearTheOptimum) {
+  // Candidates within 5 cm of good paths of the paper's scenarios: the score's limits and risk
+  // must match the exact report there, the risk to 1e-9.
+  struct Case {
+    Vec2 risk;
+    std::vector<double> good;
+  };
+  for (const Case& c : {Case{{10, 0}, {0.7225, 2.0928, 7.3079, 9.4809, 2.7001}},
+                        Case{{8, -6}, {0.2522, 1.2708, 2.0083, 7.9611, 0.5669}}}) {
+    const Fitness f(paper_problem(c.risk));
+    std::mt19937_64 rng(7);
+    std::uniform_real_distribution<double> jitter(-0.05, 0.05);
+    int feasible = 0;
+    for (int i = 0; i < 2000; ++i) {
+      std::vector<double> genes = c.good;
+      for (double& g : genes) g += jitter(rng);
+      const Score s = f.score(genes);
+      const Evaluation e = f.evaluate(Fitness::to_params(genes));
+      ASSERT_EQ(s.feasible(), e.feasible()) << i;
+      if (!e.feasible()) continue;
+      ++feasible;
+      EXPECT_NEAR(s.objective / e.metrics.risk, 1.0, 1e-9) << i;
+    }
+    EXPECT_GT(feasible, 100);
+  }
 }
 
 TEST(FitnessTest, DefaultBoundsFollowTheHeadingLimit) {

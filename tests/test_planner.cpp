@@ -35,9 +35,10 @@ struct PaperCase {
   Vec2 risk;
   double published_edge;    // model.md §7, risk of the published points, K edge to edge
   double published_center;  // the same, K centre to centre
+  Algorithm algorithm;
 };
 
-void PrintTo(const PaperCase& c, std::ostream* os) { *os << c.name; }
+void PrintTo(const PaperCase& c, std::ostream* os) { *os << c.name << "/" << to_string(c.algorithm); }
 
 class PaperScenario : public ::testing::TestWithParam<PaperCase> {};
 
@@ -48,6 +49,7 @@ TEST_P(PaperScenario, EverySeedBeatsThePublishedPath) {
   std::vector<double> risks;
   for (std::uint64_t seed = 1; seed <= 10; ++seed) {
     OptimizerSettings s;
+    s.algorithm = c.algorithm;
     s.iga.seed = seed;
     const PlanResult r = plan(problem, s);
     ASSERT_EQ(r.status, PlanStatus::planned) << c.name << " seed " << seed;
@@ -66,6 +68,7 @@ TEST_P(PaperScenario, BeatsThePublishedPathUnderTheCentreConvention) {
   problem.risk_distance = RiskDistance::center;
   for (std::uint64_t seed = 1; seed <= 3; ++seed) {
     OptimizerSettings s;
+    s.algorithm = c.algorithm;
     s.iga.seed = seed;
     const PlanResult r = plan(problem, s);
     ASSERT_EQ(r.status, PlanStatus::planned);
@@ -74,13 +77,19 @@ TEST_P(PaperScenario, BeatsThePublishedPathUnderTheCentreConvention) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Paper, PaperScenario,
-                         ::testing::Values(PaperCase{"scenario1", {10, 0}, 21.6041, 20.4684},
-                                           PaperCase{"scenario2", {8, -6}, 16.2339, 15.3805}),
-                         [](const auto& info) { return std::string(info.param.name); });
+                         ::testing::Values(PaperCase{"scenario1", {10, 0}, 21.6041, 20.4684, Algorithm::iga},
+                                           PaperCase{"scenario2", {8, -6}, 16.2339, 15.3805, Algorithm::iga},
+                                           PaperCase{"scenario1", {10, 0}, 21.6041, 20.4684, Algorithm::fast},
+                                           PaperCase{"scenario2", {8, -6}, 16.2339, 15.3805, Algorithm::fast}),
+                         [](const auto& info) {
+                           return std::string(info.param.name) + "_" + to_string(info.param.algorithm);
+                         });
 
 TEST(PlannerTest, SameSeedSameResult) {
   const PlanningProblem problem = paper_problem({10, 0});
+  for (Algorithm algorithm : {Algorithm::fast, Algorithm::iga}) {
   OptimizerSettings s;
+  s.algorithm = algorithm;
   s.iga.seed = 77;
   s.iga.generations = 40;
   const PlanResult a = plan(problem, s);
@@ -90,6 +99,25 @@ TEST(PlannerTest, SameSeedSameResult) {
   ASSERT_EQ(a.optimizer.history.size(), b.optimizer.history.size());
   for (std::size_t i = 0; i < a.optimizer.history.size(); ++i)
     EXPECT_EQ(a.optimizer.history[i].best_objective, b.optimizer.history[i].best_objective);
+  EXPECT_EQ(a.optimizer.evaluations, b.optimizer.evaluations);
+  }
+}
+
+TEST(PlannerTest, TimeBudgetReturnsTheBestFeasiblePathInTime) {
+  const PlanningProblem problem = paper_problem({10, 0});
+  OptimizerSettings s;
+  s.algorithm = Algorithm::iga;
+  s.iga.generations = 1000000;  // far more than fits in the budget
+  s.time_budget_ms = 30.0;
+  const PlanResult r = plan(problem, s);
+  EXPECT_FALSE(r.converged);
+  EXPECT_FALSE(r.optimizer.converged);
+  EXPECT_LT(r.optimizer.generations, 1000000);
+  EXPECT_EQ(r.status, PlanStatus::planned);
+  // Without a budget the same settings converge (here: run their generations out).
+  s.iga.generations = 20;
+  s.time_budget_ms = 0.0;
+  EXPECT_TRUE(plan(problem, s).converged);
 }
 
 TEST(PlannerTest, ANarrowCorridorIsInfeasibleWithReasons) {

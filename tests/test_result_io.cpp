@@ -29,6 +29,7 @@ Scenario scenario_1() {
   s.problem.risk = RiskPoint{{10.0, 0.0}, 1.0, 0.02};
   s.problem.vehicle.max_lateral_accel_mps2 = 4.0;
   s.problem.vehicle.curvature_model = CurvatureModel::paper;
+  s.optimizer.algorithm = Algorithm::iga;  // planned_result() below fakes an IGA run
   return s;
 }
 

@@ -101,7 +101,7 @@ TEST(ScenarioTest, MinimalLocalScenarioGetsDefaults) {
   EXPECT_FALSE(v.max_curvature.has_value());
   const IgaParams defaults;
   const IgaParams& p = s.optimizer.iga;
-  EXPECT_EQ(s.optimizer.algorithm, Algorithm::iga);
+  EXPECT_EQ(s.optimizer.algorithm, Algorithm::fast);
   EXPECT_EQ(p.population, defaults.population);
   EXPECT_EQ(p.generations, defaults.generations);
   EXPECT_EQ(p.elite_fraction, defaults.elite_fraction);
@@ -355,7 +355,7 @@ TEST(ScenarioTest, WrongTypes) {
   expect_error(minimal + "vehicle_model: x\n", {"vehicle_model: unknown key"});
   expect_error(edit(minimal, "radius_m: 2.7", "radius_m: 2.7\n  curvature_model: bicycle"),
                {"vehicle.curvature_model", "lateral_accel, paper"});
-  expect_error(minimal + "optimizer: {algorithm: pso}\n", {"optimizer.algorithm: 'pso' is not one of iga"});
+  expect_error(minimal + "optimizer: {algorithm: pso}\n", {"optimizer.algorithm: 'pso' is not one of fast, iga"});
   expect_error(minimal + "optimizer: {population: 10.5}\n",
                {"optimizer.population: expected a whole number, got '10.5'"});
   expect_error(minimal + "optimizer: {population: \"100\"}\n",

@@ -24,6 +24,7 @@ struct Command {
 Command add_plan(CLI::App& app);      ///< riskpath plan (cmd_plan.cpp)
 Command add_evaluate(CLI::App& app);  ///< riskpath evaluate (cmd_plan.cpp)
 Command add_plot(CLI::App& app);      ///< riskpath plot (cmd_plot.cpp)
+Command add_simulate(CLI::App& app);  ///< riskpath simulate (cmd_simulate.cpp)
 Command add_compare(CLI::App& app);   ///< riskpath compare (cmd_compare.cpp)
 
 /// Progress and summaries on stderr, unless quiet.

@@ -583,8 +583,12 @@ def render(json_file, out, title):
         fig = comparison_figure(plt, read_comparison(reader, title), np)
     elif "status" in data:
         fig = result_figure(plt, read_result(reader, title or Path(json_file).name), np)
+    elif "trace" in data:
+        import plot_simulation  # the `riskpath simulate` sheet, beside this script
+        fig = plot_simulation.simulation_figure(plt, np, data, title or Path(json_file).name, InputError, reader.source)
     else:
-        raise InputError(f"{reader.source}: not a riskpath result (no 'status') or comparison (no 'algorithms')")
+        raise InputError(f"{reader.source}: not a riskpath result (no 'status'), comparison (no 'algorithms') "
+                         "or simulation (no 'trace')")
     save_atomic(fig, out, fmt)
     plt.close(fig)
 

@@ -27,7 +27,8 @@ int main(int argc, char** argv) {
   CLI::App app{"riskpath: risk-avoidance paths for ground vehicles (Xie et al., Drones 2025)"};
   app.set_version_flag("--version", std::string("riskpath ") + RISKPATH_VERSION);
   app.require_subcommand(1);
-  const std::vector<Command> commands = {add_plan(app), add_evaluate(app), add_plot(app), add_compare(app)};
+  const std::vector<Command> commands = {add_plan(app), add_evaluate(app), add_plot(app), add_simulate(app),
+                                         add_compare(app)};
 
   try {
     app.parse(argc, argv);

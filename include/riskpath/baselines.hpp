@@ -23,7 +23,8 @@
 
 namespace riskpath {
 
-/// One baseline run, re-checked with Fitness::evaluate.
+/// One baseline run. Its champion is re-checked with Fitness::evaluate; should the fast score have
+/// passed a curve the full report rejects, the next best of the final population (up to 8) are tried.
 struct BaselineRun {
   std::string algorithm;
   std::string settings;          ///< e.g. "population 50, 201 generations"

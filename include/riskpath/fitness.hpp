@@ -2,6 +2,7 @@
 // The planning problem's fitness (paper §5.2.2, model.md §5) and the constraint report that says
 // which limits a curve breaks and by how much.
 
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -12,6 +13,10 @@
 #include "riskpath/vehicle.hpp"
 
 namespace riskpath {
+
+namespace detail {
+class PathScorer;
+}
 
 /// How far the path may leave the global path on each side (bounds h).
 struct Corridor {
@@ -74,7 +79,9 @@ class Fitness {
 
   /// Complete report of one candidate.
   Evaluation evaluate(const AvoidanceParams& params) const;
-  /// The optimiser's view: risk and graded violation of genes (x1, x2, x3, x4, h).
+  /// The optimiser's view of genes (x1, x2, x3, x4, h): risk and graded violation, from one quintic
+  /// in Horner form with the extrema refined near their limits (risk to ~1e-12 relative). A
+  /// candidate out of order ranks behind every ordered one (violation 1 + its ordering violation).
   Score score(const std::vector<double>& genes) const;
   /// Gene bounds: x1..x4 in [x0, x5], h within the corridor.
   const Bounds& bounds() const { return bounds_; }
@@ -87,6 +94,7 @@ class Fitness {
   RiskField field_;
   double k_max_;
   Bounds bounds_;
+  std::shared_ptr<const detail::PathScorer> scorer_;
 };
 
 }  // namespace riskpath

@@ -21,6 +21,7 @@ struct IgaParams {
   double improvement_share = 0.4;    ///< and fallen by more than this share from the first best; paper: 0.4
   double dominant_probability = 0.6; ///< probability of the favoured mutation kind; paper: 0.6
   int stop_after_stall = 0;          ///< stop when the best is unchanged this many generations; 0 = never
+  double time_budget_ms = 0.0;       ///< stop after this wall time, ms, >= 0; 0 = none (then runs are reproducible)
   std::uint64_t seed = 1;            ///< random seed; the same seed gives a bit-identical run
 };
 

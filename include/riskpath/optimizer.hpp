@@ -11,6 +11,10 @@ namespace riskpath {
 struct Score {
   double objective = 0.0;  ///< to minimise; meaningful for feasible candidates
   double violation = 0.0;  ///< >= 0; 0 iff feasible
+  /// Signed distance to the nearest limit, for local optimisers that follow constraints
+  /// (e.g. COBYLA): the violation where infeasible, <= 0 (how close the nearest limit is, as a
+  /// share of it) where feasible.
+  double margin = 0.0;
   bool feasible() const { return violation == 0.0; }
 };
 
@@ -40,6 +44,8 @@ struct OptimizerResult {
   int generations = 0;        ///< generations run
   std::int64_t evaluations = 0;  ///< score-function calls
   std::vector<GenerationRecord> history;  ///< one entry per generation, the initial one first
+  /// Stopped on its own criterion (generations run out, stall, tolerance), not on a deadline.
+  bool converged = true;
 };
 
 }  // namespace riskpath

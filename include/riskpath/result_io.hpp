@@ -16,6 +16,11 @@ struct OutputOptions {
   double spacing_m = 0.1;  ///< waypoint spacing along the path, m, > 0; default 0.1
 };
 
+/// The `frame` key of every result: the path frame's origin and direction in the scenario's frame.
+nlohmann::json frame_json(const Scenario& scenario);
+/// The `limits` key of every result: the vehicle's limits (k_max, heading, R_V, a_y, v, model).
+nlohmann::json limits_json(const Vehicle& vehicle);
+
 /// The result JSON of a plan (keys in the README). Infeasible plans carry no path.
 nlohmann::json plan_to_json(const Scenario& scenario, const PlanResult& result, const OutputOptions& options);
 /// The result JSON of one given curve (`riskpath evaluate`): the plan keys without `optimizer`.

@@ -6,10 +6,12 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "riskpath/fitness.hpp"
 #include "riskpath/geo.hpp"
 #include "riskpath/planner.hpp"
+#include "riskpath/simulation.hpp"
 
 namespace riskpath {
 
@@ -24,6 +26,9 @@ struct Scenario {
   double heading_deg = 0.0;    ///< as given: local, deg CCW from +X; geodetic, azimuth deg CW from north
   PlanningProblem problem;     ///< in the path frame
   OptimizerSettings optimizer;
+  Sensor sensor;                        ///< `riskpath simulate` only
+  std::vector<RiskUpdate> risk_updates; ///< `riskpath simulate` only; by time
+  SimulationSettings simulation;        ///< `riskpath simulate` only
   std::string source;          ///< file name (or "<string>") for messages
 };
 

@@ -1,0 +1,54 @@
+#pragma once
+// The optimiser's fast view of one avoidance-path candidate (paper §5.2.2): feasibility, graded
+// violation and risk from one quintic (Q2 mirrors Q1 about the line through the risk centre),
+// from Bernstein basis values tabulated once at fixed nodes.
+//
+// Limits are checked at the Gauss-Legendre nodes of the risk integral plus geometric ladders
+// (ratio 8, down to ~4e-11) at both ends, where a vanishing control leg makes the curvature spike
+// in a sliver of u (model.md §2); a sample within a few percent of its limit is refined to the
+// exact extremum by root-finding on its derivative. Around an interior minimum of x', where the
+// curve slows and may turn sharply between nodes, the curvature is sampled on a local ladder too.
+
+#include <vector>
+
+#include "riskpath/avoidance_path.hpp"
+#include "riskpath/optimizer.hpp"
+
+namespace riskpath::detail {
+
+struct ScorerSetup {
+  double x_start = 0.0;          ///< x0, m
+  double x_mirror = 0.0;         ///< x5 = x_risk, m
+  double h_lower = 0.0;          ///< corridor on h, m
+  double h_upper = 0.0;
+  double max_curvature = 0.0;    ///< 1/m
+  double max_heading_rad = 0.0;  ///< rad, in (0, pi/2)
+  double radius_m = 0.0;         ///< R_V
+  Vec2 risk;                     ///< risk centre, path frame; risk.x == x_mirror
+  double decay = 0.0;            ///< alpha, 1/m
+  double risk_scale = 0.0;       ///< peak, times exp(alpha R_V) for edge distance
+};
+
+class PathScorer {
+ public:
+  explicit PathScorer(const ScorerSetup& setup);
+  Score score(const AvoidanceParams& params) const;
+
+  /// Gauss-Legendre nodes of the risk integral over Q1.
+  static constexpr int risk_nodes = 16;
+
+ private:
+  // Basis values at node k: b5[i][k] = C(5,i) (1-u)^(5-i) u^i, b4, b3 likewise; s = smoothstep.
+  struct Table {
+    std::vector<double> u, weight;
+    std::vector<bool> ladder;  // end-ladder node: curvature only
+    std::vector<double> b5[6], b4[5], b3[4];
+    std::vector<double> s, s1, s2;
+    void add(double u, double weight, bool on_ladder);
+  };
+  ScorerSetup s_;
+  static constexpr std::size_t max_nodes = 2 + risk_nodes + 2 * 9;
+  Table nodes_;  // ascending u: 0, the end ladders, the risk nodes, 1
+};
+
+}  // namespace riskpath::detail

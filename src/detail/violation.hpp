@@ -1,0 +1,36 @@
+#pragma once
+// Graded constraint violation shared by the full report (fitness.cpp) and the fast scorer, so
+// that both rank infeasible candidates alike.
+
+#include <cmath>
+
+namespace riskpath::detail {
+
+/// Added to the graded violation of a limit broken only at its boundary (e.g. x1 == x0), so that
+/// the violation is > 0 exactly when a limit is broken.
+constexpr double boundary_violation = 1e-12;
+/// A cusp (infinite curvature) counts as this much relative excess.
+constexpr double max_relative_excess = 1e6;
+
+/// Relative excess of value over bound (> 0), 0 within it; NaN and infinity count as the maximum.
+inline double excess(double value, double bound) {
+  if (!(value <= bound * (1.0 + max_relative_excess))) return max_relative_excess;
+  return value > bound ? value / bound - 1.0 + boundary_violation : 0.0;
+}
+
+/// Fit4 (x0 < x1 < x2 and x3 < x4 < x5) as a graded violation: the gaps that are not > 0,
+/// relative to x5 - x0.
+inline double ordering_violation(const double (&gaps)[4], double scale) {
+  double v = 0.0;
+  for (double g : gaps)
+    if (!(g > 0.0)) v += (std::isnan(g) ? 1.0 : -g / scale) + boundary_violation;
+  return v;
+}
+
+/// Clearance (every point farther than R_V from the risk centre) as a graded violation.
+inline double clearance_violation(double min_distance, double radius) {
+  if (min_distance > radius) return 0.0;
+  return (std::isnan(min_distance) ? 1.0 : 1.0 - min_distance / radius) + boundary_violation;
+}
+
+}  // namespace riskpath::detail

@@ -1,0 +1,93 @@
+// riskpath simulate: the closed loop of paper Figure 2 (detect, plan, follow, replan, rejoin)
+// driven by a kinematic bicycle with a pure-pursuit tracker; writes the trace JSON, a CSV and a figure.
+
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <fmt/format.h>
+
+#include "cli.hpp"
+#include "plot.hpp"
+#include "riskpath/error.hpp"
+#include "riskpath/scenario.hpp"
+#include "riskpath/simulation_io.hpp"
+
+namespace riskpath::cli {
+namespace {
+
+struct SimulateArgs {
+  std::string scenario;
+  std::string out;
+  std::string csv;
+  std::string plot;
+  std::string curvature_model;
+  bool quiet = false;
+};
+
+/// "rejoined; 1 plan (612.3 ms max); min distance 2.81 m > R_V 2.70 m (clear); ...", one line.
+std::string summary_line(const Scenario& scenario, const SimulationResult& result) {
+  const SimulationSummary& s = result.summary;
+  const double radius = scenario.problem.vehicle.radius_m;
+  std::string line = fmt::format(
+      "{}; {} plan{} ({:.1f} ms max); min distance {:.3f} m {} R_V {:.2f} m ({}); max cross-track {:.3f} m; "
+      "max steer {:.1f} deg; max lateral accel {:.2f} of {:.2f} m/s^2",
+      to_string(s.outcome), s.plans_made, s.plans_made == 1 ? "" : "s", s.max_planning_ms, s.min_distance_m,
+      s.clear ? ">" : "<=", radius, s.clear ? "clear" : "NOT clear", s.max_cross_track_m,
+      s.max_steer_rad * 180.0 / std::numbers::pi, s.max_lateral_accel_mps2, s.lateral_accel_limit_mps2);
+  if (!s.within_lateral_accel_limit) line += fmt::format(" (exceeded by {:.2f})", s.lateral_accel_excess_mps2);
+  if (s.settled_after_m) line += fmt::format("; back on the global path {:.2f} m after the path's end", *s.settled_after_m);
+  return line;
+}
+
+int run_simulate(const SimulateArgs& args) {
+  Scenario scenario = load_scenario(args.scenario);
+  const std::string name = std::filesystem::path(args.scenario).filename().string();
+  if (!args.curvature_model.empty()) {
+    if (args.curvature_model == to_string(CurvatureModel::paper)) {
+      scenario.problem.vehicle.curvature_model = CurvatureModel::paper;
+    } else {
+      scenario.problem.vehicle.curvature_model = CurvatureModel::lateral_accel;
+    }
+  }
+  log(args.quiet, fmt::format("{}: simulating {} s steps, sensor range {}, {} risk update{}", name,
+                              scenario.simulation.dt_s,
+                              scenario.sensor.range_m ? fmt::format("{} m", *scenario.sensor.range_m)
+                                                      : std::string("= distance to the risk"),
+                              scenario.risk_updates.size(), scenario.risk_updates.size() == 1 ? "" : "s"));
+  const SimulationResult result = simulate(scenario);
+  const std::string json_text = simulation_to_json(scenario, result).dump(1) + "\n";
+
+  std::vector<std::pair<std::string, std::string>> files;
+  if (!args.out.empty()) files.emplace_back(args.out, json_text);
+  if (!args.csv.empty()) files.emplace_back(args.csv, trace_csv(scenario, result));
+  write_outputs(files, args.out.empty() ? json_text : std::string());
+  if (!args.plot.empty()) {
+    if (args.out.empty()) render_plot_text(json_text, args.plot, args.quiet, name);
+    else render_plot(args.out, args.plot, args.quiet, name);
+  }
+  log(args.quiet, fmt::format("{}: {}", name, summary_line(scenario, result)));
+  const Outcome outcome = result.summary.outcome;
+  return outcome == Outcome::rejoined || outcome == Outcome::stayed_on_global ? exit_ok : exit_infeasible;
+}
+
+}  // namespace
+
+Command add_simulate(CLI::App& app) {
+  auto args = std::make_shared<SimulateArgs>();
+  CLI::App* command = app.add_subcommand(
+      "simulate", "Drive the loop of paper Figure 2: detect, plan, follow, replan, rejoin (bicycle model, pure pursuit)");
+  command->add_option("scenario", args->scenario, "Scenario file (YAML or JSON)")->required();
+  command->add_option("--out", args->out, "Write the trace JSON to this file instead of stdout");
+  command->add_option("--csv", args->csv, "Write the time trace as CSV to this file");
+  command->add_option("--plot", args->plot, "Draw the trace (plan view, cross-track error, steering) to this .png/.svg/.pdf");
+  command->add_option("--curvature-model", args->curvature_model, "Override vehicle.curvature_model")
+      ->check(CLI::IsMember({to_string(CurvatureModel::lateral_accel), to_string(CurvatureModel::paper)}));
+  command->add_flag("-q,--quiet", args->quiet, "No progress or summary on stderr (errors still go there)");
+  return {command, [args] { return run_simulate(*args); }};
+}
+
+}  // namespace riskpath::cli
