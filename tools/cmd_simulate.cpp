@@ -40,6 +40,8 @@ std::string summary_line(const Scenario& scenario, const SimulationResult& resul
       s.max_steer_rad * 180.0 / std::numbers::pi, s.max_lateral_accel_mps2, s.lateral_accel_limit_mps2);
   if (!s.within_lateral_accel_limit) line += fmt::format(" (exceeded by {:.2f})", s.lateral_accel_excess_mps2);
   if (s.settled_after_m) line += fmt::format("; back on the global path {:.2f} m after the path's end", *s.settled_after_m);
+  for (const ReplanRecord& r : result.plans)
+    if (r.action == ReplanAction::stop) line += fmt::format("; emergency stop at t = {:.2f} s: {}", r.t_s, r.reason);
   return line;
 }
 
