@@ -10,6 +10,14 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 
 option(RISKPATH_BUILD_TESTS "Build the tests" ON)
+# Reliability builds (docs/reliability.md): ASan+UBSan, libFuzzer targets (clang), and a switch to
+# leave out the pagmo-based optimiser comparison, which compiles slowly.
+option(RISKPATH_SANITIZE "Build everything with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
+option(RISKPATH_FUZZ "Build the libFuzzer targets under fuzz/ (needs clang)" OFF)
+option(RISKPATH_WITH_COMPARE "Build the optimiser comparison (pagmo; riskpath compare)" ON)
+set(RISKPATH_SWEEP_COUNT 10000 CACHE STRING "Random scenarios of the property sweep run by CTest")
+include(cmake/reliability.cmake)
+option(RISKPATH_BUILD_BENCH "Build the micro-benchmarks (Google Benchmark)" ON)
 
 # Dependencies, all from Debian packages (scripts/setup.sh installs them).
 list(APPEND CMAKE_MODULE_PATH /usr/share/cmake/geographiclib)
@@ -18,9 +26,16 @@ find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(fmt REQUIRED)
-find_package(Pagmo REQUIRED)
+if(RISKPATH_WITH_COMPARE)
+  find_package(Pagmo REQUIRED)
+endif()
 find_package(NLopt CONFIG REQUIRED PATHS /usr/lib/x86_64-linux-gnu/cmake/nlopt_cxx NO_DEFAULT_PATH)
 
+set(RISKPATH_COMPARE_SOURCES)
+if(RISKPATH_WITH_COMPARE)
+  set(RISKPATH_COMPARE_SOURCES src/pagmo_problem.cpp src/baselines.cpp src/cubic_baseline.cpp src/best_known.cpp
+    src/compare.cpp)
+endif()
 add_library(riskpath_lib
   src/error.cpp
   src/bernstein.cpp
@@ -38,11 +53,6 @@ add_library(riskpath_lib
   src/geo.cpp
   src/scenario.cpp
   src/result_io.cpp
-  src/pagmo_problem.cpp
-  src/baselines.cpp
-  src/cubic_baseline.cpp
-  src/best_known.cpp
-  src/compare.cpp
   src/bicycle.cpp
   src/tracker.cpp
   src/simulation.cpp
@@ -55,27 +65,60 @@ target_include_directories(riskpath_lib
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src ${GeographicLib_INCLUDE_DIRS})
 target_link_libraries(riskpath_lib
   PUBLIC nlohmann_json::nlohmann_json
-  PRIVATE ${GeographicLib_LIBRARIES} yaml-cpp fmt::fmt Pagmo::pagmo NLopt::nlopt_cxx)
+  PRIVATE ${GeographicLib_LIBRARIES} yaml-cpp fmt::fmt NLopt::nlopt_cxx)
 target_compile_options(riskpath_lib PRIVATE -Wall -Wextra -Wpedantic)
 
+# The optimiser comparison and benchmarks against pagmo live in a library and an executable of
+# their own, so that the planner's process never loads pagmo, TBB and Boost (one plan stays far
+# under 16 MB resident; loading pagmo alone takes ~35 MB). `riskpath compare` and `riskpath bench`
+# run `riskpath-compare` from the same directory.
+if(RISKPATH_WITH_COMPARE)
+  add_library(riskpath_compare ${RISKPATH_COMPARE_SOURCES})
+  target_include_directories(riskpath_compare PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+  target_link_libraries(riskpath_compare PUBLIC riskpath::riskpath PRIVATE Pagmo::pagmo NLopt::nlopt_cxx fmt::fmt)
+  target_compile_options(riskpath_compare PRIVATE -Wall -Wextra -Wpedantic)
+endif()
+
+set(RISKPATH_CLI_DEFINITIONS RISKPATH_VERSION="${PROJECT_VERSION}" RISKPATH_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 add_executable(riskpath tools/riskpath.cpp tools/cli.cpp tools/cmd_plan.cpp tools/cmd_plot.cpp tools/plot.cpp
-  tools/cmd_simulate.cpp tools/cmd_compare.cpp)
+  tools/cmd_simulate.cpp)
 target_link_libraries(riskpath PRIVATE riskpath::riskpath CLI11::CLI11 fmt::fmt)
-target_compile_definitions(riskpath PRIVATE RISKPATH_VERSION="${PROJECT_VERSION}"
-  RISKPATH_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+target_compile_definitions(riskpath PRIVATE ${RISKPATH_CLI_DEFINITIONS})
 target_compile_options(riskpath PRIVATE -Wall -Wextra -Wpedantic)
+if(RISKPATH_WITH_COMPARE)
+  add_executable(riskpath-compare tools/riskpath_compare.cpp tools/cli.cpp tools/cmd_compare.cpp tools/cmd_bench.cpp
+    tools/plot.cpp)
+  target_link_libraries(riskpath-compare PRIVATE riskpath_compare CLI11::CLI11 fmt::fmt)
+  target_compile_definitions(riskpath-compare PRIVATE ${RISKPATH_CLI_DEFINITIONS})
+  target_compile_options(riskpath-compare PRIVATE -Wall -Wextra -Wpedantic)
+  add_dependencies(riskpath riskpath-compare)
+endif()
 
 if(RISKPATH_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)
   include(GoogleTest)
   file(GLOB RISKPATH_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_*.cpp)
+  if(NOT RISKPATH_WITH_COMPARE)
+    list(FILTER RISKPATH_TEST_SOURCES EXCLUDE REGEX "/test_compare\\.cpp$")
+  endif()
   add_executable(riskpath_tests ${RISKPATH_TEST_SOURCES})
-  target_link_libraries(riskpath_tests PRIVATE riskpath::riskpath GTest::gtest_main fmt::fmt)
+  target_link_libraries(riskpath_tests PRIVATE riskpath::riskpath GTest::gtest_main fmt::fmt
+    $<$<BOOL:${RISKPATH_WITH_COMPARE}>:riskpath_compare>)
   target_include_directories(riskpath_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
   target_compile_definitions(riskpath_tests PRIVATE
     RISKPATH_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
     RISKPATH_CLI="$<TARGET_FILE:riskpath>")
   add_dependencies(riskpath_tests riskpath)
   gtest_discover_tests(riskpath_tests DISCOVERY_TIMEOUT 60)
+  riskpath_add_sweep()
 endif()
+
+if(RISKPATH_BUILD_BENCH)
+  find_package(benchmark REQUIRED)
+  add_executable(riskpath_bench bench/bench_riskpath.cpp)
+  target_link_libraries(riskpath_bench PRIVATE riskpath::riskpath benchmark::benchmark)
+  target_include_directories(riskpath_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+endif()
+
+riskpath_add_fuzzers()

@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include <fmt/format.h>
+
 #include "riskpath/error.hpp"
 
 namespace riskpath {
@@ -48,6 +50,12 @@ CurveExtremum AvoidancePath::min_distance_to(Vec2 p) const {
 std::vector<PathSample> AvoidancePath::sample(double spacing) const {
   require_greater("spacing", spacing, 0.0);
   const double half = first_.arc_length();
+  // A bound on the output (issue #7): a long path at a fine spacing must not fill memory.
+  constexpr double max_samples = 1e6;
+  if (!(2.0 * half / spacing <= max_samples)) {
+    throw Error(fmt::format("spacing = {} m: a {:.6g} m path would need more than {:.0f} waypoints; use a larger "
+                            "spacing", spacing, 2.0 * half, max_samples));
+  }
   std::vector<PathSample> out;
   const auto append = [&out](const BezierCurve& curve, const std::vector<ArcSample>& samples, double s0) {
     for (const ArcSample& a : samples)

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 namespace riskpath::detail {
 namespace {
@@ -12,23 +13,32 @@ double binomial(int n, int k) {
   return r;
 }
 
-// Splits p at t into its Bernstein forms on [0, t] and [t, 1] (de Casteljau).
-void subdivide(const Bernstein& p, double t, Bernstein& left, Bernstein& right) {
-  const std::size_t n = p.size();
-  Bernstein work = p;
-  left.resize(n);
-  right.resize(n);
-  for (std::size_t level = 0; level < n; ++level) {
-    left[level] = work[0];
-    right[n - 1 - level] = work[n - 1 - level];
-    for (std::size_t i = 0; i + 1 < n - level; ++i) work[i] = (1.0 - t) * work[i] + t * work[i + 1];
+// Coefficients on a subinterval, in a fixed buffer (no allocation while isolating roots).
+struct Piece {
+  static constexpr std::size_t capacity = 32;
+  double c[capacity];
+  std::size_t n = 0;  // coefficient count (degree + 1)
+  double front() const { return c[0]; }
+  double back() const { return c[n - 1]; }
+};
+
+// Splits p at its midpoint into its Bernstein forms on the two halves (de Casteljau).
+void split(const Piece& p, Piece& left, Piece& right) {
+  double work[Piece::capacity];
+  std::copy(p.c, p.c + p.n, work);
+  left.n = right.n = p.n;
+  for (std::size_t level = 0; level < p.n; ++level) {
+    left.c[level] = work[0];
+    right.c[p.n - 1 - level] = work[p.n - 1 - level];
+    for (std::size_t i = 0; i + 1 < p.n - level; ++i) work[i] = 0.5 * (work[i] + work[i + 1]);
   }
 }
 
-int sign_changes(const Bernstein& c) {
+int sign_changes(const Piece& p) {
   int changes = 0;
   double last = 0.0;
-  for (double v : c) {
+  for (std::size_t i = 0; i < p.n; ++i) {
+    const double v = p.c[i];
     if (v == 0.0) continue;
     if (last != 0.0 && (v > 0.0) != (last > 0.0)) ++changes;
     last = v;
@@ -36,9 +46,17 @@ int sign_changes(const Bernstein& c) {
   return changes;
 }
 
+double value(const Piece& p, double u) {
+  double work[Piece::capacity];
+  std::copy(p.c, p.c + p.n, work);
+  for (std::size_t level = 1; level < p.n; ++level)
+    for (std::size_t i = 0; i + level < p.n; ++i) work[i] = (1.0 - u) * work[i] + u * work[i + 1];
+  return work[0];
+}
+
 // The single root of p on [0, 1] where p(0) and p(1) have opposite signs: Illinois regula falsi
 // with bisection steps, to full double precision.
-double bracketed_root(const Bernstein& p) {
+double bracketed_root(const Piece& p) {
   double a = 0.0;
   double b = 1.0;
   double fa = p.front();
@@ -47,7 +65,7 @@ double bracketed_root(const Bernstein& p) {
   for (int it = 0; it < 200 && b - a > 1e-16; ++it) {
     double m = (a * fb - b * fa) / (fb - fa);
     if (!(m > a && m < b) || it % 8 == 7) m = 0.5 * (a + b);
-    const double fm = bernstein_value(p, m);
+    const double fm = value(p, m);
     if (fm == 0.0) return m;
     if ((fm > 0.0) == (fa > 0.0)) {
       a = m;
@@ -69,7 +87,7 @@ struct RootSearch {
   int budget = 4000;  // subdivisions, a guard against pathological inputs
 };
 
-void isolate(const Bernstein& p, double lo, double hi, RootSearch& search) {
+void isolate(const Piece& p, double lo, double hi, RootSearch& search) {
   const int changes = sign_changes(p);
   if (changes == 0) return;
   const double width = hi - lo;
@@ -81,9 +99,9 @@ void isolate(const Bernstein& p, double lo, double hi, RootSearch& search) {
     search.roots.push_back(lo + 0.5 * width);
     return;
   }
-  Bernstein left;
-  Bernstein right;
-  subdivide(p, 0.5, left, right);
+  Piece left;
+  Piece right;
+  split(p, left, right);
   const double mid = lo + 0.5 * width;
   isolate(left, lo, mid, search);
   isolate(right, mid, hi, search);
@@ -135,7 +153,25 @@ Bernstein bernstein_combine(double a, const Bernstein& p, double b, const Bernst
 
 std::vector<double> bernstein_roots(const Bernstein& c) {
   RootSearch search;
-  isolate(c, 0.0, 1.0, search);
+  if (c.size() > Piece::capacity) throw std::invalid_argument("bernstein_roots: degree above 31");
+  Piece whole;
+  whole.n = c.size();
+  std::copy(c.begin(), c.end(), whole.c);
+  // Roots exactly at an end (the avoidance curve's zero curvature at P0 and P5) are divided out,
+  // so that isolation does not chase them down to the width limit: p = u q with
+  // q_i = p_(i+1) n / (i + 1), and p = (1 - u) q with q_i = p_i n / (n - i).
+  const auto all_zero = [&whole] { return std::all_of(whole.c, whole.c + whole.n, [](double v) { return v == 0.0; }); };
+  while (whole.n > 1 && whole.front() == 0.0 && !all_zero()) {
+    const double n = static_cast<double>(whole.n - 1);
+    for (std::size_t i = 0; i + 1 < whole.n; ++i) whole.c[i] = whole.c[i + 1] * n / static_cast<double>(i + 1);
+    --whole.n;
+  }
+  while (whole.n > 1 && whole.back() == 0.0 && !all_zero()) {
+    const double n = static_cast<double>(whole.n - 1);
+    for (std::size_t i = 0; i + 1 < whole.n; ++i) whole.c[i] = whole.c[i] * n / (n - static_cast<double>(i));
+    --whole.n;
+  }
+  isolate(whole, 0.0, 1.0, search);
   std::vector<double> inside;
   for (double r : search.roots)
     if (r > 0.0 && r < 1.0) inside.push_back(r);

@@ -180,6 +180,12 @@ CurveExtremum BezierCurve::max_abs_heading() const {
   if (!d2_.empty()) candidates = detail::bernstein_roots(curvature_numerator(d1_, d2_));
   const std::vector<double> reversals = detail::bernstein_roots(component(d1_, &Vec2::y));
   candidates.insert(candidates.end(), reversals.begin(), reversals.end());
+  // A curve on a straight line (y' = 0 everywhere, e.g. h = 0) has no inflections, yet runs
+  // backwards (heading pi) where x' < 0: the minima of x' (x'' = 0) find that (issue #7).
+  if (!d2_.empty()) {
+    const std::vector<double> slowest = detail::bernstein_roots(component(d2_, &Vec2::x));
+    candidates.insert(candidates.end(), slowest.begin(), slowest.end());
+  }
   return best_of(candidates, [this](double u) { return std::abs(heading(u)); }, true);
 }
 

@@ -14,6 +14,11 @@ namespace riskpath {
 namespace {
 
 constexpr double rad_to_deg = 180.0 / std::numbers::pi;
+// Caps of validate(PlanningProblem) (docs/reliability.md).
+constexpr double max_coordinate_m = 1e6;
+constexpr double max_risk_peak = 1e100;
+constexpr double max_decay_radius = 300.0;
+constexpr double max_curvature_limit = 1e6;
 
 }  // namespace
 
@@ -27,6 +32,30 @@ void validate(const PlanningProblem& problem) {
   if (problem.corridor) {
     require_at_least("corridor.left_m", problem.corridor->left_m, 0.0);
     require_at_least("corridor.right_m", problem.corridor->right_m, 0.0);
+  }
+  // Bounds that keep every quantity of the model finite (issue #7, docs/reliability.md): a
+  // 1000 km frame, and a risk scale A exp(alpha R_V) far from overflow.
+  const auto at_most = [](const char* field, double value, double hi, const char* why) {
+    if (!(std::abs(value) <= hi)) throw_field_error(field, value, fmt::format("must be within +-{:g} ({})", hi, why));
+  };
+  at_most("risk.position.x", r.x, max_coordinate_m, "m, path frame");
+  at_most("risk.position.y", r.y, max_coordinate_m, "m, path frame");
+  at_most("vehicle.radius_m", problem.vehicle.radius_m, max_coordinate_m, "m");
+  at_most("vehicle.wheelbase_m", problem.vehicle.wheelbase_m, max_coordinate_m, "m");
+  at_most("risk.peak", problem.risk.peak, max_risk_peak, "the field's amplitude");
+  if (problem.corridor) {
+    at_most("corridor.left_m", problem.corridor->left_m, max_coordinate_m, "m");
+    at_most("corridor.right_m", problem.corridor->right_m, max_coordinate_m, "m");
+  }
+  if (!(problem.risk.decay * problem.vehicle.radius_m <= max_decay_radius)) {
+    throw Error(fmt::format("risk.decay = {} with vehicle.radius_m = {}: decay x radius = {:g} must be <= {:g} (the "
+                            "field would overflow)", problem.risk.decay, problem.vehicle.radius_m,
+                            problem.risk.decay * problem.vehicle.radius_m, max_decay_radius));
+  }
+  const double k_max = max_curvature(problem.vehicle);
+  if (!(std::isfinite(k_max) && k_max > 0.0 && k_max <= max_curvature_limit)) {
+    throw Error(fmt::format("vehicle: the curvature limit k_max = {} 1/m from wheelbase_m, max_lateral_accel and "
+                            "speed_mps must be a positive number <= {:g}", k_max, max_curvature_limit));
   }
   const double radius = problem.vehicle.radius_m;
   if (!(r.x > 0.0)) {

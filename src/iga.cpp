@@ -16,7 +16,7 @@ void validate(const IgaParams& p) {
     require_finite(field, v);
     if (!(v >= lo && v <= hi)) throw_field_error(field, v, fmt::format("must be in [{}, {}]", lo, hi));
   };
-  in_range("optimizer.population", p.population, 4, 100000);
+  in_range("optimizer.population", p.population, 4, max_iga_population);
   in_range("optimizer.generations", p.generations, 1, 1000000);
   in_range("optimizer.elite_fraction", p.elite_fraction, 0.0, 0.5);
   require_greater("optimizer.elite_fraction", p.elite_fraction, 0.0);
@@ -28,6 +28,21 @@ void validate(const IgaParams& p) {
   in_range("optimizer.dominant_probability", p.dominant_probability, 0.0, 1.0);
   in_range("optimizer.stop_after_stall", p.stop_after_stall, 0, 1000000);
   in_range("optimizer.time_budget_ms", p.time_budget_ms, 0.0, 1e9);
+  // The run's whole budget is capped, time budget or not, so that no settings plan without end
+  // (issue #7): the initial population plus every generation's children.
+  const double evaluations = iga_evaluation_count(p);
+  if (!(evaluations <= max_iga_evaluations)) {
+    throw Error(fmt::format("optimizer.population = {} with optimizer.generations = {}: {:.0f} evaluations, must be "
+                            "<= {:.0f} (population + generations x children)",
+                            p.population, p.generations, evaluations, max_iga_evaluations));
+  }
+}
+
+double iga_evaluation_count(const IgaParams& p) {
+  const double n = p.population;
+  const double elite = std::max(1.0, std::round(p.elite_fraction * n));
+  const double parents = std::max(2.0, elite + std::round(p.roulette_fraction * n));
+  return n + static_cast<double>(p.generations) * std::max(0.0, n - parents);
 }
 
 namespace {

@@ -24,10 +24,12 @@ constexpr double distance_refine_share = 1.05;
 // to it. They sample the curvature only.
 constexpr int ladder_steps = 9;
 constexpr double ladder_ratio = 0.125;
-// Where the curve slows inside (samples of x' below this share of their largest value) or its
-// P2 -> P3 leg runs backwards (x3 < x2), it can turn sharply between nodes: there the exact,
-// root-based search decides the curvature (when every other limit holds).
+// Where the curve slows inside (samples of x' below this share of their largest value) it can turn
+// sharply between nodes: there the exact, root-based search decides the curvature (when every
+// other limit holds). Where its P2 -> P3 leg runs backwards (x3 < x2) the curvature is also
+// sampled on a uniform grid of this many points before the local maxima are refined.
 constexpr double speed_dip_share = 0.05;
+constexpr int backtrack_samples = 256;
 
 double binomial5(int i) { return i == 0 || i == 5 ? 1 : i == 1 || i == 4 ? 5 : 10; }
 double binomial4(int i) { return i == 0 || i == 4 ? 1 : i == 2 ? 6 : 4; }
@@ -227,7 +229,7 @@ Score PathScorer::score(const AvoidanceParams& p) const {
   double k = 0.0;
   for (std::size_t i = 0; i < count; ++i) k = std::max(k, k2[i]);
   k = std::sqrt(k);
-  const bool exact = !(min_x1 > speed_dip_share * max_x1) || p.x3 < p.x2;
+  const bool exact = !(min_x1 > speed_dip_share * max_x1);
   if (!exact && k <= s_.max_curvature) {
     const auto abs_k = [&jet](double u) {
       const Jet j = jet(u);
@@ -245,6 +247,17 @@ Score PathScorer::score(const AvoidanceParams& p) const {
       const double threshold = (n.ladder[i] ? ladder_refine_share : curvature_refine_share) * s_.max_curvature;
       if (!local_max || k2[i] <= threshold * threshold) continue;
       k = std::max(k, refine(n.u, i, std::sqrt(k2[i]), d_abs_k, abs_k, true));
+    }
+    if (p.x3 < p.x2 && k <= s_.max_curvature) {
+      std::vector<double> grid(backtrack_samples + 1), values(backtrack_samples + 1);
+      for (int i = 0; i <= backtrack_samples; ++i) {
+        grid[i] = static_cast<double>(i) / backtrack_samples;
+        values[i] = abs_k(grid[i]);
+      }
+      for (std::size_t i = 1; i + 1 < grid.size() && k <= s_.max_curvature; ++i) {
+        if (values[i] >= values[i - 1] && values[i] >= values[i + 1] && values[i] > curvature_refine_share * s_.max_curvature)
+          k = std::max(k, refine(grid, i, values[i], d_abs_k, abs_k, true));
+      }
     }
   }
   if (exact && k <= s_.max_curvature && violation == 0.0) k = AvoidancePath({x0, x5}, p).max_abs_curvature().value;

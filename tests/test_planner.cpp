@@ -107,12 +107,12 @@ TEST(PlannerTest, TimeBudgetReturnsTheBestFeasiblePathInTime) {
   const PlanningProblem problem = paper_problem({10, 0});
   OptimizerSettings s;
   s.algorithm = Algorithm::iga;
-  s.iga.generations = 1000000;  // far more than fits in the budget
+  s.iga.generations = 100000;  // far more than fits in the budget (5e6 evaluations, under the 1e7 cap)
   s.time_budget_ms = 30.0;
   const PlanResult r = plan(problem, s);
   EXPECT_FALSE(r.converged);
   EXPECT_FALSE(r.optimizer.converged);
-  EXPECT_LT(r.optimizer.generations, 1000000);
+  EXPECT_LT(r.optimizer.generations, 100000);
   EXPECT_EQ(r.status, PlanStatus::planned);
   // Without a budget the same settings converge (here: run their generations out).
   s.iga.generations = 20;

@@ -25,7 +25,11 @@ Command add_plan(CLI::App& app);      ///< riskpath plan (cmd_plan.cpp)
 Command add_evaluate(CLI::App& app);  ///< riskpath evaluate (cmd_plan.cpp)
 Command add_plot(CLI::App& app);      ///< riskpath plot (cmd_plot.cpp)
 Command add_simulate(CLI::App& app);  ///< riskpath simulate (cmd_simulate.cpp)
-Command add_compare(CLI::App& app);   ///< riskpath compare (cmd_compare.cpp)
+Command add_compare(CLI::App& app);   ///< riskpath compare (cmd_compare.cpp, in riskpath-compare)
+Command add_bench(CLI::App& app);     ///< riskpath bench (cmd_bench.cpp, in riskpath-compare)
+
+/// Parses the command line and runs the parsed command; errors become one line on stderr.
+int run_commands(CLI::App& app, const std::vector<Command>& commands, int argc, char** argv);
 
 /// Progress and summaries on stderr, unless quiet.
 void log(bool quiet, const std::string& line);

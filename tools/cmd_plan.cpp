@@ -1,15 +1,21 @@
 // riskpath plan / evaluate: plan the avoidance path of a scenario, or report on one given curve,
 // and write the result JSON, waypoint CSV and GeoJSON.
 
+#include <algorithm>
 #include <array>
+#include <atomic>
 #include <charconv>
+#include <chrono>
 #include <cmath>
 #include <cstdint>
 #include <filesystem>
+#include <fstream>
+#include <iostream>
 #include <limits>
 #include <memory>
 #include <optional>
 #include <string>
+#include <thread>
 #include <utility>
 #include <vector>
 
@@ -142,13 +148,30 @@ void write_outputs(const CommonArgs& args, const Output& output, const std::stri
 
 void log(const CommonArgs& args, const std::string& line) { cli::log(args.quiet, line); }
 
-int run_plan(const CommonArgs& args, std::optional<std::uint64_t> seed) {
+/// Command-line overrides of the scenario's optimizer settings.
+struct PlanOverrides {
+  std::optional<std::uint64_t> seed;
+  std::optional<double> time_budget_ms;
+  void apply(OptimizerSettings& settings) const {
+    if (seed) settings.iga.seed = *seed;
+    if (time_budget_ms) settings.time_budget_ms = *time_budget_ms;
+  }
+};
+
+std::string describe(const OptimizerSettings& s) {
+  const bool fast = s.algorithm == Algorithm::fast;
+  std::string text = fmt::format("{}, population {}, {} generations", to_string(s.algorithm),
+                                 fast ? s.fast.population : s.iga.population, fast ? s.fast.generations : s.iga.generations);
+  if (fast) text += fmt::format(" + up to {} COBYLA evaluations", s.fast.local.max_evaluations);
+  if (s.time_budget_ms > 0) text += fmt::format(", time budget {} ms", s.time_budget_ms);
+  return text + fmt::format(", seed {}", s.iga.seed);
+}
+
+int run_plan(const CommonArgs& args, const PlanOverrides& overrides) {
   Run run = load(args);
   OptimizerSettings& settings = run.scenario.optimizer;
-  if (seed) settings.iga.seed = *seed;
-  log(args, fmt::format("{}: planning with {}, population {}, {} generations, seed {}", run.name,
-                        to_string(settings.algorithm), settings.iga.population, settings.iga.generations,
-                        settings.iga.seed));
+  overrides.apply(settings);
+  log(args, fmt::format("{}: planning with {}", run.name, describe(settings)));
 
   const PlanResult result = plan(run.scenario.problem, settings);
   const json result_json = plan_to_json(run.scenario, result, run.options);
@@ -162,9 +185,80 @@ int run_plan(const CommonArgs& args, std::optional<std::uint64_t> seed) {
     return exit_infeasible;
   }
   write_outputs(args, make_output(args, run, result_json, result.params), run.name);
-  log(args, fmt::format("{}: planned, {}, {} evaluations, {:.1f} ms", run.name, metrics_summary(result_json),
-                        result.optimizer.evaluations, result.runtime_ms));
+  log(args, fmt::format("{}: planned, {}, {} evaluations, {:.1f} ms{}", run.name, metrics_summary(result_json),
+                        result.optimizer.evaluations, result.runtime_ms,
+                        result.converged ? "" : " (time budget reached before convergence)"));
   return exit_ok;
+}
+
+/// The scenario files of a batch: the YAML/JSON files of a directory (sorted), or the lines of a
+/// list file (relative paths against the list's folder; blank lines and # comments skipped).
+std::vector<std::filesystem::path> batch_files(const std::filesystem::path& source) {
+  std::vector<std::filesystem::path> files;
+  if (std::filesystem::is_directory(source)) {
+    for (const auto& entry : std::filesystem::directory_iterator(source)) {
+      const std::string ext = entry.path().extension().string();
+      if (entry.is_regular_file() && (ext == ".yaml" || ext == ".yml" || ext == ".json")) files.push_back(entry.path());
+    }
+    std::sort(files.begin(), files.end());
+  } else {
+    std::ifstream in(source);
+    if (!in) throw Error(fmt::format("{}: cannot read the list of scenarios", source.string()));
+    for (std::string line; std::getline(in, line);) {
+      const auto first = line.find_first_not_of(" \t\r");
+      if (first == std::string::npos || line[first] == '#') continue;
+      const auto last = line.find_last_not_of(" \t\r");
+      const std::filesystem::path p = line.substr(first, last - first + 1);
+      files.push_back(p.is_absolute() ? p : source.parent_path() / p);
+    }
+  }
+  if (files.empty()) throw Error(fmt::format("{}: no scenario files", source.string()));
+  return files;
+}
+
+/// Plans many scenarios on `threads` threads, one result JSON per file in `out_dir`.
+int run_batch(const CommonArgs& args, const PlanOverrides& overrides, const std::string& out_dir, unsigned threads) {
+  if (out_dir.empty()) throw Error("--out-dir: required when planning a directory or a list of scenarios");
+  if (!args.out.empty() || !args.csv.empty() || !args.geojson.empty() || !args.plot.empty())
+    throw Error("--out, --csv, --geojson and --plot plan one scenario; a batch writes to --out-dir");
+  require_greater("--spacing", args.spacing_m, 0.0);
+  const std::vector<std::filesystem::path> files = batch_files(args.scenario);
+  std::filesystem::create_directories(out_dir);
+  std::vector<int> codes(files.size(), exit_ok);
+  std::vector<std::string> lines(files.size());
+  std::atomic<std::size_t> next{0};
+  const auto start = std::chrono::steady_clock::now();
+  const auto worker = [&] {
+    for (std::size_t i = next++; i < files.size(); i = next++) {
+      const std::string name = files[i].filename().string();
+      try {
+        Scenario scenario = load_scenario(files[i]);
+        overrides.apply(scenario.optimizer);
+        const PlanResult result = plan(scenario.problem, scenario.optimizer);
+        const json j = plan_to_json(scenario, result, OutputOptions{args.spacing_m});
+        write_file_atomic(std::filesystem::path(out_dir) / (files[i].stem().string() + ".json"), j.dump(2) + "\n");
+        codes[i] = result.status == PlanStatus::planned ? exit_ok : exit_infeasible;
+        lines[i] = result.status == PlanStatus::planned
+                       ? fmt::format("{}: planned, risk {:.4f}, {:.2f} ms", name, result.evaluation.metrics.risk, result.runtime_ms)
+                       : fmt::format("{}: no feasible path: {}", name, fmt::join(result.reasons, "; "));
+      } catch (const std::exception& e) {
+        codes[i] = exit_error;
+        lines[i] = fmt::format("{}: error: {}", name, e.what());
+      }
+    }
+  };
+  std::vector<std::thread> pool;
+  for (unsigned t = 0; t < std::max(1u, threads); ++t) pool.emplace_back(worker);
+  for (std::thread& t : pool) t.join();
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  for (std::size_t i = 0; i < files.size(); ++i)
+    if (codes[i] != exit_ok || !args.quiet) std::cerr << lines[i] << '\n';
+  log(args, fmt::format("{} scenarios on {} threads in {:.3f} s: {:.0f} plans/s", files.size(), std::max(1u, threads),
+                        seconds, files.size() / seconds));
+  return *std::max_element(codes.begin(), codes.end(), [](int a, int b) {
+    const auto rank = [](int c) { return c == exit_error ? 2 : c == exit_infeasible ? 1 : 0; };
+    return rank(a) < rank(b);
+  });
 }
 
 int run_evaluate(const CommonArgs& args, const std::string& params_text) {
@@ -186,13 +280,29 @@ int run_evaluate(const CommonArgs& args, const std::string& params_text) {
 }  // namespace
 
 Command add_plan(CLI::App& app) {
-  auto args = std::make_shared<CommonArgs>();
-  auto seed = std::make_shared<std::uint64_t>(0);
-  CLI::App* command = app.add_subcommand("plan", "Plan the lowest-risk feasible avoidance path");
-  add_common_options(*command, *args);
-  CLI::Option* seed_option = command->add_option("--seed", *seed, "Random seed (overrides optimizer.seed)");
-  return {command, [args, seed, seed_option] {
-            return run_plan(*args, seed_option->count() ? std::optional(*seed) : std::nullopt);
+  struct Options {
+    CommonArgs common;
+    std::uint64_t seed = 0;
+    double time_budget_ms = 0.0;
+    std::string out_dir;
+    unsigned threads = std::max(1u, std::thread::hardware_concurrency());
+  };
+  auto o = std::make_shared<Options>();
+  CLI::App* command = app.add_subcommand(
+      "plan", "Plan the lowest-risk feasible avoidance path (SCENARIO may be a directory or a .list file)");
+  add_common_options(*command, o->common);
+  CLI::Option* seed = command->add_option("--seed", o->seed, "Random seed (overrides optimizer.seed)");
+  CLI::Option* budget =
+      command->add_option("--time-budget-ms", o->time_budget_ms, "Anytime planning: best feasible path within this time");
+  command->add_option("--out-dir", o->out_dir, "Batch: write one result JSON per scenario here");
+  command->add_option("--threads", o->threads, "Batch: threads (default: all cores)")->capture_default_str();
+  return {command, [o, seed, budget] {
+            PlanOverrides overrides;
+            if (seed->count()) overrides.seed = o->seed;
+            if (budget->count()) overrides.time_budget_ms = o->time_budget_ms;
+            const std::filesystem::path source = o->common.scenario;
+            const bool batch = std::filesystem::is_directory(source) || source.extension() == ".list";
+            return batch ? run_batch(o->common, overrides, o->out_dir, o->threads) : run_plan(o->common, overrides);
           }};
 }
 

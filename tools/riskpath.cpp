@@ -1,9 +1,15 @@
-// riskpath: plans risk-avoidance paths (`plan`), reports on one given curve (`evaluate`), and the
-// further subcommands registered below. Exit codes: see cli.hpp.
+// riskpath: plans risk-avoidance paths (`plan`), reports on one given curve (`evaluate`), draws
+// figures (`plot`) and drives the closed loop (`simulate`). `compare` and `bench` need pagmo and
+// run the sibling program riskpath-compare, so that planning never loads it. Exit codes: cli.hpp.
 
-#include <exception>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+#include <filesystem>
 #include <iostream>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <CLI/CLI.hpp>
@@ -12,35 +18,27 @@
 
 namespace {
 
-/// One line, whatever the message holds.
-std::string one_line(std::string text) {
-  for (char& c : text) {
-    if (c == '\n' || c == '\r') c = ' ';
-  }
-  return text;
+/// Replaces this process by riskpath-compare from the same directory, with the same arguments.
+int run_compare_program(char** argv) {
+  std::error_code ec;
+  const std::filesystem::path self = std::filesystem::read_symlink("/proc/self/exe", ec);
+  const std::filesystem::path program = (ec ? std::filesystem::path(argv[0]) : self).parent_path() / "riskpath-compare";
+  execv(program.c_str(), argv);
+  std::cerr << "riskpath: error: " << argv[1] << " needs " << program.string() << " (" << std::strerror(errno)
+            << "; it is built with -DRISKPATH_WITH_COMPARE=ON, the default)\n";
+  return riskpath::cli::exit_error;
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
   using namespace riskpath::cli;
+  if (argc > 1 && (std::string_view(argv[1]) == "compare" || std::string_view(argv[1]) == "bench"))
+    return run_compare_program(argv);
   CLI::App app{"riskpath: risk-avoidance paths for ground vehicles (Xie et al., Drones 2025)"};
   app.set_version_flag("--version", std::string("riskpath ") + RISKPATH_VERSION);
   app.require_subcommand(1);
-  const std::vector<Command> commands = {add_plan(app), add_evaluate(app), add_plot(app), add_simulate(app),
-                                         add_compare(app)};
-
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    return app.exit(e);
-  }
-  try {
-    for (const Command& command : commands)
-      if (command.app->parsed()) return command.run();
-    return exit_error;
-  } catch (const std::exception& e) {
-    std::cerr << "riskpath: error: " << one_line(e.what()) << '\n';
-    return exit_error;
-  }
+  app.footer("Also: riskpath compare ... and riskpath bench ... (see riskpath compare --help, riskpath bench --help)");
+  const std::vector<Command> commands = {add_plan(app), add_evaluate(app), add_plot(app), add_simulate(app)};
+  return run_commands(app, commands, argc, argv);
 }

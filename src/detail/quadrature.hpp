@@ -36,24 +36,33 @@ double gk15(const F& f, double a, double b) {
 }
 
 namespace impl {
+/// At most this many bisections per integral (each costs two 15-point rules): bounds the work on
+/// integrands that never meet the tolerance (issue #7: a NaN integrand used to bisect 2^30 times).
+constexpr int max_bisections = 20000;
+
 template <class F>
-double refine(const F& f, double a, double b, double whole, double tol, int depth) {
+double refine(const F& f, double a, double b, double whole, double tol, int depth, int& budget) {
   const double m = 0.5 * (a + b);
   const double left = gk15(f, a, m);
   const double right = gk15(f, m, b);
   // The halves are far more accurate than the whole, so their difference estimates the whole's error.
-  if (depth <= 0 || std::abs(whole - (left + right)) <= tol) return left + right;
-  return refine(f, a, m, left, 0.5 * tol, depth - 1) + refine(f, m, b, right, 0.5 * tol, depth - 1);
+  // A non-finite estimate cannot improve by bisection: it is returned as it is.
+  if (depth <= 0 || --budget <= 0 || !std::isfinite(left + right) || std::abs(whole - (left + right)) <= tol)
+    return left + right;
+  return refine(f, a, m, left, 0.5 * tol, depth - 1, budget) + refine(f, m, b, right, 0.5 * tol, depth - 1, budget);
 }
 }  // namespace impl
 
 /// Integral of f over [a, b] by adaptive 15-point Gauss-Kronrod: a piece is accepted when its two
 /// halves agree with it within the tolerance (rel_tol relative to the first estimate of the
-/// whole, or abs_tol), then their sum is taken; at most `max_depth` bisections deep.
+/// whole, or abs_tol), then their sum is taken; at most `max_depth` bisections deep and
+/// impl::max_bisections in all. A non-finite integrand gives a non-finite result, quickly.
 template <class F>
 double integrate(const F& f, double a, double b, double rel_tol = 1e-12, double abs_tol = 0.0, int max_depth = 30) {
   const double whole = gk15(f, a, b);
-  return impl::refine(f, a, b, whole, std::max(abs_tol, rel_tol * std::abs(whole)), max_depth);
+  if (!std::isfinite(whole)) return whole;
+  int budget = impl::max_bisections;
+  return impl::refine(f, a, b, whole, std::max(abs_tol, rel_tol * std::abs(whole)), max_depth, budget);
 }
 
 }  // namespace riskpath::detail

@@ -1,0 +1,5 @@
+﻿%YAML 1.2
+---
+start: !!str [0, 0]
+...
+--- second document

@@ -1,0 +1,48 @@
+// libFuzzer target: the scenario parser on arbitrary bytes. parse_scenario must return a Scenario
+// or throw riskpath::Error; any other exception (it escapes and aborts), a crash, a sanitizer
+// report or a hang is a bug. A parsed scenario must pass its own validation again and hold no
+// non-finite number in its planning problem.
+
+#include <cmath>
+#include <cstdint>
+#include <cstdlib>
+#include <cstdio>
+#include <string_view>
+
+#include "riskpath/error.hpp"
+#include "riskpath/planner.hpp"
+#include "riskpath/scenario.hpp"
+
+namespace {
+
+void require(bool ok, const char* what) {
+  if (!ok) {
+    std::fprintf(stderr, "fuzz_scenario: %s\n", what);
+    std::abort();
+  }
+}
+
+}  // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  const std::string_view text(reinterpret_cast<const char*>(data), size);
+  riskpath::Scenario s;
+  try {
+    s = riskpath::parse_scenario(text, "<fuzz>");
+  } catch (const riskpath::Error&) {
+    return 0;  // the one documented failure
+  }
+  const riskpath::PlanningProblem& p = s.problem;
+  for (double v : {p.risk.position.x, p.risk.position.y, p.risk.peak, p.risk.decay, p.vehicle.wheelbase_m,
+                   p.vehicle.speed_mps, p.vehicle.radius_m, p.vehicle.max_heading_rad, p.vehicle.max_lateral_accel_mps2})
+    require(std::isfinite(v), "a parsed scenario holds a non-finite number");
+  try {
+    riskpath::validate(p);
+    riskpath::validate(s.optimizer);
+  } catch (const riskpath::Error&) {
+    require(false, "a parsed scenario fails its own validation");
+  }
+  require(std::isfinite(riskpath::max_curvature(p.vehicle)) && riskpath::max_curvature(p.vehicle) > 0.0,
+          "k_max of a parsed vehicle is not a positive finite number");
+  return 0;
+}

@@ -1,0 +1,270 @@
+// Randomized property sweep (issue #7, docs/reliability.md): random valid scenarios, each planned
+// and independently re-checked. `riskpath_sweep --count N --seed S [--start I] [--iga-share P]
+// [--verbose]`; scenario i of seed S is the same on every machine, so a failure is reproduced by
+// `--seed S --start i --count 1`. Exits 1 on any violation and prints the failing scenario as YAML.
+//
+// Per scenario: the YAML goes through parse_scenario (so the parser and the frame transform are
+// exercised too); a scenario validate() rejects must fail with riskpath::Error and is counted as
+// rejected. Otherwise it is planned (the default `fast`, or `iga` at a small budget for a share),
+// and then:
+//  - planned: 20001 samples per quintic: |k| <= k_max (1 + 1e-9), |heading| <= limit (1 + 1e-9),
+//    distance > R_V; the control points ordered and h within the corridor; the reported exact
+//    extrema agree with the samples (never less extreme than them); the risk agrees with an
+//    independent composite Simpson integral within 1e-6 relative; every metric finite;
+//  - infeasible: at least one reason, and violations in the evaluation;
+//  - both: the result JSON (plan_to_json) holds no null (a NaN or infinity) and no non-finite
+//    number; a plan takes less than 10 s; 1 in 50 is planned twice and must be bit-identical.
+
+#include <chrono>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <exception>
+#include <numbers>
+#include <random>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include "riskpath/avoidance_path.hpp"
+#include "riskpath/error.hpp"
+#include "riskpath/planner.hpp"
+#include "riskpath/result_io.hpp"
+#include "riskpath/scenario.hpp"
+
+namespace {
+
+using namespace riskpath;
+constexpr double deg = std::numbers::pi / 180.0;
+constexpr int samples = 20000;  // intervals per quintic: 20001 samples
+constexpr double max_plan_ms = 10000.0;
+
+struct Options {
+  std::uint64_t count = 10000;
+  std::uint64_t seed = 1;
+  std::uint64_t start = 0;
+  double iga_share = 0.15;
+  bool verbose = false;
+};
+
+class Draw {
+ public:
+  explicit Draw(std::uint64_t seed) : engine_(seed) {}
+  double uniform(double lo, double hi) { return lo + (hi - lo) * (static_cast<double>(engine_() >> 11) * 0x1.0p-53); }
+  double log_uniform(double lo, double hi) { return std::exp(uniform(std::log(lo), std::log(hi))); }
+  bool chance(double p) { return uniform(0.0, 1.0) < p; }
+  int integer(int lo, int hi) { return lo + static_cast<int>(uniform(0.0, 1.0) * (hi - lo + 1)); }
+  std::uint64_t bits() { return engine_(); }
+
+ private:
+  std::mt19937_64 engine_;
+};
+
+/// Random scenario i of `seed`, as YAML text. The risk is drawn in the path frame and written in
+/// the user's frame (random start and heading).
+std::string random_scenario(std::uint64_t seed, std::uint64_t i, double iga_share) {
+  Draw d(seed * 0x9E3779B97F4A7C15ull + i);
+  const double sx = d.uniform(-1000, 1000), sy = d.uniform(-1000, 1000);
+  const double heading = d.chance(0.3) ? 0.0 : d.uniform(-360, 360);
+  const double rx = d.chance(0.05) ? d.uniform(-5, 0.5) : d.log_uniform(0.5, 80.0);  // a few behind/abreast
+  const double ry = d.chance(0.3) ? 0.0 : d.uniform(-15, 15);
+  const double c = std::cos(heading * deg), s = std::sin(heading * deg);
+  std::string y = fmt::format("frame: local\nstart: [{:.17g}, {:.17g}]\nheading_deg: {:.17g}\n", sx, sy, heading);
+  y += fmt::format("risks:\n  - position: [{:.17g}, {:.17g}]\n    peak: {:.17g}\n    decay: {:.17g}\n",
+                   sx + c * rx - s * ry, sy + s * rx + c * ry, d.log_uniform(0.01, 10.0), d.log_uniform(0.001, 1.0));
+  y += fmt::format("risk_distance: {}\n", d.chance(0.5) ? "edge" : "center");
+  if (d.chance(0.3)) {
+    const double left = d.chance(0.15) ? 0.0 : d.uniform(0.0, 15.0);
+    const double right = d.chance(0.15) ? 0.0 : d.uniform(0.0, 15.0);
+    y += fmt::format("corridor: {{left_m: {:.17g}, right_m: {:.17g}}}\n", left, right);
+  }
+  y += fmt::format("vehicle:\n  wheelbase_m: {:.17g}\n", d.uniform(0.5, 6.0));
+  if (d.chance(0.5)) {
+    y += fmt::format("  max_lateral_accel_g: {:.17g}\n", d.uniform(0.05, 1.0));
+    if (d.chance(0.3)) y += "  gravity_mps2: 10\n";
+  } else {
+    y += fmt::format("  max_lateral_accel_mps2: {:.17g}\n", d.uniform(0.5, 10.0));
+  }
+  y += fmt::format("  speed_mps: {:.17g}\n  radius_m: {:.17g}\n", d.log_uniform(0.5, 25.0), d.log_uniform(0.2, 5.0));
+  if (d.chance(0.6)) y += fmt::format("  max_heading_deg: {:.17g}\n", d.uniform(5.0, 85.0));
+  if (d.chance(0.5)) y += fmt::format("  curvature_model: {}\n", d.chance(0.5) ? "paper" : "lateral_accel");
+  if (d.chance(0.4)) y += fmt::format("  max_steer_deg: {:.17g}\n", d.uniform(2.0, 85.0));
+  if (d.chance(0.1)) y += fmt::format("  max_curvature: {:.17g}\n", d.log_uniform(0.005, 2.0));
+  const std::uint64_t plan_seed = d.bits() >> 1;
+  if (d.chance(iga_share)) {
+    y += fmt::format("optimizer: {{algorithm: iga, population: {}, generations: {}, seed: {}}}\n", d.integer(4, 30),
+                     d.integer(1, 30), plan_seed);
+  } else {
+    y += fmt::format("optimizer: {{seed: {}}}\n", plan_seed);
+  }
+  return y;
+}
+
+/// Composite Simpson over u of P_risk(B(u)) |B'(u)| for one quintic.
+double simpson_risk(const BezierCurve& q, const PlanningProblem& p) {
+  const double scale =
+      p.risk.peak * (p.risk_distance == RiskDistance::edge ? std::exp(p.risk.decay * p.vehicle.radius_m) : 1.0);
+  const auto f = [&](double u) {
+    return scale * std::exp(-p.risk.decay * distance(q.point(u), p.risk.position)) * q.speed(u);
+  };
+  double sum = f(0.0) + f(1.0);
+  for (int i = 1; i < samples; ++i) sum += (i % 2 ? 4.0 : 2.0) * f(static_cast<double>(i) / samples);
+  return sum / (3.0 * samples);
+}
+
+/// Every problem with the JSON: nulls (non-finite numbers) and non-finite floats, by path.
+void check_json(const nlohmann::json& j, const std::string& at, std::vector<std::string>& problems) {
+  // null stands for a non-finite number, except in the history, where it marks a generation
+  // without a feasible candidate (README, result keys).
+  if (j.is_null() && at.rfind(".optimizer.history[", 0) != 0) problems.push_back(fmt::format("result JSON: null at {}", at));
+  if (j.is_number_float() && !std::isfinite(j.get<double>())) problems.push_back(fmt::format("result JSON: non-finite at {}", at));
+  if (j.is_object())
+    for (const auto& [key, value] : j.items()) check_json(value, at + "." + key, problems);
+  if (j.is_array()) {
+    std::size_t k = 0;
+    for (const auto& value : j) {
+      // Waypoint arrays are long: check every element, name only the index.
+      check_json(value, fmt::format("{}[{}]", at, k++), problems);
+    }
+  }
+}
+
+std::vector<std::string> check_plan(const Scenario& sc, const PlanResult& r) {
+  std::vector<std::string> bad;
+  const PlanningProblem& p = sc.problem;
+  const Vehicle& v = p.vehicle;
+  const double k_max = max_curvature(v);
+  if (!(r.runtime_ms < max_plan_ms)) bad.push_back(fmt::format("plan took {} ms", r.runtime_ms));
+  if (r.status == PlanStatus::infeasible) {
+    if (r.reasons.empty()) bad.push_back("infeasible without reasons");
+    if (r.evaluation.violations.empty()) bad.push_back("infeasible, yet the evaluation has no violations");
+  } else {
+    const PathMetrics& m = r.evaluation.metrics;
+    if (!r.reasons.empty()) bad.push_back("planned, with reasons");
+    for (double x : {m.risk, m.length_m, m.travel_time_s, m.max_curvature, m.max_lateral_accel_mps2, m.max_heading_rad,
+                     m.min_distance_m})
+      if (!std::isfinite(x)) bad.push_back("planned, with a non-finite metric");
+    const AvoidanceParams& a = r.params;
+    const double x5 = p.risk.position.x;
+    if (!(0.0 < a.x1 && a.x1 < a.x2 && a.x3 < a.x4 && a.x4 < x5))
+      bad.push_back(fmt::format("control points out of order: x1 {} x2 {} x3 {} x4 {} x5 {}", a.x1, a.x2, a.x3, a.x4, x5));
+    if (p.corridor && !(a.h <= p.corridor->left_m && -a.h <= p.corridor->right_m))
+      bad.push_back(fmt::format("h {} outside the corridor [-{}, {}]", a.h, p.corridor->right_m, p.corridor->left_m));
+    const AvoidancePath path({0.0, x5}, a);
+    double dense_k = 0.0, dense_heading = 0.0, dense_d = INFINITY, risk = 0.0;
+    for (const BezierCurve* q : {&path.first(), &path.second()}) {
+      for (int i = 0; i <= samples; ++i) {
+        const double u = static_cast<double>(i) / samples;
+        dense_k = std::max(dense_k, std::abs(q->curvature(u)));
+        dense_heading = std::max(dense_heading, std::abs(q->heading(u)));
+        dense_d = std::min(dense_d, distance(q->point(u), p.risk.position));
+      }
+      risk += simpson_risk(*q, p);
+    }
+    if (!(dense_k <= k_max * (1 + 1e-9))) bad.push_back(fmt::format("dense max |k| {:.17g} > k_max {:.17g}", dense_k, k_max));
+    if (!(dense_heading <= v.max_heading_rad * (1 + 1e-9)))
+      bad.push_back(fmt::format("dense max heading {:.17g} > limit {:.17g} rad", dense_heading, v.max_heading_rad));
+    if (!(dense_d > v.radius_m)) bad.push_back(fmt::format("dense min distance {:.17g} <= R_V {:.17g}", dense_d, v.radius_m));
+    if (!(dense_k <= m.max_curvature * (1 + 1e-9) + 1e-12))
+      bad.push_back(fmt::format("reported max |k| {:.17g} below the dense {:.17g}", m.max_curvature, dense_k));
+    if (!(dense_heading <= m.max_heading_rad * (1 + 1e-9) + 1e-12))
+      bad.push_back(fmt::format("reported max heading {:.17g} below the dense {:.17g}", m.max_heading_rad, dense_heading));
+    if (!(dense_d >= m.min_distance_m * (1 - 1e-9) - 1e-12))
+      bad.push_back(fmt::format("reported min distance {:.17g} above the dense {:.17g}", m.min_distance_m, dense_d));
+    if (!(std::abs(risk - m.risk) <= 1e-6 * std::abs(risk)))
+      bad.push_back(fmt::format("risk {:.17g}, independent Simpson integral {:.17g}", m.risk, risk));
+  }
+  check_json(plan_to_json(sc, r, OutputOptions{0.25}), "", bad);
+  return bad;
+}
+
+bool same(const PlanResult& a, const PlanResult& b) {
+  return a.status == b.status && a.params.x1 == b.params.x1 && a.params.x2 == b.params.x2 && a.params.x3 == b.params.x3 &&
+         a.params.x4 == b.params.x4 && a.params.h == b.params.h &&
+         a.evaluation.metrics.risk == b.evaluation.metrics.risk && a.optimizer.evaluations == b.optimizer.evaluations;
+}
+
+int usage(const char* why) {
+  std::fprintf(stderr, "riskpath_sweep: %s\nusage: riskpath_sweep [--count N] [--seed S] [--start I] [--iga-share P] [--verbose]\n", why);
+  return 2;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  Options o;
+  for (int k = 1; k < argc; ++k) {
+    const std::string_view a = argv[k];
+    const auto value = [&]() -> const char* { return k + 1 < argc ? argv[++k] : nullptr; };
+    const char* v = nullptr;
+    if (a == "--verbose") {
+      o.verbose = true;
+      continue;
+    }
+    if (a != "--count" && a != "--seed" && a != "--start" && a != "--iga-share") return usage("unknown option");
+    if (!(v = value())) return usage("missing value");
+    char* end = nullptr;
+    if (a == "--iga-share") {
+      o.iga_share = std::strtod(v, &end);
+    } else {
+      const std::uint64_t n = std::strtoull(v, &end, 10);
+      (a == "--count" ? o.count : a == "--seed" ? o.seed : o.start) = n;
+    }
+    if (!end || *end != '\0') return usage("not a number");
+  }
+
+  const auto t0 = std::chrono::steady_clock::now();
+  std::uint64_t planned = 0, infeasible = 0, rejected = 0, iga = 0, failures = 0, repeats = 0;
+  double slowest_ms = 0.0;
+  for (std::uint64_t i = o.start; i < o.start + o.count; ++i) {
+    const std::string yaml = random_scenario(o.seed, i, o.iga_share);
+    std::vector<std::string> bad;
+    try {
+      Scenario sc;
+      try {
+        sc = parse_scenario(yaml, fmt::format("sweep-{}-{}", o.seed, i));
+      } catch (const Error& e) {
+        ++rejected;  // validate() rejects it (risk behind, too close, ...): the documented Error
+        if (o.verbose) std::fprintf(stderr, "scenario %llu rejected: %s\n", static_cast<unsigned long long>(i), e.what());
+        continue;
+      }
+      if (sc.optimizer.algorithm == Algorithm::iga) ++iga;
+      const PlanResult r = plan(sc.problem, sc.optimizer);
+      slowest_ms = std::max(slowest_ms, r.runtime_ms);
+      (r.status == PlanStatus::planned ? planned : infeasible) += 1;
+      bad = check_plan(sc, r);
+      if (i % 50 == 0) {
+        ++repeats;
+        if (!same(r, plan(sc.problem, sc.optimizer))) bad.push_back("the same seed planned twice differs");
+      }
+    } catch (const std::exception& e) {
+      bad.push_back(fmt::format("exception: {}", e.what()));
+    } catch (...) {
+      bad.push_back("unknown exception");
+    }
+    if (!bad.empty()) {
+      ++failures;
+      std::printf("VIOLATION in scenario %llu of seed %llu (riskpath_sweep --seed %llu --start %llu --count 1):\n",
+                  static_cast<unsigned long long>(i), static_cast<unsigned long long>(o.seed),
+                  static_cast<unsigned long long>(o.seed), static_cast<unsigned long long>(i));
+      for (const std::string& b : bad) std::printf("  - %s\n", b.c_str());
+      std::printf("--- scenario YAML ---\n%s---\n", yaml.c_str());
+      std::fflush(stdout);
+      if (failures >= 20) break;
+    }
+  }
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  std::printf(
+      "riskpath_sweep: seed %llu, scenarios %llu..%llu: %llu planned, %llu infeasible (with reasons), %llu rejected by "
+      "validation; %llu with iga; %llu re-planned for determinism; slowest plan %.1f ms; %.1f s; %llu violations\n",
+      static_cast<unsigned long long>(o.seed), static_cast<unsigned long long>(o.start),
+      static_cast<unsigned long long>(o.start + o.count - 1), static_cast<unsigned long long>(planned),
+      static_cast<unsigned long long>(infeasible), static_cast<unsigned long long>(rejected),
+      static_cast<unsigned long long>(iga), static_cast<unsigned long long>(repeats), slowest_ms, seconds,
+      static_cast<unsigned long long>(failures));
+  return failures == 0 ? 0 : 1;
+}

@@ -1,0 +1,184 @@
+// Reliability (issue #7, docs/reliability.md): regression tests for what fuzzing and the property
+// sweep found, and the caps that bound every plan's work.
+
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <numbers>
+#include <string>
+
+#include "detail/quadrature.hpp"
+#include "riskpath/error.hpp"
+#include "riskpath/fitness.hpp"
+#include "riskpath/iga.hpp"
+#include "riskpath/planner.hpp"
+#include "riskpath/scenario.hpp"
+
+namespace riskpath {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+const std::string minimal = R"yaml(
+start: [0, 0]
+risks:
+  - position: [10, 0]
+    peak: 1.0
+    decay: 0.02
+vehicle:
+  wheelbase_m: 3.0
+  max_lateral_accel_g: 0.4
+  speed_mps: 4.0
+  radius_m: 2.7
+)yaml";
+
+/// `text` with the first `from` replaced by `to` (which must exist).
+std::string edit_free(std::string text, const std::string& from, const std::string& to) {
+  const auto at = text.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  if (at != std::string::npos) text.replace(at, from.size(), to);
+  return text;
+}
+
+void expect_error(const std::string& yaml, const std::string& needle) {
+  try {
+    parse_scenario(yaml);
+    ADD_FAILURE() << "no error for:\n" << yaml;
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
+  }
+}
+
+// fuzz_evaluate, timeout: a risk 1e251 m aside with R_V = 5e18 m made the field A exp(alpha R_V) = inf
+// and the integrand inf * 0 = NaN, on which the adaptive quadrature bisected 2^30 times (a hang).
+TEST(ReliabilityTest, FuzzTimeoutHugeRadiusIsRejected) {
+  PlanningProblem p;
+  p.risk = {{59.64614259685959, -9.5272457962536129e+251}, 0.26812890753533691, 0.40151584458299799};
+  p.vehicle.wheelbase_m = 4.2570760723410341;
+  p.vehicle.max_lateral_accel_mps2 = 6.9442199490482857;
+  p.vehicle.speed_mps = 6.712950301214879;
+  p.vehicle.radius_m = 5.0183274233760727e+18;
+  p.vehicle.max_heading_rad = 1.3558823529411765;
+  p.vehicle.max_steer_rad = 0.36743810916117381;
+  const auto t0 = Clock::now();
+  EXPECT_THROW(Fitness{p}, Error);
+  EXPECT_LT(seconds_since(t0), 1.0);
+}
+
+TEST(ReliabilityTest, QuadratureStopsOnANonFiniteOrRoughIntegrand) {
+  const auto t0 = Clock::now();
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_TRUE(std::isnan(detail::integrate([nan](double) { return nan; }, 0.0, 1.0)));
+  EXPECT_TRUE(std::isnan(detail::integrate([nan](double u) { return u > 0.7 ? nan : 1.0; }, 0.0, 1.0)));
+  EXPECT_TRUE(std::isinf(detail::integrate([](double u) { return u > 0.3 ? INFINITY : 1.0; }, 0.0, 1.0)));
+  // Never within tolerance: a function of pseudo-random sign at every point.
+  const double rough = detail::integrate(
+      [](double u) { return std::sin(1e15 * u) > 0 ? 1.0 : -1.0; }, 0.0, 1.0, 1e-15);
+  EXPECT_TRUE(std::isfinite(rough));
+  EXPECT_LT(seconds_since(t0), 2.0);
+  // Smooth integrands are unaffected.
+  EXPECT_NEAR(detail::integrate([](double u) { return std::exp(u); }, 0.0, 1.0), std::exp(1.0) - 1.0, 1e-13);
+}
+
+TEST(ReliabilityTest, ProblemNumbersAreBounded) {
+  expect_error(minimal + "corridor: {left_m: 1e300, right_m: 1}\n", "corridor.left_m");
+  expect_error(edit_free(minimal, "position: [10, 0]", "position: [1e7, 0]"), "risk.position.x");
+  expect_error(edit_free(minimal, "peak: 1.0", "peak: 1e200"), "risk.peak");
+  expect_error(edit_free(minimal, "decay: 0.02", "decay: 200"), "decay x radius");
+  expect_error(edit_free(minimal, "wheelbase_m: 3.0", "wheelbase_m: 1e7"), "vehicle.wheelbase_m");
+  expect_error(edit_free(minimal, "radius_m: 2.7", "radius_m: 1e300"), "vehicle.radius_m");
+  expect_error(edit_free(minimal, "speed_mps: 4.0", "speed_mps: 1e300"), "curvature limit");
+}
+
+TEST(ReliabilityTest, EvaluateOnHugeParametersReturnsQuickly) {
+  PlanningProblem p;
+  p.risk = {{10, 0}, 1.0, 0.02};
+  const Fitness f(p);
+  const auto t0 = Clock::now();
+  for (const AvoidanceParams& a : {AvoidanceParams{1e300, -1e300, 1e300, -1e300, 1e300},
+                                   AvoidanceParams{1e308, 1e308, 1e308, 1e308, 1e308},
+                                   AvoidanceParams{1, 2, 3, 4, 1e-320}}) {
+    try {
+      const Evaluation e = f.evaluate(a);
+      if (a.h > 1.0) EXPECT_FALSE(e.feasible());
+      EXPECT_FALSE(std::isnan(e.violation));
+    } catch (const Error&) {
+    }
+    const Score s = f.score(Fitness::to_genes(a));
+    EXPECT_FALSE(std::isnan(s.violation));
+  }
+  EXPECT_LT(seconds_since(t0), 2.0);
+}
+
+TEST(ReliabilityTest, WaypointCountIsBounded) {
+  const AvoidancePath path({0.0, 10.0}, {2, 4, 6, 8, 3});
+  EXPECT_THROW(path.sample(1e-9), Error);
+  EXPECT_NO_THROW(path.sample(0.1));
+}
+
+// The caps of validate(IgaParams) (docs/reliability.md): no settings run without end.
+TEST(ReliabilityTest, LargestSettingsAreRejected) {
+  IgaParams p;
+  p.population = max_iga_population + 1;
+  EXPECT_THROW(validate(p), Error);
+  p.population = max_iga_population;
+  p.generations = 1000000;
+  EXPECT_THROW(validate(p), Error);
+  p.time_budget_ms = 1000.0;  // a time budget does not lift the cap
+  EXPECT_THROW(validate(p), Error);
+  // The largest accepted generations at the largest population spend at most the cap.
+  p.time_budget_ms = 0.0;
+  p.generations = static_cast<int>((max_iga_evaluations - max_iga_population) / (max_iga_population / 2));
+  EXPECT_NO_THROW(validate(p));
+  EXPECT_LE(iga_evaluation_count(p), max_iga_evaluations);
+  ++p.generations;
+  EXPECT_THROW(validate(p), Error);
+
+  expect_error(minimal + "optimizer: {algorithm: iga, population: 100000, generations: 1000000}\n",
+               "optimizer.population");
+  expect_error(minimal + "optimizer: {algorithm: iga, population: 5000, generations: 1000000}\n", "evaluations");
+  expect_error(minimal + "optimizer: {population: 4, generations: 1000000, local_evaluations: 1000001}\n",
+               "optimizer.local_evaluations");
+  expect_error(minimal + "optimizer: {population: 100, generations: 1000000}\n", "evaluations");
+  expect_error(minimal + "optimizer: {time_budget_ms: 1e10}\n", "optimizer.time_budget_ms");
+  expect_error(minimal + "optimizer: {time_budget_ms: -1}\n", "optimizer.time_budget_ms");
+}
+
+TEST(ReliabilityTest, LargeAllowedSettingsStopOnTheTimeBudget) {
+  PlanningProblem problem;
+  problem.risk = {{10, 0}, 1.0, 0.02};
+  OptimizerSettings s;
+  s.algorithm = Algorithm::iga;
+  s.iga.population = max_iga_population;
+  s.iga.generations = 3000;
+  s.time_budget_ms = 50.0;
+  const auto t0 = Clock::now();
+  const PlanResult r = plan(problem, s);
+  EXPECT_LT(seconds_since(t0), 5.0);  // one generation of 5000 overshoots the budget a little
+  EXPECT_FALSE(r.converged);
+}
+
+}  // namespace
+}  // namespace riskpath
+
+namespace riskpath {
+namespace {
+
+// riskpath_sweep --seed 1 --start 50: a plan with h = 0 and x3 < x2 runs backwards along the
+// global path (heading pi), yet max_abs_heading found no inflection on the straight line and
+// reported 0, so evaluate called it feasible.
+TEST(ReliabilityTest, SweepStraightPathRunningBackwardsBreaksTheHeadingLimit) {
+  const AvoidancePath path({0.0, 18.8}, {4.437574090078032, 12.978057576347213, 1.7013485668422381, 6.773276546123642, 0.0});
+  EXPECT_DOUBLE_EQ(path.max_abs_heading().value, std::numbers::pi);
+  PlanningProblem p;
+  p.risk = {{18.8, -1.0}, 1.0, 0.02};
+  const Evaluation e = Fitness(p).evaluate(path.params());
+  EXPECT_FALSE(e.feasible());
+}
+
+}  // namespace
+}  // namespace riskpath
