@@ -10,7 +10,7 @@
 set(RISKPATH_SANITIZER_FLAGS -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
 
 if(RISKPATH_SANITIZE)
-  add_compile_options(${RISKPATH_SANITIZER_FLAGS} -g)
+  add_compile_options(${RISKPATH_SANITIZER_FLAGS} -g1)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
@@ -19,7 +19,7 @@ if(RISKPATH_FUZZ)
     message(FATAL_ERROR "RISKPATH_FUZZ=ON needs clang (CC=clang CXX=clang++)")
   endif()
   add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
-                      -fno-sanitize-recover=undefined -g)
+                      -fno-sanitize-recover=undefined -g1)
   add_link_options(-fsanitize=address,undefined)
 endif()
 

@@ -14,6 +14,7 @@ packages=(
   libpagmo-dev           # baseline optimisers
   libnlopt-cxx-dev       # local refinement
   python3-matplotlib python3-numpy  # figures, run by /usr/bin/python3
+  clang libclang-rt-14-dev          # libFuzzer targets (scripts/reliability, docs/reliability.md)
 )
 missing=()
 for p in "${packages[@]}"; do

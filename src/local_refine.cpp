@@ -1,5 +1,8 @@
 #include "riskpath/local_refine.hpp"
 
+#include <array>
+#include <tuple>
+
 #include <nlopt.hpp>
 
 #include "riskpath/error.hpp"
@@ -45,8 +48,14 @@ double objective(const std::vector<double>& x, std::vector<double>&, void* data)
   return s.violation >= 1.0 ? search.worst_objective : s.objective;
 }
 
+struct Constraint {
+  Search* search;
+  std::size_t index;  // into Score::margins
+};
+
 double constraint(const std::vector<double>& x, std::vector<double>&, void* data) {
-  return score_at(*static_cast<Search*>(data), x).margin;
+  const auto& c = *static_cast<Constraint*>(data);
+  return score_at(*c.search, x).margins[c.index];
 }
 
 }  // namespace
@@ -63,7 +72,12 @@ OptimizerResult refine_locally(const ScoreFunction& score, const Bounds& bounds,
   opt.set_lower_bounds(bounds.lower);
   opt.set_upper_bounds(bounds.upper);
   opt.set_min_objective(objective, &search);
-  opt.add_inequality_constraint(constraint, &search, 0.0);
+  // One constraint per limit: each margin is smooth where the maximum of them is not.
+  std::array<Constraint, std::tuple_size_v<decltype(Score::margins)>> constraints;
+  for (std::size_t i = 0; i < constraints.size(); ++i) {
+    constraints[i] = {&search, i};
+    opt.add_inequality_constraint(constraint, &constraints[i], 0.0);
+  }
   opt.set_maxeval(params.max_evaluations);
   opt.set_xtol_rel(params.xtol_rel);
   opt.set_initial_step(std::vector<double>(bounds.dimension(), params.initial_step));

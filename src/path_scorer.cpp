@@ -1,6 +1,7 @@
 #include "detail/path_scorer.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <tuple>
@@ -24,7 +25,7 @@ constexpr double distance_refine_share = 1.05;
 // to it. They sample the curvature only.
 constexpr int ladder_steps = 9;
 constexpr double ladder_ratio = 0.125;
-// Where the curve slows inside (samples of x' below this share of their largest value) it can turn
+// Where the curve slows inside (an interior minimum of x' below this share of its largest value) it can turn
 // sharply between nodes: there the exact, root-based search decides the curvature (when every
 // other limit holds). Where its P2 -> P3 leg runs backwards (x3 < x2) the curvature is also
 // sampled on a uniform grid of this many points before the local maxima are refined.
@@ -152,7 +153,7 @@ Score PathScorer::score(const AvoidanceParams& p) const {
   const double x0 = s_.x_start, x5 = s_.x_mirror;
   const double gaps[] = {p.x1 - x0, p.x2 - p.x1, p.x4 - p.x3, x5 - p.x4};
   const double ordering = ordering_violation(gaps, x5 - x0);
-  if (ordering > 0.0) return {0.0, 1.0 + ordering, 1.0 + ordering};  // behind every ordered candidate
+  if (ordering > 0.0) return {0.0, 1.0 + ordering, 1.0 + ordering, {0.0, 0.0, 0.0, 1.0 + ordering}};  // behind all ordered
   double violation = 0.0;
   if (p.h > s_.h_upper || p.h < s_.h_lower) {
     const double bound = p.h > 0 ? s_.h_upper : -s_.h_lower;
@@ -169,7 +170,8 @@ Score PathScorer::score(const AvoidanceParams& p) const {
   // Samples at the nodes (ascending u): curvature^2, heading ratio |y'| / x' (infinite where
   // x' <= 0: 90 deg or more), squared distance, and the risk integrand.
   double k2[max_nodes];
-  double min_x1 = std::numeric_limits<double>::infinity(), max_x1 = 0.0;
+  double full_x1[max_nodes];  // x' at the risk nodes and the ends, ascending u
+  std::size_t full = 0;
   double max_ratio = 0.0, min_d2 = std::numeric_limits<double>::infinity(), integral = 0.0;
   std::size_t at_ratio = 0, at_d = 0;
   for (std::size_t k = 0; k < count; ++k) {
@@ -180,8 +182,7 @@ Score PathScorer::score(const AvoidanceParams& p) const {
     const double speed2 = x1 * x1 + y1 * y1;
     k2[k] = speed2 > 0.0 ? cross * cross / (speed2 * speed2 * speed2) : (cross == 0.0 ? 0.0 : INFINITY);
     if (n.ladder[k]) continue;
-    min_x1 = std::min(min_x1, x1);
-    max_x1 = std::max(max_x1, x1);
+    full_x1[full++] = x1;
     const double ratio = x1 > 0.0 ? std::abs(y1) / x1 : (y1 == 0.0 && x1 == 0.0 ? 0.0 : INFINITY);
     if (!(ratio <= max_ratio)) max_ratio = ratio, at_ratio = k;
     const double x = b[0] * n.b5[0][k] + b[1] * n.b5[1][k] + b[2] * n.b5[2][k] + b[3] * n.b5[3][k] +
@@ -229,7 +230,13 @@ Score PathScorer::score(const AvoidanceParams& p) const {
   double k = 0.0;
   for (std::size_t i = 0; i < count; ++i) k = std::max(k, k2[i]);
   k = std::sqrt(k);
-  const bool exact = !(min_x1 > speed_dip_share * max_x1);
+  // An interior local minimum of x' far below its largest value: the curve slows inside. (Small
+  // x' at the ends, from a short end leg, is what the end ladders sample.)
+  const double max_x1 = *std::max_element(full_x1, full_x1 + full);
+  bool exact = false;
+  for (std::size_t i = 1; i + 1 < full; ++i)
+    if (full_x1[i] <= full_x1[i - 1] && full_x1[i] <= full_x1[i + 1] && !(full_x1[i] > speed_dip_share * max_x1))
+      exact = true;
   if (!exact && k <= s_.max_curvature) {
     const auto abs_k = [&jet](double u) {
       const Jet j = jet(u);
@@ -265,11 +272,11 @@ Score PathScorer::score(const AvoidanceParams& p) const {
 
   // Q2 mirrors Q1 about the line through the risk: twice Q1's integral.
   const double risk = 2.0 * s_.risk_scale * integral;
-  if (violation > 0.0) return {risk, violation, violation};
   const double min_gap = std::min({gaps[0], gaps[1], gaps[2], gaps[3]});
-  const double margin = std::max({k / s_.max_curvature - 1.0, heading / s_.max_heading_rad - 1.0,
-                                  1.0 - distance / s_.radius_m, -min_gap / (x5 - x0)});
-  return {risk, 0.0, margin};
+  const std::array<double, 4> margins = {k / s_.max_curvature - 1.0, heading / s_.max_heading_rad - 1.0,
+                                         1.0 - distance / s_.radius_m, -min_gap / (x5 - x0)};
+  if (violation > 0.0) return {risk, violation, violation, margins};
+  return {risk, 0.0, *std::max_element(margins.begin(), margins.end()), margins};
 }
 
 }  // namespace riskpath::detail

@@ -172,12 +172,23 @@ namespace {
 // global path (heading pi), yet max_abs_heading found no inflection on the straight line and
 // reported 0, so evaluate called it feasible.
 TEST(ReliabilityTest, SweepStraightPathRunningBackwardsBreaksTheHeadingLimit) {
-  const AvoidancePath path({0.0, 18.8}, {4.437574090078032, 12.978057576347213, 1.7013485668422381, 6.773276546123642, 0.0});
+  const Scenario sc = parse_scenario(R"yaml(
+start: [-138.10474657496161, -401.3858890724224]
+heading_deg: 194.79926768627843
+risks: [{position: [-149.76114331337754, -416.11732519072552], peak: 0.033691251721896437, decay: 0.10468769537451322}]
+risk_distance: center
+corridor: {left_m: 7.8816593615938793, right_m: 0}
+vehicle: {wheelbase_m: 2.6832149737054731, max_lateral_accel_g: 0.96992241662207157, speed_mps: 2.7203662907234625,
+          radius_m: 0.37971327601174848, max_heading_deg: 29.784864632815271}
+optimizer: {seed: 2649784039429439486}
+)yaml");
+  const AvoidanceParams params{4.437574090078032, 12.978057576347213, 1.7013485668422381, 6.773276546123642, 0.0};
+  const Fitness fitness(sc.problem);
+  const AvoidancePath path(fitness.anchor(), params);
   EXPECT_DOUBLE_EQ(path.max_abs_heading().value, std::numbers::pi);
-  PlanningProblem p;
-  p.risk = {{18.8, -1.0}, 1.0, 0.02};
-  const Evaluation e = Fitness(p).evaluate(path.params());
-  EXPECT_FALSE(e.feasible());
+  EXPECT_FALSE(fitness.evaluate(params).feasible());
+  const PlanResult r = plan(sc.problem, sc.optimizer);
+  if (r.status == PlanStatus::planned) EXPECT_LE(r.evaluation.metrics.max_heading_rad, sc.problem.vehicle.max_heading_rad);
 }
 
 }  // namespace

@@ -141,7 +141,7 @@ int run_bench(const BenchArgs& args) {
   }
   table += fastest.is_null()
                ? fmt::format("no pagmo optimiser reached the default planner's median gap ({:.3f}%) within 512000 evaluations\n", target)
-               : fmt::format("fastest pagmo optimiser to the same median gap ({:.3f}%): {} with {} evaluations, {:.1f} ms = {:.0f}x the default planner's median\n",
+               : fmt::format("fastest pagmo optimiser to the same median gap ({:.3f}%): {} with {} evaluations, {:.1f} ms = {:.2f}x the default planner's median\n",
                              target, fastest["algorithm"].get<std::string>(), fastest["budget"].get<std::int64_t>(),
                              fastest["median_time_ms"].get<double>(), result["pagmo_time_ratio"].get<double>());
   if (!args.out.empty()) write_file_atomic(args.out, result.dump(2) + "\n");

@@ -152,9 +152,17 @@ void log(const CommonArgs& args, const std::string& line) { cli::log(args.quiet,
 struct PlanOverrides {
   std::optional<std::uint64_t> seed;
   std::optional<double> time_budget_ms;
+  std::optional<Algorithm> algorithm;  // the other algorithm keeps its own default sizes
   void apply(OptimizerSettings& settings) const {
     if (seed) settings.iga.seed = *seed;
     if (time_budget_ms) settings.time_budget_ms = *time_budget_ms;
+    if (algorithm && *algorithm != settings.algorithm) {
+      const IgaParams defaults;
+      settings.iga.population = defaults.population;
+      settings.iga.generations = defaults.generations;
+      settings.fast = FastParams{};
+      settings.algorithm = *algorithm;
+    }
   }
 };
 
@@ -284,6 +292,7 @@ Command add_plan(CLI::App& app) {
     CommonArgs common;
     std::uint64_t seed = 0;
     double time_budget_ms = 0.0;
+    std::string algorithm;
     std::string out_dir;
     unsigned threads = std::max(1u, std::thread::hardware_concurrency());
   };
@@ -294,12 +303,16 @@ Command add_plan(CLI::App& app) {
   CLI::Option* seed = command->add_option("--seed", o->seed, "Random seed (overrides optimizer.seed)");
   CLI::Option* budget =
       command->add_option("--time-budget-ms", o->time_budget_ms, "Anytime planning: best feasible path within this time");
+  CLI::Option* algorithm =
+      command->add_option("--algorithm", o->algorithm, "fast (default planner) or iga (the paper's); overrides optimizer.algorithm")
+          ->check(CLI::IsMember({"fast", "iga"}));
   command->add_option("--out-dir", o->out_dir, "Batch: write one result JSON per scenario here");
   command->add_option("--threads", o->threads, "Batch: threads (default: all cores)")->capture_default_str();
-  return {command, [o, seed, budget] {
+  return {command, [o, seed, budget, algorithm] {
             PlanOverrides overrides;
             if (seed->count()) overrides.seed = o->seed;
             if (budget->count()) overrides.time_budget_ms = o->time_budget_ms;
+            if (algorithm->count()) overrides.algorithm = o->algorithm == "fast" ? Algorithm::fast : Algorithm::iga;
             const std::filesystem::path source = o->common.scenario;
             const bool batch = std::filesystem::is_directory(source) || source.extension() == ".list";
             return batch ? run_batch(o->common, overrides, o->out_dir, o->threads) : run_plan(o->common, overrides);

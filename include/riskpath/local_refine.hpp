@@ -1,6 +1,6 @@
 #pragma once
 // Local refinement of a candidate: NLopt's COBYLA (derivative-free, constraint-following) on a
-// score function, with the score's signed margin as its one inequality constraint.
+// score function, with the score's per-limit margins as its inequality constraints.
 
 #include <cstdint>
 #include <vector>

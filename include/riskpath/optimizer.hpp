@@ -1,6 +1,7 @@
 #pragma once
 // What every optimiser sees: a score function over a box of genes, and what it returns.
 
+#include <array>
 #include <cstdint>
 #include <functional>
 #include <vector>
@@ -15,6 +16,10 @@ struct Score {
   /// (e.g. COBYLA): the violation where infeasible, <= 0 (how close the nearest limit is, as a
   /// share of it) where feasible.
   double margin = 0.0;
+  /// Per-limit signed margins, each <= 0 inside its limit, for optimisers that follow several
+  /// constraints (all 0 where a score function gives none). For the avoidance path: curvature,
+  /// heading, clearance and control-point ordering, as shares of their limits.
+  std::array<double, 4> margins{};
   bool feasible() const { return violation == 0.0; }
 };
 

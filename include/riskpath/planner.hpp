@@ -19,7 +19,7 @@ enum class Algorithm {
 
 /// The default planner's budget; its GA operators, seed and local radius come from `iga`.
 struct FastParams {
-  int population = 40;            ///< GA stage population, [4, 100000]; default 40
+  int population = 40;            ///< GA stage population, [4, max_iga_population = 5000]; default 40
   int generations = 30;           ///< GA stage generations, [1, 1000000]; default 30
   LocalRefineParams local;        ///< COBYLA stage (default 200 evaluations from a 0.02 m step)
 };
