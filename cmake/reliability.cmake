@@ -44,5 +44,5 @@ function(riskpath_add_sweep)
   target_include_directories(riskpath_sweep PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
   target_compile_options(riskpath_sweep PRIVATE -Wall -Wextra -Wpedantic)
   add_test(NAME PropertySweep COMMAND riskpath_sweep --count ${RISKPATH_SWEEP_COUNT} --seed 1)
-  set_tests_properties(PropertySweep PROPERTIES TIMEOUT 1200)
+  set_tests_properties(PropertySweep PROPERTIES TIMEOUT 1200 COST 1000)  # long: start it first
 endfunction()
