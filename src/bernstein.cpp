@@ -109,22 +109,6 @@ void isolate(const Piece& p, double lo, double hi, RootSearch& search) {
 
 }  // namespace
 
-double bernstein_value(const Bernstein& c, double u) {
-  // de Casteljau with a small fixed buffer for the degrees used here.
-  double work[32];
-  const std::size_t n = c.size();
-  if (n > 32) {
-    Bernstein w = c;
-    for (std::size_t level = 1; level < n; ++level)
-      for (std::size_t i = 0; i + level < n; ++i) w[i] = (1.0 - u) * w[i] + u * w[i + 1];
-    return w[0];
-  }
-  std::copy(c.begin(), c.end(), work);
-  for (std::size_t level = 1; level < n; ++level)
-    for (std::size_t i = 0; i + level < n; ++i) work[i] = (1.0 - u) * work[i] + u * work[i + 1];
-  return work[0];
-}
-
 Bernstein bernstein_derivative(const Bernstein& c) {
   const int n = static_cast<int>(c.size()) - 1;
   if (n <= 0) return {0.0};

@@ -10,8 +10,6 @@ namespace riskpath::detail {
 /// p(u) = sum_i c[i] C(n,i) (1-u)^(n-i) u^i, n = c.size() - 1.
 using Bernstein = std::vector<double>;
 
-/// p(u) by de Casteljau's algorithm.
-double bernstein_value(const Bernstein& c, double u);
 /// p'(u) in Bernstein form (degree n-1); the derivative of a constant is {0}.
 Bernstein bernstein_derivative(const Bernstein& c);
 /// p q in Bernstein form (degree m + n).
