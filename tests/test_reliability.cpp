@@ -91,7 +91,8 @@ TEST(ReliabilityTest, ProblemNumbersAreBounded) {
   expect_error(edit_free(minimal, "decay: 0.02", "decay: 200"), "decay x radius");
   expect_error(edit_free(minimal, "wheelbase_m: 3.0", "wheelbase_m: 1e7"), "vehicle.wheelbase_m");
   expect_error(edit_free(minimal, "radius_m: 2.7", "radius_m: 1e300"), "vehicle.radius_m");
-  expect_error(edit_free(minimal, "speed_mps: 4.0", "speed_mps: 1e300"), "curvature limit");
+  expect_error(edit_free(minimal, "speed_mps: 4.0", "speed_mps: 1e300"), "vehicle.speed_mps");
+  expect_error(edit_free(minimal, "speed_mps: 4.0", "speed_mps: 5.4323092248661565e-312"), "vehicle.speed_mps");
 }
 
 TEST(ReliabilityTest, EvaluateOnHugeParametersReturnsQuickly) {

@@ -80,6 +80,10 @@ TEST(VehicleTest, RejectsNonsense) {
   Vehicle v;
   v.speed_mps = 0.0;
   expect_error(v, "speed_mps");
+  v.speed_mps = 5.4323092248661565e-312;  // fuzz_evaluate: made the travel time infinite
+  expect_error(v, "speed_mps");
+  v.speed_mps = 1e4;
+  expect_error(v, "speed_mps");
   v = {};
   v.wheelbase_m = -3.0;
   expect_error(v, "wheelbase_m");

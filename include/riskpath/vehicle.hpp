@@ -13,12 +13,14 @@ enum class CurvatureModel {
 };
 
 constexpr double standard_gravity_mps2 = 9.80665;
+constexpr double min_speed_mps = 1e-3;  ///< slowest speed accepted, m/s
+constexpr double max_speed_mps = 1e3;   ///< fastest speed accepted, m/s
 
 /// A vehicle's parameters. SI units; plain struct with defaults (the paper's §6 vehicle, g = 9.80665).
 struct Vehicle {
   double wheelbase_m = 3.0;  ///< L, m, > 0; default 3.0
   double max_lateral_accel_mps2 = 0.4 * standard_gravity_mps2;  ///< a_y,max, m/s^2, > 0; default 0.4 g
-  double speed_mps = 4.0;  ///< v during the avoidance, m/s, > 0; default 4.0
+  double speed_mps = 4.0;  ///< v during the avoidance, m/s, [1e-3, 1e3]; default 4.0
   double radius_m = 2.7;   ///< R_V, equivalent-circle radius, m, > 0; default 2.7
   double max_heading_rad = std::numbers::pi / 4;  ///< heading limit, rad, in (0, pi/2); default 45 deg
   CurvatureModel curvature_model = CurvatureModel::lateral_accel;  ///< default lateral_accel
