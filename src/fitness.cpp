@@ -84,8 +84,8 @@ std::string Violation::describe() const {
   if (limit == "min_distance")
     return fmt::format("min distance to the risk centre {:.6g} <= vehicle radius {:.6g} m", value, bound);
   if (limit == "ordering")
-    return fmt::format("control points out of order: x0 < x1 < x2 and x3 < x4 < x5 need every gap > 0, smallest "
-                       "gap {:.6g} m", value);
+    return fmt::format("control points out of order: x0 < x1 < x2 and x3 < x4 < x5 need every gap > {:.3g} m "
+                       "(1e-9 of x5 - x0), smallest gap {:.6g} m", bound, value);
   if (limit == "corridor") return fmt::format("lateral offset |h| {:.6g} > corridor {:.6g} m", value, bound);
   return fmt::format("{} {:.6g} breaks {:.6g}", limit, value, bound);
 }
@@ -141,7 +141,8 @@ double check_limits(const Fitness& fitness, const AvoidancePath& path, PathMetri
   // Fit4: x0 < x1 < x2 and x3 < x4 < x5.
   const double gaps[] = {p.x1 - a.x_start, p.x2 - p.x1, p.x4 - p.x3, a.x_mirror - p.x4};
   const double ordering = detail::ordering_violation(gaps, a.x_mirror - a.x_start);
-  if (ordering > 0.0) broken("ordering", *std::min_element(std::begin(gaps), std::end(gaps)), 0.0);
+  if (ordering > 0.0)
+    broken("ordering", *std::min_element(std::begin(gaps), std::end(gaps)), detail::min_gap_share * (a.x_mirror - a.x_start));
   graded += ordering;
 
   const Bounds& b = fitness.bounds();

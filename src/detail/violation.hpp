@@ -18,12 +18,17 @@ inline double excess(double value, double bound) {
   return value > bound ? value / bound - 1.0 + boundary_violation : 0.0;
 }
 
-/// Fit4 (x0 < x1 < x2 and x3 < x4 < x5) as a graded violation: the gaps that are not > 0,
-/// relative to x5 - x0.
+/// The shortest control leg Fit4 accepts, as a share of x5 - x0: a shorter end leg makes the
+/// curvature spike at u within ~1e-10 of an end, below what double-precision u resolves (fuzzing
+/// found a 1e-152 m leg whose spike the exact search could not see).
+constexpr double min_gap_share = 1e-9;
+
+/// Fit4 (x0 < x1 < x2 and x3 < x4 < x5) as a graded violation: the gaps that are not above
+/// min_gap_share (x5 - x0), relative to x5 - x0.
 inline double ordering_violation(const double (&gaps)[4], double scale) {
   double v = 0.0;
   for (double g : gaps)
-    if (!(g > 0.0)) v += (std::isnan(g) ? 1.0 : -g / scale) + boundary_violation;
+    if (!(g > min_gap_share * scale)) v += (std::isnan(g) ? 1.0 : min_gap_share - g / scale) + boundary_violation;
   return v;
 }
 
