@@ -149,7 +149,7 @@ double check_limits(const Fitness& fitness, const AvoidancePath& path, PathMetri
   if (p.h > b.upper[4] || p.h < b.lower[4]) {
     const double bound = p.h > 0 ? b.upper[4] : -b.lower[4];
     broken("corridor", std::abs(p.h), bound);
-    graded += detail::excess(std::abs(p.h), std::max(bound, 1e-9));
+    graded += std::max(detail::excess(std::abs(p.h), std::max(bound, 1e-9)), detail::boundary_violation);
   }
 
   m.length_m = path.length();

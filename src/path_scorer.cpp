@@ -157,7 +157,7 @@ Score PathScorer::score(const AvoidanceParams& p) const {
   double violation = 0.0;
   if (p.h > s_.h_upper || p.h < s_.h_lower) {
     const double bound = p.h > 0 ? s_.h_upper : -s_.h_lower;
-    violation += excess(std::abs(p.h), std::max(bound, 1e-9));
+    violation += std::max(excess(std::abs(p.h), std::max(bound, 1e-9)), boundary_violation);
   }
 
   const double b[6] = {x0, p.x1, p.x2, p.x3, p.x4, x5};
