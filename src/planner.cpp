@@ -114,7 +114,10 @@ PlanResult plan(const PlanningProblem& problem, const OptimizerSettings& setting
   for (const auto& [genes, risk] : archive.entries()) {
     if (result.evaluation.feasible()) break;
     const Evaluation e = fitness.evaluate(Fitness::to_params(genes));
-    if (e.feasible()) result.params = Fitness::to_params(genes), result.evaluation = e;
+    if (e.feasible()) {
+      result.params = Fitness::to_params(genes);
+      result.evaluation = e;
+    }
   }
   result.runtime_ms = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
   result.converged = result.optimizer.converged;
