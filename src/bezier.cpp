@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <utility>
 
 #include "detail/bernstein.hpp"
 #include "detail/quadrature.hpp"
@@ -62,6 +63,42 @@ Bernstein squared_speed(const std::vector<Vec2>& d1) {
   return detail::bernstein_combine(1.0, detail::bernstein_product(x1, x1), 1.0, detail::bernstein_product(y1, y1));
 }
 
+// The power of two nearest below the largest coordinate offset |P_i - P_0| (1 for a point curve),
+// clamped to [2^-1000, 2^1000] so that its reciprocal is a normal number too.
+int shape_exponent(const std::vector<Vec2>& p) {
+  double extent = 0.0;
+  for (const Vec2& q : p) extent = std::max({extent, std::abs(q.x - p[0].x), std::abs(q.y - p[0].y)});
+  return extent > 0.0 ? std::clamp(std::ilogb(extent), -1000, 1000) : 0;
+}
+
+// The control points of the same polynomial on [a, b], 0 <= a < b <= 1 (de Casteljau twice).
+std::vector<Vec2> restricted(std::vector<Vec2> p, double a, double b) {
+  const std::size_t n = p.size();
+  // Keep the part on [0, b]: the left points of the split at b.
+  std::vector<Vec2> left(n);
+  for (std::size_t level = 0; level < n; ++level) {
+    left[level] = p[0];
+    for (std::size_t i = 0; i + 1 < n - level; ++i) p[i] = (1.0 - b) * p[i] + b * p[i + 1];
+  }
+  // Then the part on [a / b, 1] of that: the right points of the split at a / b.
+  const double t = a / b;
+  for (std::size_t level = 0; level < n; ++level) {
+    p[n - 1 - level] = left[n - 1 - level];
+    for (std::size_t i = 0; i + 1 < n - level; ++i) left[i] = (1.0 - t) * left[i] + t * left[i + 1];
+  }
+  return p;
+}
+
+// The critical points of |k| = |N| / D^(3/2) on [0, 1] for the hodographs d1, d2: the roots of
+// N' D - 3/2 N D' (degree 4n - 6).
+std::vector<double> curvature_critical_points(const std::vector<Vec2>& d1, const std::vector<Vec2>& d2) {
+  const Bernstein num = curvature_numerator(d1, d2);
+  const Bernstein den = squared_speed(d1);
+  return detail::bernstein_roots(
+      detail::bernstein_combine(1.0, detail::bernstein_product(detail::bernstein_derivative(num), den), -1.5,
+                                detail::bernstein_product(num, detail::bernstein_derivative(den))));
+}
+
 template <class F>
 CurveExtremum best_of(const std::vector<double>& candidates, const F& value, bool maximise) {
   CurveExtremum best{0.0, value(0.0)};
@@ -83,28 +120,37 @@ BezierCurve::BezierCurve(std::vector<Vec2> control_points) : points_(std::move(c
     require_finite("BezierCurve control point x", p.x);
     require_finite("BezierCurve control point y", p.y);
   }
-  d1_ = hodograph(points_);
+  // The hodographs of the control points divided by a power of two (exactly): curvature and
+  // heading are computed at unit scale, where products of derivatives neither underflow (a curve a
+  // few 1e-304 m long, found by fuzzing, issue #7) nor overflow.
+  const int exponent = shape_exponent(points_);
+  scale_ = std::ldexp(1.0, exponent);
+  std::vector<Vec2> unit = points_;
+  for (Vec2& q : unit) q = {std::ldexp(q.x, -exponent), std::ldexp(q.y, -exponent)};
+  d1_ = hodograph(unit);
   if (d1_.size() >= 2) d2_ = hodograph(d1_);
 }
 
 Vec2 BezierCurve::point(double u) const { return bernstein_point(points_, u); }
-Vec2 BezierCurve::derivative(double u) const { return bernstein_point(d1_, u); }
-Vec2 BezierCurve::second_derivative(double u) const { return d2_.empty() ? Vec2{} : bernstein_point(d2_, u); }
+Vec2 BezierCurve::derivative(double u) const { return scale_ * bernstein_point(d1_, u); }
+Vec2 BezierCurve::second_derivative(double u) const {
+  return d2_.empty() ? Vec2{} : scale_ * bernstein_point(d2_, u);
+}
 double BezierCurve::speed(double u) const { return norm(derivative(u)); }
 
 double BezierCurve::curvature(double u) const {
-  const Vec2 d = derivative(u);
-  const Vec2 dd = second_derivative(u);
+  const Vec2 d = bernstein_point(d1_, u);
+  const Vec2 dd = d2_.empty() ? Vec2{} : bernstein_point(d2_, u);
   const double num = cross(d, dd);
   const double speed2 = dot(d, d);
   if (speed2 == 0.0) {
     return num == 0.0 ? 0.0 : std::copysign(std::numeric_limits<double>::infinity(), num);
   }
-  return num / (speed2 * std::sqrt(speed2));
+  return num / (speed2 * std::sqrt(speed2)) / scale_;
 }
 
 double BezierCurve::heading(double u) const {
-  const Vec2 d = derivative(u);
+  const Vec2 d = bernstein_point(d1_, u);
   return std::atan2(d.y, d.x);
 }
 
@@ -160,17 +206,47 @@ std::vector<ArcSample> BezierCurve::sample_by_arc_length(double spacing, double 
 
 BezierCurve BezierCurve::derivative_curve() const {
   if (degree() < 2) throw Error("BezierCurve::derivative_curve: needs degree >= 2");
-  return BezierCurve(d1_);
+  std::vector<Vec2> d1 = d1_;
+  for (Vec2& q : d1) q = scale_ * q;
+  return BezierCurve(std::move(d1));
 }
 
 CurveExtremum BezierCurve::max_abs_curvature() const {
   if (d2_.empty()) return {0.0, 0.0};
-  // Critical points of k = N / D^(3/2) are the roots of N' D - 3/2 N D' (degree 4n - 6).
-  const Bernstein num = curvature_numerator(d1_, d2_);
+  std::vector<double> candidates = curvature_critical_points(d1_, d2_);
+  // Where the curve nearly stops (speed^2 at an interior minimum below near_stop_share of its
+  // largest coefficient) |k| spikes in a sliver of u narrower than the accuracy of those global
+  // coefficients (a 1e-9 m/u dip in the sweep, issue #7): the critical points are searched again on
+  // ever narrower intervals around the minimum, from the hodographs re-expanded there.
+  constexpr double near_stop_share = 1e-6;
   const Bernstein den = squared_speed(d1_);
-  const Bernstein g = detail::bernstein_combine(1.0, detail::bernstein_product(detail::bernstein_derivative(num), den),
-                                                -1.5, detail::bernstein_product(num, detail::bernstein_derivative(den)));
-  return best_of(detail::bernstein_roots(g), [this](double u) { return std::abs(curvature(u)); }, true);
+  const double den_max = *std::max_element(den.begin(), den.end());
+  // speed^2 >= its smallest coefficient (convex hull): no near stop, nothing more to search.
+  if (*std::min_element(den.begin(), den.end()) >= near_stop_share * den_max) {
+    return best_of(candidates, [this](double u) { return std::abs(curvature(u)); }, true);
+  }
+  const auto speed2 = [this](double u) {
+    const Vec2 d = bernstein_point(d1_, u);
+    return dot(d, d);
+  };
+  for (double u0 : detail::bernstein_roots(detail::bernstein_derivative(den))) {
+    if (!(speed2(u0) < near_stop_share * den_max)) continue;
+    // The minimum from the speed itself (golden section), more accurate than the root of D'.
+    double a = std::max(0.0, u0 - 1e-2), b = std::min(1.0, u0 + 1e-2);
+    const double r = 0.5 * (3.0 - std::sqrt(5.0));
+    for (int it = 0; it < 80; ++it) {
+      const double c = a + r * (b - a), d = b - r * (b - a);
+      if (speed2(c) < speed2(d)) b = d;
+      else a = c;
+    }
+    const double centre = 0.5 * (a + b);
+    for (double half = 1.0 / 16; half > 1e-12; half /= 8) {
+      const double lo = std::max(0.0, centre - half), hi = std::min(1.0, centre + half);
+      for (double t : curvature_critical_points(restricted(d1_, lo, hi), restricted(d2_, lo, hi)))
+        candidates.push_back(lo + (hi - lo) * t);
+    }
+  }
+  return best_of(candidates, [this](double u) { return std::abs(curvature(u)); }, true);
 }
 
 CurveExtremum BezierCurve::max_abs_heading() const {

@@ -19,6 +19,9 @@ constexpr double max_coordinate_m = 1e6;
 constexpr double max_risk_peak = 1e100;
 constexpr double max_decay_radius = 300.0;
 constexpr double max_curvature_limit = 1e6;
+// A turning radius beyond the 1000 km frame is no curvature limit; below this, limits on curves
+// with subnormal offsets could not be checked (fuzz_evaluate: k_max = 4e-319).
+constexpr double min_curvature_limit = 1.0 / max_coordinate_m;
 
 }  // namespace
 
@@ -53,9 +56,10 @@ void validate(const PlanningProblem& problem) {
                             problem.risk.decay * problem.vehicle.radius_m, max_decay_radius));
   }
   const double k_max = max_curvature(problem.vehicle);
-  if (!(std::isfinite(k_max) && k_max > 0.0 && k_max <= max_curvature_limit)) {
-    throw Error(fmt::format("vehicle: the curvature limit k_max = {} 1/m from wheelbase_m, max_lateral_accel and "
-                            "speed_mps must be a positive number <= {:g}", k_max, max_curvature_limit));
+  if (!(k_max >= min_curvature_limit && k_max <= max_curvature_limit)) {
+    throw Error(fmt::format("vehicle: the curvature limit k_max = {} 1/m (max_curvature, or from wheelbase_m, "
+                            "max_steer, max_lateral_accel and speed_mps) must be within [{:g}, {:g}]", k_max,
+                            min_curvature_limit, max_curvature_limit));
   }
   const double radius = problem.vehicle.radius_m;
   if (!(r.x > 0.0)) {

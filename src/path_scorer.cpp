@@ -120,6 +120,35 @@ double refine(const std::vector<double>& u, std::size_t i, double sample, const 
   return best;
 }
 
+/// A u in [0, 1] where the quartic with Bernstein coefficients c is negative, or -1 where it is
+/// not: subdivision until each piece's coefficients are all >= 0 (its convex hull) or a piece has
+/// a negative end value; pieces still undecided 2^-40 wide count as nonnegative.
+double negative_at(const double (&c)[5]) {
+  struct Piece {
+    double c[5], lo, hi;
+    int depth;
+  };
+  Piece stack[48];
+  int top = 0;
+  stack[top++] = {{c[0], c[1], c[2], c[3], c[4]}, 0.0, 1.0, 0};
+  while (top > 0) {
+    const Piece p = stack[--top];
+    if (p.c[0] < 0.0) return p.lo;
+    if (p.c[4] < 0.0) return p.hi;
+    if (std::all_of(p.c, p.c + 5, [](double v) { return v >= 0.0; }) || p.depth == 40) continue;
+    Piece left{{}, p.lo, 0.5 * (p.lo + p.hi), p.depth + 1}, right{{}, left.hi, p.hi, p.depth + 1};
+    double w[5] = {p.c[0], p.c[1], p.c[2], p.c[3], p.c[4]};
+    for (int level = 0; level < 5; ++level) {
+      left.c[level] = w[0];
+      right.c[4 - level] = w[4 - level];
+      for (int i = 0; i + 1 < 5 - level; ++i) w[i] = 0.5 * (w[i] + w[i + 1]);
+    }
+    stack[top++] = right;
+    stack[top++] = left;
+  }
+  return -1.0;
+}
+
 }  // namespace
 
 void PathScorer::Table::add(double at, double w, bool on_ladder) {
@@ -136,6 +165,10 @@ void PathScorer::Table::add(double at, double w, bool on_ladder) {
 }
 
 PathScorer::PathScorer(const ScorerSetup& setup) : s_(setup) {
+  const double extent = s_.x_mirror - s_.x_start;
+  const int exponent = extent > 0.0 ? std::clamp(std::ilogb(extent), -1000, 1000) : 0;
+  scale_ = std::ldexp(1.0, exponent);
+  unit_max_curvature_ = std::ldexp(s_.max_curvature, exponent);
   const GaussLegendreRule rule = gauss_legendre(risk_nodes);
   std::vector<std::tuple<double, double, bool>> nodes = {{0.0, 0.0, false}, {1.0, 0.0, false}};
   for (int i = 0; i < risk_nodes; ++i) nodes.emplace_back(rule.nodes[i], rule.weights[i], false);
@@ -160,16 +193,17 @@ Score PathScorer::score(const AvoidanceParams& p) const {
     violation += std::max(excess(std::abs(p.h), std::max(bound, 1e-9)), boundary_violation);
   }
 
-  const double b[6] = {x0, p.x1, p.x2, p.x3, p.x4, x5};
+  const double to_unit = 1.0 / scale_, scale = scale_;
+  const double b[6] = {x0 * to_unit, p.x1 * to_unit, p.x2 * to_unit, p.x3 * to_unit, p.x4 * to_unit, x5 * to_unit};
   const double d1[5] = {5 * (b[1] - b[0]), 5 * (b[2] - b[1]), 5 * (b[3] - b[2]), 5 * (b[4] - b[3]), 5 * (b[5] - b[4])};
   const double d2[4] = {4 * (d1[1] - d1[0]), 4 * (d1[2] - d1[1]), 4 * (d1[3] - d1[2]), 4 * (d1[4] - d1[3])};
-  const double h = p.h, rx = s_.risk.x, ry = s_.risk.y;
+  const double h = p.h * to_unit, rx = s_.risk.x, ry = s_.risk.y, k_max = unit_max_curvature_;
   const Table& n = nodes_;
   const std::size_t count = n.u.size();
 
-  // Samples at the nodes (ascending u): curvature^2, heading ratio |y'| / x' (infinite where
+  // Samples at the nodes (ascending u): |curvature| (at unit scale), heading ratio |y'| / x' (infinite where
   // x' <= 0: 90 deg or more), squared distance, and the risk integrand.
-  double k2[max_nodes];
+  double kappa[max_nodes];
   double full_x1[max_nodes];  // x' at the risk nodes and the ends, ascending u
   std::size_t full = 0;
   double max_ratio = 0.0, min_d2 = std::numeric_limits<double>::infinity(), integral = 0.0;
@@ -179,18 +213,19 @@ Score PathScorer::score(const AvoidanceParams& p) const {
     const double x2 = d2[0] * n.b3[0][k] + d2[1] * n.b3[1][k] + d2[2] * n.b3[2][k] + d2[3] * n.b3[3][k];
     const double y1 = h * n.s1[k], y2 = h * n.s2[k];
     const double cross = x1 * y2 - y1 * x2;
-    const double speed2 = x1 * x1 + y1 * y1;
-    k2[k] = speed2 > 0.0 ? cross * cross / (speed2 * speed2 * speed2) : (cross == 0.0 ? 0.0 : INFINITY);
+    const double speed2 = x1 * x1 + y1 * y1, speed = std::sqrt(speed2);
+    // |N| / D^(3/2), not N^2 / D^3: squaring a small N would underflow (fuzz_evaluate, issue #7).
+    kappa[k] = speed2 > 0.0 ? std::abs(cross) / (speed2 * speed) : (cross == 0.0 ? 0.0 : INFINITY);
     if (n.ladder[k]) continue;
     full_x1[full++] = x1;
     const double ratio = x1 > 0.0 ? std::abs(y1) / x1 : (y1 == 0.0 && x1 == 0.0 ? 0.0 : INFINITY);
     if (!(ratio <= max_ratio)) max_ratio = ratio, at_ratio = k;
     const double x = b[0] * n.b5[0][k] + b[1] * n.b5[1][k] + b[2] * n.b5[2][k] + b[3] * n.b5[3][k] +
                      b[4] * n.b5[4][k] + b[5] * n.b5[5][k];
-    const double dx = x - rx, dy = h * n.s[k] - ry;
+    const double dx = x * scale - rx, dy = p.h * n.s[k] - ry;
     const double dist2 = dx * dx + dy * dy;
     if (dist2 < min_d2) min_d2 = dist2, at_d = k;
-    integral += n.weight[k] * std::exp(-s_.decay * std::sqrt(dist2)) * std::sqrt(speed2);
+    integral += n.weight[k] * std::exp(-s_.decay * std::sqrt(dist2)) * speed;
   }
   const Quintic quintic(b, h);
   const auto jet = [&quintic](double u) { return quintic.at(u); };
@@ -208,18 +243,27 @@ Score PathScorer::score(const AvoidanceParams& p) const {
     };
     heading = refine(n.u, at_ratio, heading, curl, abs_heading, true);
   }
+  // Where P2 -> P3 runs backwards (x3 < x2), x' can dip below zero between the nodes: a heading of
+  // 90 deg or more (180 on a straight line; fuzz_evaluate found such a dip that no node saw).
+  if (p.x3 < p.x2 && heading <= s_.max_heading_rad) {
+    const double backwards = negative_at(d1);
+    if (backwards >= 0.0) {
+      const Jet j = jet(backwards);
+      heading = std::max(heading, std::atan2(std::abs(j.y1), std::min(j.x1, -0.0)));  // x' < 0 there
+    }
+  }
   violation += excess(heading, s_.max_heading_rad);
 
   // Fit3: clearance, closest where (B - r) . B' changes sign.
   double distance = std::sqrt(min_d2);
   if (distance > s_.radius_m && distance < distance_refine_share * s_.radius_m) {
-    const auto approach = [&jet, rx, ry](double u) {
+    const auto approach = [&jet, scale, rx, ry](double u) {
       const Jet j = jet(u);
-      return (j.x - rx) * j.x1 + (j.y - ry) * j.y1;
+      return (j.x * scale - rx) * j.x1 + (j.y * scale - ry) * j.y1;
     };
-    const auto dist = [&jet, rx, ry](double u) {
+    const auto dist = [&jet, scale, rx, ry](double u) {
       const Jet j = jet(u);
-      return std::hypot(j.x - rx, j.y - ry);
+      return std::hypot(j.x * scale - rx, j.y * scale - ry);
     };
     distance = refine(n.u, at_d, distance, approach, dist, false);
   }
@@ -228,8 +272,7 @@ Score PathScorer::score(const AvoidanceParams& p) const {
   // Fit1: curvature, from every sampled local maximum of |k| refined to the exact one, or from the
   // exact search where the curve slows inside or backtracks (checked last: only if all else holds).
   double k = 0.0;
-  for (std::size_t i = 0; i < count; ++i) k = std::max(k, k2[i]);
-  k = std::sqrt(k);
+  for (std::size_t i = 0; i < count; ++i) k = std::max(k, kappa[i]);
   // An interior local minimum of x' far below its largest value: the curve slows inside. (Small
   // x' at the ends, from a short end leg, is what the end ladders sample.)
   const double max_x1 = *std::max_element(full_x1, full_x1 + full);
@@ -237,7 +280,7 @@ Score PathScorer::score(const AvoidanceParams& p) const {
   for (std::size_t i = 1; i + 1 < full; ++i)
     if (full_x1[i] <= full_x1[i - 1] && full_x1[i] <= full_x1[i + 1] && !(full_x1[i] > speed_dip_share * max_x1))
       exact = true;
-  if (!exact && k <= s_.max_curvature) {
+  if (!exact && k <= k_max) {
     const auto abs_k = [&jet](double u) {
       const Jet j = jet(u);
       const double d = j.x1 * j.x1 + j.y1 * j.y1;
@@ -249,29 +292,30 @@ Score PathScorer::score(const AvoidanceParams& p) const {
       const double d = j.x1 * j.x1 + j.y1 * j.y1, dd = 2 * (j.x1 * j.x2 + j.y1 * j.y2);
       return (nn < 0 ? -1.0 : 1.0) * (n1 * d - 1.5 * nn * dd);
     };
-    for (std::size_t i = 0; i < count && k <= s_.max_curvature; ++i) {
-      const bool local_max = (i == 0 || k2[i] >= k2[i - 1]) && (i + 1 == count || k2[i] >= k2[i + 1]);
-      const double threshold = (n.ladder[i] ? ladder_refine_share : curvature_refine_share) * s_.max_curvature;
-      if (!local_max || k2[i] <= threshold * threshold) continue;
-      k = std::max(k, refine(n.u, i, std::sqrt(k2[i]), d_abs_k, abs_k, true));
+    for (std::size_t i = 0; i < count && k <= k_max; ++i) {
+      const bool local_max = (i == 0 || kappa[i] >= kappa[i - 1]) && (i + 1 == count || kappa[i] >= kappa[i + 1]);
+      const double threshold = (n.ladder[i] ? ladder_refine_share : curvature_refine_share) * k_max;
+      if (!local_max || kappa[i] <= threshold) continue;
+      k = std::max(k, refine(n.u, i, kappa[i], d_abs_k, abs_k, true));
     }
-    if (p.x3 < p.x2 && k <= s_.max_curvature) {
+    if (p.x3 < p.x2 && k <= k_max) {
       std::vector<double> grid(backtrack_samples + 1), values(backtrack_samples + 1);
       for (int i = 0; i <= backtrack_samples; ++i) {
         grid[i] = static_cast<double>(i) / backtrack_samples;
         values[i] = abs_k(grid[i]);
       }
-      for (std::size_t i = 1; i + 1 < grid.size() && k <= s_.max_curvature; ++i) {
-        if (values[i] >= values[i - 1] && values[i] >= values[i + 1] && values[i] > curvature_refine_share * s_.max_curvature)
+      for (std::size_t i = 1; i + 1 < grid.size() && k <= k_max; ++i) {
+        if (values[i] >= values[i - 1] && values[i] >= values[i + 1] && values[i] > curvature_refine_share * k_max)
           k = std::max(k, refine(grid, i, values[i], d_abs_k, abs_k, true));
       }
     }
   }
+  k /= scale;  // back to 1/m
   if (exact && k <= s_.max_curvature && violation == 0.0) k = AvoidancePath({x0, x5}, p).max_abs_curvature().value;
   violation += excess(k, s_.max_curvature);
 
   // Q2 mirrors Q1 about the line through the risk: twice Q1's integral.
-  const double risk = 2.0 * s_.risk_scale * integral;
+  const double risk = 2.0 * s_.risk_scale * integral * scale;
   const double min_gap = std::min({gaps[0], gaps[1], gaps[2], gaps[3]});
   const std::array<double, 4> margins = {k / s_.max_curvature - 1.0, heading / s_.max_heading_rad - 1.0,
                                          1.0 - distance / s_.radius_m, -min_gap / (x5 - x0)};

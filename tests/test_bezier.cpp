@@ -148,6 +148,90 @@ TEST(BezierTest, NarrowCurvatureSpikeAtAVanishingLegIsFound) {
   EXPECT_GE(k.value, fine * (1 - 1e-9));
 }
 
+// The largest |k| within +-half of u0: 200001 samples, then golden-section refinement.
+double local_max_abs_curvature(const BezierCurve& c, double u0, double half) {
+  const double a0 = std::max(0.0, u0 - half), b0 = std::min(1.0, u0 + half);
+  const int n = 200000;
+  const auto f = [&](double u) { return std::abs(c.curvature(u)); };
+  int best = 0;
+  for (int i = 1; i <= n; ++i)
+    if (f(a0 + (b0 - a0) * i / n) > f(a0 + (b0 - a0) * best / n)) best = i;
+  double a = a0 + (b0 - a0) * std::max(0, best - 1) / n, b = a0 + (b0 - a0) * std::min(n, best + 1) / n;
+  const double r = (std::sqrt(5.0) - 1.0) / 2.0;
+  for (int it = 0; it < 100; ++it) {
+    const double p = b - r * (b - a), q = a + r * (b - a);
+    if (f(p) > f(q)) b = q;
+    else a = p;
+  }
+  return std::max(f(0.5 * (a + b)), f(a0 + (b0 - a0) * best / n));
+}
+
+TEST(BezierTest, CurvatureSpikeWhereTheCurveNearlyStopsIsFound) {
+  // riskpath_sweep --seed 1 --start 3772: a near-straight avoidance quintic whose backwards
+  // P2 -> P3 leg makes x' dip to ~1e-9 near u = 0.5467; the global dk/du coefficients missed
+  // the spike (1.3e-7 reported, 0.0263 true).
+  const double h = 2.8951321439356086e-26;
+  const BezierCurve sweep({{0, 0}, {9.94636558961721, 0}, {18.38471317141894, 0}, {8.967925752442827, h},
+                           {9.316610817013478, h}, {23.062242096769744, h}});
+  const CurveExtremum k = sweep.max_abs_curvature();
+  const double reference = local_max_abs_curvature(sweep, 0.54669, 1e-4);
+  EXPECT_GT(reference, 0.02);
+  EXPECT_GE(k.value, reference * (1 - 1e-9));
+  EXPECT_LE(k.value, reference * (1 + 1e-6));
+
+  // Seeded random quintics made to nearly stop: x(u) += c u shifts x' so that its smallest value
+  // becomes `dip`, from 1e-3 down to 1e-9 m/u (the curve spans ~20 m).
+  std::mt19937_64 rng(77);
+  int tested = 0;
+  for (int trial = 0; trial < 80; ++trial) {
+    std::vector<Vec2> p = random_points(rng, 5);
+    const BezierCurve raw(p);
+    double u_min = 0.0, x1_min = raw.derivative(0.0).x;
+    for (int i = 1; i <= 100000; ++i)
+      if (raw.derivative(i / 100000.0).x < x1_min) u_min = i / 100000.0, x1_min = raw.derivative(u_min).x;
+    if (u_min < 0.05 || u_min > 0.95) continue;  // an interior dip only
+    const double dip = std::pow(10.0, -3.0 - trial % 7);
+    for (int i = 0; i <= 5; ++i) p[i].x += (dip - x1_min) * i / 5.0;
+    // and y' small there too, so that the speed nearly vanishes: y(u) -= y'(u_min) u
+    const double y1 = raw.derivative(u_min).y;
+    for (int i = 0; i <= 5; ++i) p[i].y -= y1 * i / 5.0;
+    const BezierCurve c(p);
+    const double ref = local_max_abs_curvature(c, u_min, 2e-3);
+    const CurveExtremum found = c.max_abs_curvature();
+    ++tested;
+    // |k| is known there only to the rounding of B' (~1e-16 max|B'|) relative to the dip.
+    double max_d1 = 0.0;
+    for (double u = 0.0; u <= 1.0; u += 1e-3) max_d1 = std::max(max_d1, norm(c.derivative(u)));
+    const double tolerance = 1e-9 + 1e-14 * max_d1 / dip;
+    EXPECT_GE(found.value, ref * (1 - tolerance)) << "trial " << trial << " dip " << dip;
+    EXPECT_GE(found.value, brute_max([&](double u) { return std::abs(c.curvature(u)); }) * (1 - tolerance));
+    // A value the curve takes (where the spike is sharper than sampling resolves, above it).
+    EXPECT_EQ(found.value, std::abs(c.curvature(found.u))) << "trial " << trial;
+  }
+  EXPECT_GE(tested, 20);
+}
+
+TEST(BezierTest, ShapeDoesNotDependOnTheUnitOfLength) {
+  // Curvature scales as 1 / length, heading not at all, down to curves 1e-303 m long (fuzz_evaluate
+  // found one whose derivative products underflowed) and up to 1e300 m.
+  std::mt19937_64 rng(5);
+  for (int trial = 0; trial < 10; ++trial) {
+    const std::vector<Vec2> p = random_points(rng, 5);
+    const BezierCurve unit(p);
+    const CurveExtremum k = unit.max_abs_curvature(), h = unit.max_abs_heading();
+    for (double scale : {1e-303, 1e-150, 1e150, 1e300}) {
+      std::vector<Vec2> q = p;
+      for (Vec2& v : q) v = scale * v;
+      const BezierCurve c(q);
+      EXPECT_NEAR(c.max_abs_curvature().value * scale, k.value, 1e-9 * k.value) << trial << " " << scale;
+      EXPECT_NEAR(c.max_abs_heading().value, h.value, 1e-12) << trial << " " << scale;
+      EXPECT_NEAR(c.curvature(0.3) * scale, unit.curvature(0.3), 1e-12 * std::abs(unit.curvature(0.3)));
+      EXPECT_NEAR(c.heading(0.3), unit.heading(0.3), 1e-15);
+      EXPECT_NEAR(c.arc_length() / scale, unit.arc_length(), 1e-12 * unit.arc_length());
+    }
+  }
+}
+
 TEST(BezierTest, SamplingByArcLengthKeepsTheSpacing) {
   const BezierCurve c({{0, 0}, {1, 3}, {4, -2}, {6, 1}});
   const double total = c.arc_length();

@@ -10,6 +10,7 @@
 #include <string>
 
 #include "detail/quadrature.hpp"
+#include "riskpath/avoidance_path.hpp"
 #include "riskpath/error.hpp"
 #include "riskpath/fitness.hpp"
 #include "riskpath/iga.hpp"
@@ -69,6 +70,51 @@ TEST(ReliabilityTest, FuzzTimeoutHugeRadiusIsRejected) {
   EXPECT_LT(seconds_since(t0), 1.0);
 }
 
+// fuzz_evaluate: a risk 7.3e-304 m ahead makes the path that short; the products of its derivatives
+// underflowed, so the exact search missed the heading extremum (evaluate called a 60 deg heading
+// feasible under a 51 deg limit) and the scorer computed 0 * inf = NaN for the risk. Both now work
+// at unit scale.
+TEST(ReliabilityTest, TinyPathIsCheckedAtUnitScale) {
+  PlanningProblem p;
+  p.risk = {{7.2911220195563967e-304, 20}, 10.0, 0.5};
+  p.vehicle.wheelbase_m = 1.1561246100097691;
+  p.vehicle.radius_m = 0.2;
+  p.vehicle.max_heading_rad = 0.88967863377495515;
+  p.vehicle.max_curvature = 1.0;
+  const AvoidanceParams a{1.3955663240557165e-304, 1.4010391334894431e-304, 4.097930596454219e-304,
+                          5.9758607911768167e-304, 7.2911220195563967e-304};
+  const Fitness fitness(p);
+  const Evaluation e = fitness.evaluate(a);
+  EXPECT_FALSE(e.feasible());
+  // The same shape 1 m long: heading and curvature x length agree.
+  const double to_metre = 1.0 / p.risk.position.x;
+  const AvoidancePath unit({0.0, 1.0}, {a.x1 * to_metre, a.x2 * to_metre, a.x3 * to_metre, a.x4 * to_metre, a.h * to_metre});
+  EXPECT_NEAR(e.metrics.max_heading_rad, unit.max_abs_heading().value, 1e-12);
+  EXPECT_NEAR(e.metrics.max_curvature * p.risk.position.x, unit.max_abs_curvature().value,
+              1e-9 * unit.max_abs_curvature().value);
+  const Score score = fitness.score(Fitness::to_genes(a));
+  EXPECT_GT(score.violation, 0.0);
+  EXPECT_TRUE(std::isfinite(score.objective));
+  EXPECT_NEAR(score.objective, e.metrics.risk, 1e-6 * e.metrics.risk);
+}
+
+// fuzz_evaluate: a straight path (h = 0) whose backwards P2 -> P3 leg makes x' < 0 between the
+// scorer's nodes runs backwards there (heading 180 deg), yet the scorer called it feasible.
+TEST(ReliabilityTest, ScorerSeesABackwardsDipBetweenItsNodes) {
+  PlanningProblem p;
+  p.risk = {{10.0, 5.0}, 1.0, 0.1};
+  p.vehicle.radius_m = 0.8;
+  p.vehicle.max_heading_rad = 0.338;
+  const double share = 10.0 / 7.2911220195563967e-304;
+  const AvoidanceParams a{7.9106711637600544e-305 * share, 5.9757758762724288e-304 * share, 0.0,
+                          2.3656490363235897e-304 * share, 0.0};
+  const Fitness fitness(p);
+  const Evaluation e = fitness.evaluate(a);
+  EXPECT_FALSE(e.feasible());
+  EXPECT_DOUBLE_EQ(e.metrics.max_heading_rad, std::numbers::pi);
+  EXPECT_GT(fitness.score(Fitness::to_genes(a)).violation, 0.0);
+}
+
 TEST(ReliabilityTest, QuadratureStopsOnANonFiniteOrRoughIntegrand) {
   const auto t0 = Clock::now();
   const double nan = std::numeric_limits<double>::quiet_NaN();
@@ -93,6 +139,11 @@ TEST(ReliabilityTest, ProblemNumbersAreBounded) {
   expect_error(edit_free(minimal, "radius_m: 2.7", "radius_m: 1e300"), "vehicle.radius_m");
   expect_error(edit_free(minimal, "speed_mps: 4.0", "speed_mps: 1e300"), "vehicle.speed_mps");
   expect_error(edit_free(minimal, "speed_mps: 4.0", "speed_mps: 5.4323092248661565e-312"), "vehicle.speed_mps");
+  // fuzz_evaluate: a subnormal k_max (4.4e-319 1/m) that no curve with a subnormal offset could be checked against.
+  expect_error(edit_free(minimal, "radius_m: 2.7", "radius_m: 2.7\n  max_curvature: 4.4441698909065968e-319"),
+               "curvature limit");
+  expect_error(edit_free(minimal, "radius_m: 2.7", "radius_m: 2.7\n  max_curvature: 1e-7"), "curvature limit");
+  EXPECT_NO_THROW(parse_scenario(edit_free(minimal, "radius_m: 2.7", "radius_m: 2.7\n  max_curvature: 1e-6")));
 }
 
 TEST(ReliabilityTest, EvaluateOnHugeParametersReturnsQuickly) {

@@ -62,8 +62,9 @@ class BezierCurve {
   void advance_to_length(double s, double lo, double total, double& u, double& length_at_u) const;
 
   std::vector<Vec2> points_;
-  std::vector<Vec2> d1_;  // hodograph control points, degree n-1
-  std::vector<Vec2> d2_;  // second hodograph, degree n-2 (empty for n = 1)
+  double scale_ = 1.0;    // a power of two near the curve's extent, m
+  std::vector<Vec2> d1_;  // hodograph control points / scale_, degree n-1
+  std::vector<Vec2> d2_;  // second hodograph / scale_, degree n-2 (empty for n = 1)
 };
 
 /// Reference evaluation by de Casteljau's algorithm (for tests and cross-checks).

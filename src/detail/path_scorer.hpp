@@ -47,6 +47,12 @@ class PathScorer {
     void add(double u, double weight, bool on_ladder);
   };
   ScorerSetup s_;
+  // The curve's derivatives are taken at unit scale, its x and h divided by scale_ (a power of two
+  // near x5 - x0), so that their products stay normal numbers whatever the problem's size (a
+  // 1e-303 m path underflowed, issue #7); positions and distances stay in metres. Exact powers of
+  // two leave every result unchanged within normal ranges.
+  double scale_ = 1.0;
+  double unit_max_curvature_ = 0.0;  // max_curvature * scale_
   static constexpr std::size_t max_nodes = 2 + risk_nodes + 2 * 9;
   Table nodes_;  // ascending u: 0, the end ladders, the risk nodes, 1
 };
