@@ -157,8 +157,5 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         fail("feasible by evaluate, but a dense sample is inside the vehicle circle", p, a);
     }
   }
-  if (scored && !score.feasible() && score.violation < 1.0) {
-    // Not a bug by itself (the scorer may be stricter), but it must not be wildly off.
-  }
   return 0;
 }

@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <span>
 #include <tuple>
 
 #include "detail/gauss_legendre.hpp"
@@ -28,9 +29,12 @@ constexpr double ladder_ratio = 0.125;
 // Where the curve slows inside (an interior minimum of x' below this share of its largest value) it can turn
 // sharply between nodes: there the exact, root-based search decides the curvature (when every
 // other limit holds). Where its P2 -> P3 leg runs backwards (x3 < x2) the curvature is also
-// sampled on a uniform grid of this many points before the local maxima are refined.
+// sampled on a uniform grid of backtrack_samples intervals, and on one of local_samples intervals
+// between the neighbours of each slowest risk node (spacing <= ~1/250 in u), before the local
+// maxima are refined.
 constexpr double speed_dip_share = 0.05;
-constexpr int backtrack_samples = 256;
+constexpr int backtrack_samples = 64;
+constexpr int local_samples = 48;
 
 double binomial5(int i) { return i == 0 || i == 5 ? 1 : i == 1 || i == 4 ? 5 : 10; }
 double binomial4(int i) { return i == 0 || i == 4 ? 1 : i == 2 ? 6 : 4; }
@@ -105,7 +109,7 @@ double root_in(const F& f, double a, double fa, double b, double fb) {
 /// The extreme of value(u) near node i: the roots of `derivative` in [u[i-1], u[i]] and
 /// [u[i], u[i+1]], compared with the sample; `larger` says which way is extreme.
 template <class D, class V>
-double refine(const std::vector<double>& u, std::size_t i, double sample, const D& derivative, const V& value,
+double refine(std::span<const double> u, std::size_t i, double sample, const D& derivative, const V& value,
               bool larger) {
   double best = sample;
   const double di = derivative(u[i]);
@@ -164,22 +168,31 @@ void PathScorer::Table::add(double at, double w, bool on_ladder) {
   s2.push_back(60 * at * v * (1 - 2 * at));
 }
 
-PathScorer::PathScorer(const ScorerSetup& setup) : s_(setup) {
+const PathScorer::Table& PathScorer::table() {
+  // The same for every problem: built once (thread-safe static initialisation).
+  static const Table nodes = [] {
+    const GaussLegendreRule rule = gauss_legendre(risk_nodes);
+    std::vector<std::tuple<double, double, bool>> at = {{0.0, 0.0, false}, {1.0, 0.0, false}};
+    for (int i = 0; i < risk_nodes; ++i) at.emplace_back(rule.nodes[i], rule.weights[i], false);
+    double t = rule.nodes.front();
+    for (int k = 1; k <= ladder_steps; ++k) {
+      t *= ladder_ratio;
+      at.emplace_back(t, 0.0, true);
+      at.emplace_back(1.0 - t, 0.0, true);
+    }
+    std::sort(at.begin(), at.end());
+    Table table;
+    for (const auto& [u, w, on_ladder] : at) table.add(u, w, on_ladder);
+    return table;
+  }();
+  return nodes;
+}
+
+PathScorer::PathScorer(const ScorerSetup& setup) : s_(setup), nodes_(&table()) {
   const double extent = s_.x_mirror - s_.x_start;
   const int exponent = extent > 0.0 ? std::clamp(std::ilogb(extent), -1000, 1000) : 0;
   scale_ = std::ldexp(1.0, exponent);
   unit_max_curvature_ = std::ldexp(s_.max_curvature, exponent);
-  const GaussLegendreRule rule = gauss_legendre(risk_nodes);
-  std::vector<std::tuple<double, double, bool>> nodes = {{0.0, 0.0, false}, {1.0, 0.0, false}};
-  for (int i = 0; i < risk_nodes; ++i) nodes.emplace_back(rule.nodes[i], rule.weights[i], false);
-  double t = rule.nodes.front();
-  for (int k = 1; k <= ladder_steps; ++k) {
-    t *= ladder_ratio;
-    nodes.emplace_back(t, 0.0, true);
-    nodes.emplace_back(1.0 - t, 0.0, true);
-  }
-  std::sort(nodes.begin(), nodes.end());
-  for (const auto& [u, w, on_ladder] : nodes) nodes_.add(u, w, on_ladder);
 }
 
 Score PathScorer::score(const AvoidanceParams& p) const {
@@ -198,13 +211,13 @@ Score PathScorer::score(const AvoidanceParams& p) const {
   const double d1[5] = {5 * (b[1] - b[0]), 5 * (b[2] - b[1]), 5 * (b[3] - b[2]), 5 * (b[4] - b[3]), 5 * (b[5] - b[4])};
   const double d2[4] = {4 * (d1[1] - d1[0]), 4 * (d1[2] - d1[1]), 4 * (d1[3] - d1[2]), 4 * (d1[4] - d1[3])};
   const double h = p.h * to_unit, rx = s_.risk.x, ry = s_.risk.y, k_max = unit_max_curvature_;
-  const Table& n = nodes_;
+  const Table& n = *nodes_;
   const std::size_t count = n.u.size();
 
   // Samples at the nodes (ascending u): |curvature| (at unit scale), heading ratio |y'| / x' (infinite where
   // x' <= 0: 90 deg or more), squared distance, and the risk integrand.
   double kappa[max_nodes];
-  double full_x1[max_nodes];  // x' at the risk nodes and the ends, ascending u
+  double full_x1[max_nodes], full_u[max_nodes];  // x' at the risk nodes and the ends, ascending u
   std::size_t full = 0;
   double max_ratio = 0.0, min_d2 = std::numeric_limits<double>::infinity(), integral = 0.0;
   std::size_t at_ratio = 0, at_d = 0;
@@ -217,6 +230,7 @@ Score PathScorer::score(const AvoidanceParams& p) const {
     // |N| / D^(3/2), not N^2 / D^3: squaring a small N would underflow (fuzz_evaluate, issue #7).
     kappa[k] = speed2 > 0.0 ? std::abs(cross) / (speed2 * speed) : (cross == 0.0 ? 0.0 : INFINITY);
     if (n.ladder[k]) continue;
+    full_u[full] = n.u[k];
     full_x1[full++] = x1;
     const double ratio = x1 > 0.0 ? std::abs(y1) / x1 : (y1 == 0.0 && x1 == 0.0 ? 0.0 : INFINITY);
     if (!(ratio <= max_ratio)) max_ratio = ratio, at_ratio = k;
@@ -294,20 +308,34 @@ Score PathScorer::score(const AvoidanceParams& p) const {
     };
     for (std::size_t i = 0; i < count && k <= k_max; ++i) {
       const bool local_max = (i == 0 || kappa[i] >= kappa[i - 1]) && (i + 1 == count || kappa[i] >= kappa[i + 1]);
-      const double threshold = (n.ladder[i] ? ladder_refine_share : curvature_refine_share) * k_max;
+      // The ladders' share also next to them: the first risk node is 8x farther from the end than
+      // the last ladder node, and a spike between them may exceed both samples by over 1/0.8.
+      const bool ladder = n.ladder[i] || (i > 0 && n.ladder[i - 1]) || (i + 1 < count && n.ladder[i + 1]);
+      const double threshold = (ladder ? ladder_refine_share : curvature_refine_share) * k_max;
       if (!local_max || kappa[i] <= threshold) continue;
       k = std::max(k, refine(n.u, i, kappa[i], d_abs_k, abs_k, true));
     }
-    if (p.x3 < p.x2 && k <= k_max) {
-      std::vector<double> grid(backtrack_samples + 1), values(backtrack_samples + 1);
-      for (int i = 0; i <= backtrack_samples; ++i) {
-        grid[i] = static_cast<double>(i) / backtrack_samples;
+    // A backwards leg makes the curvature vary faster than the nodes resolve, and slows the curve
+    // inside, where it can turn sharply between them.
+    const auto sample_between = [&](double lo, double hi, auto& grid, auto& values) {
+      const std::size_t intervals = grid.size() - 1;
+      for (std::size_t i = 0; i <= intervals; ++i) {
+        grid[i] = lo + (hi - lo) * static_cast<double>(i) / static_cast<double>(intervals);
         values[i] = abs_k(grid[i]);
       }
-      for (std::size_t i = 1; i + 1 < grid.size() && k <= k_max; ++i) {
+      for (std::size_t i = 1; i < intervals && k <= k_max; ++i) {
         if (values[i] >= values[i - 1] && values[i] >= values[i + 1] && values[i] > curvature_refine_share * k_max)
           k = std::max(k, refine(grid, i, values[i], d_abs_k, abs_k, true));
       }
+    };
+    if (p.x3 < p.x2 && k <= k_max) {
+      std::array<double, backtrack_samples + 1> grid, values;
+      sample_between(0.0, 1.0, grid, values);
+    }
+    for (std::size_t m = 1; p.x3 < p.x2 && m + 1 < full && k <= k_max; ++m) {
+      if (!(full_x1[m] <= full_x1[m - 1] && full_x1[m] <= full_x1[m + 1])) continue;
+      std::array<double, local_samples + 1> grid, values;
+      sample_between(full_u[m - 1], full_u[m + 1], grid, values);
     }
   }
   k /= scale;  // back to 1/m

@@ -54,7 +54,8 @@ class PathScorer {
   double scale_ = 1.0;
   double unit_max_curvature_ = 0.0;  // max_curvature * scale_
   static constexpr std::size_t max_nodes = 2 + risk_nodes + 2 * 9;
-  Table nodes_;  // ascending u: 0, the end ladders, the risk nodes, 1
+  static const Table& table();
+  const Table* nodes_;  // ascending u: 0, the end ladders, the risk nodes, 1
 };
 
 }  // namespace riskpath::detail
