@@ -221,15 +221,15 @@ CurveExtremum BezierCurve::max_abs_curvature() const {
   constexpr double near_stop_share = 1e-6;
   const Bernstein den = squared_speed(d1_);
   const double den_max = *std::max_element(den.begin(), den.end());
-  // speed^2 >= its smallest coefficient (convex hull): no near stop, nothing more to search.
-  if (*std::min_element(den.begin(), den.end()) >= near_stop_share * den_max) {
-    return best_of(candidates, [this](double u) { return std::abs(curvature(u)); }, true);
-  }
   const auto speed2 = [this](double u) {
     const Vec2 d = bernstein_point(d1_, u);
     return dot(d, d);
   };
-  for (double u0 : detail::bernstein_roots(detail::bernstein_derivative(den))) {
+  // speed^2 >= its smallest coefficient (convex hull): with none below the share, no near stop.
+  std::vector<double> slowest;
+  if (*std::min_element(den.begin(), den.end()) < near_stop_share * den_max)
+    slowest = detail::bernstein_roots(detail::bernstein_derivative(den));
+  for (double u0 : slowest) {
     if (!(speed2(u0) < near_stop_share * den_max)) continue;
     // The minimum from the speed itself (golden section), more accurate than the root of D'.
     double a = std::max(0.0, u0 - 1e-2), b = std::min(1.0, u0 + 1e-2);
