@@ -1,8 +1,11 @@
 // Fitness and constraint report (paper §5.2.2, model.md §5) and problem validation.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <numbers>
+#include <optional>
 #include <random>
 
 #include "riskpath/error.hpp"
@@ -112,6 +115,56 @@ TEST(FitnessTest, ScoreAgreesWithTheFullReport) {
     }
   }
   EXPECT_GT(feasible, 0);
+}
+
+TEST(FitnessTest, ScoreNeverPassesWhatTheExactReportRejects) {
+  // Seeded random problems and candidates, most of them backtracking (x3 < x2), many with short
+  // end legs: a candidate the fast score calls feasible must pass the exact report, or break it by
+  // at most 1e-6 relative. RISKPATH_SCORE_CHECK_PROBLEMS raises the count (160 x 5000 = 800,000
+  // candidates by hand: none broke it).
+  const char* env = std::getenv("RISKPATH_SCORE_CHECK_PROBLEMS");
+  const int problems = env ? std::atoi(env) : 6;
+  std::mt19937_64 rng(777);
+  const auto uniform = [&rng](double a, double b) { return std::uniform_real_distribution<double>(a, b)(rng); };
+  int feasible = 0, backtracking = 0;
+  for (int pi = 0; pi < problems; ++pi) {
+    PlanningProblem p;
+    p.risk = {{uniform(5, 40), uniform(-8, 8)}, uniform(0.1, 5), uniform(0.005, 0.3)};
+    p.vehicle.wheelbase_m = uniform(1, 5);
+    p.vehicle.radius_m = uniform(0.5, 3);
+    p.vehicle.max_lateral_accel_mps2 = uniform(1, 8);
+    p.vehicle.speed_mps = uniform(1, 10);
+    p.vehicle.max_heading_rad = uniform(0.3, 1.2);
+    p.risk_distance = pi % 2 ? RiskDistance::edge : RiskDistance::center;
+    std::optional<Fitness> f;
+    try {
+      f.emplace(p);
+    } catch (const Error&) {
+      continue;
+    }
+    const Bounds& b = f->bounds();
+    for (int i = 0; i < 5000; ++i) {
+      std::vector<double> g(5);
+      for (int j = 0; j < 5; ++j) g[j] = uniform(b.lower[j], b.upper[j]);
+      std::sort(g.begin(), g.begin() + 2);
+      if (i % 2 == 1) std::sort(g.begin() + 2, g.begin() + 4);
+      else if (g[2] > g[3]) std::swap(g[2], g[3]);
+      if (i % 4 == 0) {  // P3 behind P2
+        g[2] = uniform(b.lower[2], g[1]);
+        g[3] = std::max(g[3], g[2] + 1e-3);
+      }
+      backtracking += g[2] < g[1];
+      const Evaluation e = f->evaluate(Fitness::to_params(g));
+      feasible += e.feasible();
+      if (e.feasible() || !f->score(g).feasible()) continue;
+      for (const Violation& v : e.violations) {
+        const double over = v.limit == "min_distance" ? 1 - v.value / v.bound : v.value / v.bound - 1;
+        EXPECT_LE(over, 1e-6) << "problem " << pi << " candidate " << i << ": " << v.describe();
+      }
+    }
+  }
+  EXPECT_GT(feasible, 100 * problems);
+  EXPECT_GT(backtracking, 2500 * problems);
 }
 
 TEST(FitnessTest, ScoreIsAccurateNearTheOptimum) {
