@@ -100,13 +100,14 @@ PlanResult plan(const PlanningProblem& problem, const OptimizerSettings& setting
     return s;
   };
   PlanResult result;
-  IgaParams iga = settings.iga;
   switch (settings.algorithm) {
     case Algorithm::fast: result.optimizer = run_fast(score, fitness.bounds(), settings, start); break;
-    case Algorithm::iga:
+    case Algorithm::iga: {
+      IgaParams iga = settings.iga;
       iga.time_budget_ms = settings.time_budget_ms;
       result.optimizer = run_iga(score, fitness.bounds(), iga);
       break;
+    }
   }
   // The exact report decides: the optimiser's best, or failing that the next archived candidate.
   result.params = Fitness::to_params(result.optimizer.best);

@@ -16,6 +16,7 @@
 #include "riskpath/iga.hpp"
 #include "riskpath/planner.hpp"
 #include "riskpath/scenario.hpp"
+#include "scenario_text.hpp"
 
 namespace riskpath {
 namespace {
@@ -24,26 +25,8 @@ using Clock = std::chrono::steady_clock;
 
 double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
-const std::string minimal = R"yaml(
-start: [0, 0]
-risks:
-  - position: [10, 0]
-    peak: 1.0
-    decay: 0.02
-vehicle:
-  wheelbase_m: 3.0
-  max_lateral_accel_g: 0.4
-  speed_mps: 4.0
-  radius_m: 2.7
-)yaml";
-
-/// `text` with the first `from` replaced by `to` (which must exist).
-std::string edit_free(std::string text, const std::string& from, const std::string& to) {
-  const auto at = text.find(from);
-  EXPECT_NE(at, std::string::npos) << from;
-  if (at != std::string::npos) text.replace(at, from.size(), to);
-  return text;
-}
+using testing::edit;
+const std::string& minimal = testing::minimal_scenario;
 
 void expect_error(const std::string& yaml, const std::string& needle) {
   try {
@@ -132,18 +115,18 @@ TEST(ReliabilityTest, QuadratureStopsOnANonFiniteOrRoughIntegrand) {
 
 TEST(ReliabilityTest, ProblemNumbersAreBounded) {
   expect_error(minimal + "corridor: {left_m: 1e300, right_m: 1}\n", "corridor.left_m");
-  expect_error(edit_free(minimal, "position: [10, 0]", "position: [1e7, 0]"), "risk.position.x");
-  expect_error(edit_free(minimal, "peak: 1.0", "peak: 1e200"), "risk.peak");
-  expect_error(edit_free(minimal, "decay: 0.02", "decay: 200"), "decay x radius");
-  expect_error(edit_free(minimal, "wheelbase_m: 3.0", "wheelbase_m: 1e7"), "vehicle.wheelbase_m");
-  expect_error(edit_free(minimal, "radius_m: 2.7", "radius_m: 1e300"), "vehicle.radius_m");
-  expect_error(edit_free(minimal, "speed_mps: 4.0", "speed_mps: 1e300"), "vehicle.speed_mps");
-  expect_error(edit_free(minimal, "speed_mps: 4.0", "speed_mps: 5.4323092248661565e-312"), "vehicle.speed_mps");
+  expect_error(edit(minimal, "position: [10, 0]", "position: [1e7, 0]"), "risk.position.x");
+  expect_error(edit(minimal, "peak: 1.0", "peak: 1e200"), "risk.peak");
+  expect_error(edit(minimal, "decay: 0.02", "decay: 200"), "decay x radius");
+  expect_error(edit(minimal, "wheelbase_m: 3.0", "wheelbase_m: 1e7"), "vehicle.wheelbase_m");
+  expect_error(edit(minimal, "radius_m: 2.7", "radius_m: 1e300"), "vehicle.radius_m");
+  expect_error(edit(minimal, "speed_mps: 4.0", "speed_mps: 1e300"), "vehicle.speed_mps");
+  expect_error(edit(minimal, "speed_mps: 4.0", "speed_mps: 5.4323092248661565e-312"), "vehicle.speed_mps");
   // fuzz_evaluate: a subnormal k_max (4.4e-319 1/m) that no curve with a subnormal offset could be checked against.
-  expect_error(edit_free(minimal, "radius_m: 2.7", "radius_m: 2.7\n  max_curvature: 4.4441698909065968e-319"),
+  expect_error(edit(minimal, "radius_m: 2.7", "radius_m: 2.7\n  max_curvature: 4.4441698909065968e-319"),
                "curvature limit");
-  expect_error(edit_free(minimal, "radius_m: 2.7", "radius_m: 2.7\n  max_curvature: 1e-7"), "curvature limit");
-  EXPECT_NO_THROW(parse_scenario(edit_free(minimal, "radius_m: 2.7", "radius_m: 2.7\n  max_curvature: 1e-6")));
+  expect_error(edit(minimal, "radius_m: 2.7", "radius_m: 2.7\n  max_curvature: 1e-7"), "curvature limit");
+  EXPECT_NO_THROW(parse_scenario(edit(minimal, "radius_m: 2.7", "radius_m: 2.7\n  max_curvature: 1e-6")));
 }
 
 TEST(ReliabilityTest, EvaluateOnHugeParametersReturnsQuickly) {

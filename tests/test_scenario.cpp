@@ -11,6 +11,7 @@
 
 #include "riskpath/error.hpp"
 #include "riskpath/scenario.hpp"
+#include "scenario_text.hpp"
 
 namespace riskpath {
 namespace {
@@ -19,19 +20,8 @@ constexpr double deg = std::numbers::pi / 180.0;
 
 const std::filesystem::path data_dir = std::filesystem::path(RISKPATH_SOURCE_DIR) / "tests/data/scenarios";
 
-/// Paper scenario 1 with only the required keys.
-const std::string minimal = R"yaml(
-start: [0, 0]
-risks:
-  - position: [10, 0]
-    peak: 1.0
-    decay: 0.02
-vehicle:
-  wheelbase_m: 3.0
-  max_lateral_accel_g: 0.4
-  speed_mps: 4.0
-  radius_m: 2.7
-)yaml";
+using testing::edit;
+const std::string& minimal = testing::minimal_scenario;
 
 const std::string geodetic_start = "start: {lon_deg: \"108°16'08.02\\\"E\", lat_deg: \"34°31'47.02\\\"N\"}";
 
@@ -54,14 +44,6 @@ vehicle:
   max_steer_deg: 50
 optimizer: {local_radius_m: 0.1, seed: 18446744073709551615}
 )yaml";
-
-/// `text` with the first occurrence of `from` replaced by `to` (which must exist).
-std::string edit(std::string text, const std::string& from, const std::string& to) {
-  const auto at = text.find(from);
-  EXPECT_NE(at, std::string::npos) << "'" << from << "' not in the scenario";
-  if (at != std::string::npos) text.replace(at, from.size(), to);
-  return text;
-}
 
 /// Expects parse_scenario(text, "case.yaml") to throw one line starting with the source and
 /// containing each of `parts`.
