@@ -5,9 +5,11 @@
 //
 // Limits are checked at the Gauss-Legendre nodes of the risk integral plus geometric ladders
 // (ratio 8, down to ~4e-11) at both ends, where a vanishing control leg makes the curvature spike
-// in a sliver of u (model.md §2); a sample within a few percent of its limit is refined to the
-// exact extremum by root-finding on its derivative. Around an interior minimum of x', where the
-// curve slows and may turn sharply between nodes, the curvature is sampled on a local ladder too.
+// in a sliver of u (model.md §2); a sample near its limit (within 10-50%) is refined to the exact
+// extremum by root-finding on its derivative. Where the P2 -> P3 leg runs backwards, the curvature
+// is also sampled on a uniform grid and on a finer one around the slowest node, and whether x'
+// turns negative anywhere is decided by subdivision; where x' dips inside below 5% of its largest
+// value, the exact root-based search decides the curvature.
 
 #include <vector>
 
