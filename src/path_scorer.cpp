@@ -42,7 +42,12 @@ double binomial3(int i) { return i == 0 || i == 3 ? 1 : 3; }
 
 /// Position and derivatives (by u) of Q1 at u.
 struct Jet {
-  double x, x1, x2, x3, y, y1, y2, y3;
+  double x, x1, x2, x3, x4, y, y1, y2, y3, y4;
+};
+
+/// A function's value and its derivative by u.
+struct Slope {
+  double f, df;
 };
 
 /// x(t) = sum c[i] t^i, the power basis of control values b0..b5.
@@ -72,50 +77,50 @@ struct Quintic {
     const double x1 = (((5 * c[5] * t + 4 * c[4]) * t + 3 * c[3]) * t + 2 * c[2]) * t + c[1];
     const double x2 = ((20 * c[5] * t + 12 * c[4]) * t + 6 * c[3]) * t + 2 * c[2];
     const double x3 = (60 * c[5] * t + 24 * c[4]) * t + 6 * c[3];
+    const double x4 = 120 * c[5] * t + 24 * c[4];
     // y = h s(u), s the quintic smoothstep 10u^3 - 15u^4 + 6u^5 (y0..y2 = 0, y3..y5 = h).
     const double s = t * t * t * (10 + t * (-15 + 6 * t));
     const double s1 = 30 * t * t * (1 - t) * (1 - t);
     const double s2 = 60 * t * (1 - t) * (1 - 2 * t);
     const double s3 = 60 * (1 + t * (-6 + 6 * t));
-    if (!from_back) return {x, x1, x2, x3, h * s, h * s1, h * s2, h * s3};
-    return {x, -x1, x2, -x3, h * (1 - s), h * s1, -h * s2, h * s3};  // d/du = -d/dt
+    const double s4 = 720 * t - 360;
+    if (!from_back) return {x, x1, x2, x3, x4, h * s, h * s1, h * s2, h * s3, h * s4};
+    return {x, -x1, x2, -x3, x4, h * (1 - s), h * s1, -h * s2, h * s3, -h * s4};  // d/du = -d/dt
   }
 };
 
-/// The root of f in [a, b] where fa = f(a) and fb = f(b) differ in sign (Illinois regula falsi).
+/// The root of f in [a, b] where fa = f(a).f and fb = f(b).f differ in sign: Newton steps from
+/// the secant point, kept inside the shrinking bracket (bisection where a step leaves it).
 template <class F>
 double root_in(const F& f, double a, double fa, double b, double fb) {
-  int side = 0;
-  // The extremum's value is flat in u, so a bracket 1e-6 of the node spacing wide is ample.
+  // The extremum's value is flat in u, so 1e-6 of the node spacing is ample.
   const double tolerance = 1e-6 * (b - a);
+  double x = (a * fb - b * fa) / (fb - fa);
+  if (!(x > a && x < b)) x = 0.5 * (a + b);
   for (int it = 0; it < 60 && b - a > tolerance; ++it) {
-    double m = (a * fb - b * fa) / (fb - fa);
-    if (!(m > a && m < b)) m = 0.5 * (a + b);
-    const double fm = f(m);
-    if (fm == 0.0) return m;
-    if ((fm > 0) == (fa > 0)) {
-      a = m, fa = fm;
-      if (side == -1) fb *= 0.5;
-      side = -1;
-    } else {
-      b = m, fb = fm;
-      if (side == 1) fa *= 0.5;
-      side = 1;
-    }
+    const Slope s = f(x);
+    if (s.f == 0.0) return x;
+    if ((s.f > 0) == (fa > 0)) a = x, fa = s.f;
+    else b = x;
+    double next = x - s.f / s.df;
+    if (!(next > a && next < b)) next = 0.5 * (a + b);
+    if (std::abs(next - x) <= tolerance) return next;
+    x = next;
   }
   return 0.5 * (a + b);
 }
 
-/// The extreme of value(u) near node i: the roots of `derivative` in [u[i-1], u[i]] and
-/// [u[i], u[i+1]], compared with the sample; `larger` says which way is extreme.
+/// The extreme of value(u) near node i: the roots of `derivative` (a Slope: its value and its
+/// own derivative) in [u[i-1], u[i]] and [u[i], u[i+1]], compared with the sample; `larger` says
+/// which way is extreme.
 template <class D, class V>
 double refine(std::span<const double> u, std::size_t i, double sample, const D& derivative, const V& value,
               bool larger) {
   double best = sample;
-  const double di = derivative(u[i]);
+  const double di = derivative(u[i]).f;
   for (std::size_t j : {i - 1, i + 1}) {
     if (j >= u.size()) continue;  // also i - 1 wrapped at i = 0
-    const double dj = derivative(u[j]);
+    const double dj = derivative(u[j]).f;
     if ((dj > 0) == (di > 0) || dj == 0.0 || di == 0.0) continue;
     const double r = j < i ? root_in(derivative, u[j], dj, u[i], di) : root_in(derivative, u[i], di, u[j], dj);
     const double v = value(r);
@@ -249,7 +254,7 @@ Score PathScorer::score(const AvoidanceParams& p) const {
   if (heading <= s_.max_heading_rad && heading > heading_refine_share * s_.max_heading_rad) {
     const auto curl = [&jet](double u) {
       const Jet j = jet(u);
-      return j.x1 * j.y2 - j.y1 * j.x2;
+      return Slope{j.x1 * j.y2 - j.y1 * j.x2, j.x1 * j.y3 - j.y1 * j.x3};
     };
     const auto abs_heading = [&jet](double u) {
       const Jet j = jet(u);
@@ -273,7 +278,8 @@ Score PathScorer::score(const AvoidanceParams& p) const {
   if (distance > s_.radius_m && distance < distance_refine_share * s_.radius_m) {
     const auto approach = [&jet, scale, rx, ry](double u) {
       const Jet j = jet(u);
-      return (j.x * scale - rx) * j.x1 + (j.y * scale - ry) * j.y1;
+      const double dx = j.x * scale - rx, dy = j.y * scale - ry;
+      return Slope{dx * j.x1 + dy * j.y1, scale * (j.x1 * j.x1 + j.y1 * j.y1) + dx * j.x2 + dy * j.y2};
     };
     const auto dist = [&jet, scale, rx, ry](double u) {
       const Jet j = jet(u);
@@ -303,8 +309,11 @@ Score PathScorer::score(const AvoidanceParams& p) const {
     const auto d_abs_k = [&jet](double u) {  // sign(k) (N' D - 3/2 N D'): the sign of d|k|/du
       const Jet j = jet(u);
       const double nn = j.x1 * j.y2 - j.y1 * j.x2, n1 = j.x1 * j.y3 - j.y1 * j.x3;
-      const double d = j.x1 * j.x1 + j.y1 * j.y1, dd = 2 * (j.x1 * j.x2 + j.y1 * j.y2);
-      return (nn < 0 ? -1.0 : 1.0) * (n1 * d - 1.5 * nn * dd);
+      const double n2 = j.x2 * j.y3 + j.x1 * j.y4 - j.y2 * j.x3 - j.y1 * j.x4;
+      const double d = j.x1 * j.x1 + j.y1 * j.y1, d1 = 2 * (j.x1 * j.x2 + j.y1 * j.y2);
+      const double d2 = 2 * (j.x2 * j.x2 + j.x1 * j.x3 + j.y2 * j.y2 + j.y1 * j.y3);
+      const double sign = nn < 0 ? -1.0 : 1.0;
+      return Slope{sign * (n1 * d - 1.5 * nn * d1), sign * (n2 * d - 0.5 * n1 * d1 - 1.5 * nn * d2)};
     };
     for (std::size_t i = 0; i < count && k <= k_max; ++i) {
       const bool local_max = (i == 0 || kappa[i] >= kappa[i - 1]) && (i + 1 == count || kappa[i] >= kappa[i + 1]);

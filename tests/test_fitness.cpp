@@ -174,6 +174,7 @@ TEST(FitnessTest, ScoreIsAccurateNearTheOptimum) {
     Vec2 risk;
     std::vector<double> good;
   };
+  int near_curvature = 0, near_clearance = 0;  // feasible candidates near each limit
   for (const Case& c : {Case{{10, 0}, {0.7225, 2.0928, 7.3079, 9.4809, 2.7001}},
                         Case{{8, -6}, {0.2522, 1.2708, 2.0083, 7.9611, 0.5669}}}) {
     const Fitness f(paper_problem(c.risk));
@@ -189,9 +190,21 @@ TEST(FitnessTest, ScoreIsAccurateNearTheOptimum) {
       if (!e.feasible()) continue;
       ++feasible;
       EXPECT_NEAR(s.objective / e.metrics.risk, 1.0, 1e-9) << i;
+      // Near a limit the score's extrema are the exact ones (the core issue: 1e-6 relative).
+      const double k = (s.margins[0] + 1.0) * f.max_curvature(), d = (1.0 - s.margins[2]) * f.problem().vehicle.radius_m;
+      if (e.metrics.max_curvature > 0.8 * f.max_curvature()) {
+        EXPECT_NEAR(k / e.metrics.max_curvature, 1.0, 1e-6) << i;
+        ++near_curvature;
+      }
+      if (e.metrics.min_distance_m < 1.05 * f.problem().vehicle.radius_m) {
+        EXPECT_NEAR(d / e.metrics.min_distance_m, 1.0, 1e-6) << i;
+        ++near_clearance;
+      }
     }
     EXPECT_GT(feasible, 100);
   }
+  EXPECT_GT(near_curvature, 100);
+  EXPECT_GT(near_clearance, 100);
 }
 
 TEST(FitnessTest, DefaultBoundsFollowTheHeadingLimit) {
