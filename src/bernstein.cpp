@@ -22,16 +22,10 @@ struct Piece {
   double back() const { return c[n - 1]; }
 };
 
-// Splits p at its midpoint into its Bernstein forms on the two halves (de Casteljau).
+// Splits p at its midpoint into its Bernstein forms on the two halves.
 void split(const Piece& p, Piece& left, Piece& right) {
-  double work[Piece::capacity];
-  std::copy(p.c, p.c + p.n, work);
   left.n = right.n = p.n;
-  for (std::size_t level = 0; level < p.n; ++level) {
-    left.c[level] = work[0];
-    right.c[p.n - 1 - level] = work[p.n - 1 - level];
-    for (std::size_t i = 0; i + 1 < p.n - level; ++i) work[i] = 0.5 * (work[i] + work[i + 1]);
-  }
+  bernstein_halves(p.c, p.n, left.c, right.c);
 }
 
 int sign_changes(const Piece& p) {
@@ -108,6 +102,16 @@ void isolate(const Piece& p, double lo, double hi, RootSearch& search) {
 }
 
 }  // namespace
+
+void bernstein_halves(const double* c, std::size_t n, double* left, double* right) {
+  double work[Piece::capacity];
+  std::copy(c, c + n, work);
+  for (std::size_t level = 0; level < n; ++level) {
+    left[level] = work[0];
+    right[n - 1 - level] = work[n - 1 - level];
+    for (std::size_t i = 0; i + 1 < n - level; ++i) work[i] = 0.5 * (work[i] + work[i + 1]);
+  }
+}
 
 Bernstein bernstein_derivative(const Bernstein& c) {
   const int n = static_cast<int>(c.size()) - 1;

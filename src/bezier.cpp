@@ -63,12 +63,11 @@ Bernstein squared_speed(const std::vector<Vec2>& d1) {
   return detail::bernstein_combine(1.0, detail::bernstein_product(x1, x1), 1.0, detail::bernstein_product(y1, y1));
 }
 
-// The power of two nearest below the largest coordinate offset |P_i - P_0| (1 for a point curve),
-// clamped to [2^-1000, 2^1000] so that its reciprocal is a normal number too.
+// The unit-scale exponent of the largest coordinate offset |P_i - P_0| (0 for a point curve).
 int shape_exponent(const std::vector<Vec2>& p) {
   double extent = 0.0;
   for (const Vec2& q : p) extent = std::max({extent, std::abs(q.x - p[0].x), std::abs(q.y - p[0].y)});
-  return extent > 0.0 ? std::clamp(std::ilogb(extent), -1000, 1000) : 0;
+  return detail::unit_exponent(extent);
 }
 
 // The control points of the same polynomial on [a, b], 0 <= a < b <= 1 (de Casteljau twice).
@@ -89,11 +88,9 @@ std::vector<Vec2> restricted(std::vector<Vec2> p, double a, double b) {
   return p;
 }
 
-// The critical points of |k| = |N| / D^(3/2) on [0, 1] for the hodographs d1, d2: the roots of
-// N' D - 3/2 N D' (degree 4n - 6).
-std::vector<double> curvature_critical_points(const std::vector<Vec2>& d1, const std::vector<Vec2>& d2) {
-  const Bernstein num = curvature_numerator(d1, d2);
-  const Bernstein den = squared_speed(d1);
+// The critical points of |k| = |N| / D^(3/2) on [0, 1], N = curvature_numerator, D =
+// squared_speed: the roots of N' D - 3/2 N D' (degree 4n - 6).
+std::vector<double> curvature_critical_points(const Bernstein& num, const Bernstein& den) {
   return detail::bernstein_roots(
       detail::bernstein_combine(1.0, detail::bernstein_product(detail::bernstein_derivative(num), den), -1.5,
                                 detail::bernstein_product(num, detail::bernstein_derivative(den))));
@@ -213,13 +210,13 @@ BezierCurve BezierCurve::derivative_curve() const {
 
 CurveExtremum BezierCurve::max_abs_curvature() const {
   if (d2_.empty()) return {0.0, 0.0};
-  std::vector<double> candidates = curvature_critical_points(d1_, d2_);
+  const Bernstein den = squared_speed(d1_);
+  std::vector<double> candidates = curvature_critical_points(curvature_numerator(d1_, d2_), den);
   // Where the curve nearly stops (speed^2 at an interior minimum below near_stop_share of its
   // largest coefficient) |k| spikes in a sliver of u narrower than the accuracy of those global
   // coefficients (a 1e-9 m/u dip in the sweep, issue #7): the critical points are searched again on
   // ever narrower intervals around the minimum, from the hodographs re-expanded there.
   constexpr double near_stop_share = 1e-6;
-  const Bernstein den = squared_speed(d1_);
   const double den_max = *std::max_element(den.begin(), den.end());
   const auto speed2 = [this](double u) {
     const Vec2 d = bernstein_point(d1_, u);
@@ -242,7 +239,8 @@ CurveExtremum BezierCurve::max_abs_curvature() const {
     const double centre = 0.5 * (a + b);
     for (double half = 1.0 / 16; half > 1e-12; half /= 8) {
       const double lo = std::max(0.0, centre - half), hi = std::min(1.0, centre + half);
-      for (double t : curvature_critical_points(restricted(d1_, lo, hi), restricted(d2_, lo, hi)))
+      const std::vector<Vec2> d1 = restricted(d1_, lo, hi);
+      for (double t : curvature_critical_points(curvature_numerator(d1, restricted(d2_, lo, hi)), squared_speed(d1)))
         candidates.push_back(lo + (hi - lo) * t);
     }
   }

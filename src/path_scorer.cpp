@@ -7,6 +7,7 @@
 #include <span>
 #include <tuple>
 
+#include "detail/bernstein.hpp"
 #include "detail/gauss_legendre.hpp"
 #include "detail/violation.hpp"
 
@@ -146,12 +147,7 @@ double negative_at(const double (&c)[5]) {
     if (p.c[4] < 0.0) return p.hi;
     if (std::all_of(p.c, p.c + 5, [](double v) { return v >= 0.0; }) || p.depth == 40) continue;
     Piece left{{}, p.lo, 0.5 * (p.lo + p.hi), p.depth + 1}, right{{}, left.hi, p.hi, p.depth + 1};
-    double w[5] = {p.c[0], p.c[1], p.c[2], p.c[3], p.c[4]};
-    for (int level = 0; level < 5; ++level) {
-      left.c[level] = w[0];
-      right.c[4 - level] = w[4 - level];
-      for (int i = 0; i + 1 < 5 - level; ++i) w[i] = 0.5 * (w[i] + w[i + 1]);
-    }
+    bernstein_halves(p.c, 5, left.c, right.c);
     stack[top++] = right;
     stack[top++] = left;
   }
@@ -194,8 +190,7 @@ const PathScorer::Table& PathScorer::table() {
 }
 
 PathScorer::PathScorer(const ScorerSetup& setup) : s_(setup), nodes_(&table()) {
-  const double extent = s_.x_mirror - s_.x_start;
-  const int exponent = extent > 0.0 ? std::clamp(std::ilogb(extent), -1000, 1000) : 0;
+  const int exponent = unit_exponent(s_.x_mirror - s_.x_start);
   scale_ = std::ldexp(1.0, exponent);
   unit_max_curvature_ = std::ldexp(s_.max_curvature, exponent);
 }
