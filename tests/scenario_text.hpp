@@ -5,6 +5,9 @@
 
 #include <gtest/gtest.h>
 
+#include "riskpath/error.hpp"
+#include "riskpath/scenario.hpp"
+
 namespace riskpath::testing {
 
 /// Paper scenario 1 with only the required keys.
@@ -27,6 +30,16 @@ inline std::string edit(std::string text, const std::string& from, const std::st
   EXPECT_NE(at, std::string::npos) << "'" << from << "' not in the scenario";
   if (at != std::string::npos) text.replace(at, from.size(), to);
   return text;
+}
+
+/// Expects parse_scenario(text) to throw an Error whose message contains `needle`.
+inline void expect_parse_error(const std::string& text, const std::string& needle) {
+  try {
+    parse_scenario(text);
+    ADD_FAILURE() << "no error for:\n" << text;
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace riskpath::testing

@@ -28,14 +28,7 @@ double seconds_since(Clock::time_point t0) { return std::chrono::duration<double
 using testing::edit;
 const std::string& minimal = testing::minimal_scenario;
 
-void expect_error(const std::string& yaml, const std::string& needle) {
-  try {
-    parse_scenario(yaml);
-    ADD_FAILURE() << "no error for:\n" << yaml;
-  } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
-  }
-}
+const auto expect_error = testing::expect_parse_error;
 
 // fuzz_evaluate, timeout: a risk 1e251 m aside with R_V = 5e18 m made the field A exp(alpha R_V) = inf
 // and the integrand inf * 0 = NaN, on which the adaptive quadrature bisected 2^30 times (a hang).

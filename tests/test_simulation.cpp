@@ -13,6 +13,7 @@
 #include <nlohmann/json.hpp>
 
 #include "output_checks.hpp"
+#include "scenario_text.hpp"
 #include "riskpath/bicycle.hpp"
 #include "riskpath/error.hpp"
 #include "riskpath/scenario.hpp"
@@ -28,15 +29,17 @@ constexpr double pi = std::numbers::pi;
 
 Scenario example(const std::string& name) { return load_scenario(fs::path(RISKPATH_SOURCE_DIR) / "examples" / name); }
 
-/// Scenario 1's risk and the paper's vehicle (g = 10), with extra YAML appended.
-Scenario scenario_1_with(const std::string& extra) {
-  return parse_scenario(fmt::format(R"(
+/// Scenario 1's risk and the paper's vehicle (g = 10), with extra YAML appended, as text.
+std::string scenario_1_text(const std::string& extra) {
+  return fmt::format(R"(
 start: [0, 0]
 risks: [{{position: [10, 0], peak: 1, decay: 0.02}}]
 vehicle: {{wheelbase_m: 3, max_lateral_accel_g: 0.4, gravity_mps2: 10, speed_mps: 4, radius_m: 2.7}}
 {}
-)", extra));
+)", extra);
 }
+
+Scenario scenario_1_with(const std::string& extra) { return parse_scenario(scenario_1_text(extra)); }
 
 // ------------------------------------------------------------------------------- bicycle model
 
@@ -306,12 +309,7 @@ risk_updates: [{t_s: 1, position: {lon_deg: 108.2689, lat_deg: 34.5298}}]
 }
 
 void expect_error(const std::string& extra, const std::string& message) {
-  try {
-    scenario_1_with(extra);
-    ADD_FAILURE() << "no error for " << extra;
-  } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find(message), std::string::npos) << e.what();
-  }
+  testing::expect_parse_error(scenario_1_text(extra), message);
 }
 
 TEST(SimulationKeys, StrictErrorsNameTheKey) {
