@@ -67,6 +67,9 @@ target_link_libraries(riskpath_lib
   PUBLIC nlohmann_json::nlohmann_json
   PRIVATE ${GeographicLib_LIBRARIES} yaml-cpp fmt::fmt NLopt::nlopt_cxx)
 target_compile_options(riskpath_lib PRIVATE -Wall -Wextra -Wpedantic)
+# The fast scorer's per-node loops vectorise only when sqrt need not set errno and a comparison
+# may be evaluated on both branches; neither flag changes a computed value.
+set_source_files_properties(src/path_scorer.cpp PROPERTIES COMPILE_OPTIONS "-fno-math-errno;-fno-trapping-math")
 
 # The optimiser comparison and benchmarks against pagmo live in a library and an executable of
 # their own, so that the planner's process never loads pagmo, TBB and Boost (one plan stays far

@@ -2,10 +2,11 @@
 
 #include <algorithm>
 #include <array>
+#include <bit>
+#include <cstdint>
 #include <cmath>
 #include <limits>
 #include <span>
-#include <tuple>
 
 #include "detail/bernstein.hpp"
 #include "detail/gauss_legendre.hpp"
@@ -43,7 +44,7 @@ double binomial3(int i) { return i == 0 || i == 3 ? 1 : 3; }
 
 /// Position and derivatives (by u) of Q1 at u.
 struct Jet {
-  double x, x1, x2, x3, x4, y, y1, y2, y3, y4;
+  double x, x1, x2, x3, x4, x5, y, y1, y2, y3, y4, y5;
 };
 
 /// A function's value and its derivative by u.
@@ -78,15 +79,15 @@ struct Quintic {
     const double x1 = (((5 * c[5] * t + 4 * c[4]) * t + 3 * c[3]) * t + 2 * c[2]) * t + c[1];
     const double x2 = ((20 * c[5] * t + 12 * c[4]) * t + 6 * c[3]) * t + 2 * c[2];
     const double x3 = (60 * c[5] * t + 24 * c[4]) * t + 6 * c[3];
-    const double x4 = 120 * c[5] * t + 24 * c[4];
+    const double x4 = 120 * c[5] * t + 24 * c[4], x5 = 120 * c[5];
     // y = h s(u), s the quintic smoothstep 10u^3 - 15u^4 + 6u^5 (y0..y2 = 0, y3..y5 = h).
     const double s = t * t * t * (10 + t * (-15 + 6 * t));
     const double s1 = 30 * t * t * (1 - t) * (1 - t);
     const double s2 = 60 * t * (1 - t) * (1 - 2 * t);
     const double s3 = 60 * (1 + t * (-6 + 6 * t));
     const double s4 = 720 * t - 360;
-    if (!from_back) return {x, x1, x2, x3, x4, h * s, h * s1, h * s2, h * s3, h * s4};
-    return {x, -x1, x2, -x3, x4, h * (1 - s), h * s1, -h * s2, h * s3, -h * s4};  // d/du = -d/dt
+    if (!from_back) return {x, x1, x2, x3, x4, x5, h * s, h * s1, h * s2, h * s3, h * s4, 720 * h};
+    return {x, -x1, x2, -x3, x4, -x5, h * (1 - s), h * s1, -h * s2, h * s3, -h * s4, 720 * h};  // d/du = -d/dt
   }
 };
 
@@ -111,21 +112,59 @@ double root_in(const F& f, double a, double fa, double b, double fb) {
   return 0.5 * (a + b);
 }
 
-/// The extreme of value(u) near node i: the roots of `derivative` (a Slope: its value and its
-/// own derivative) in [u[i-1], u[i]] and [u[i], u[i+1]], compared with the sample; `larger` says
-/// which way is extreme.
-template <class D, class V>
-double refine(std::span<const double> u, std::size_t i, double sample, const D& derivative, const V& value,
+/// A function's value at u, and `f`, a function with the sign of its derivative by u, with `df`
+/// = f'(u): what Newton steps on f need.
+struct Probe {
+  double value, rate, f, df, d2f = 0.0;  ///< rate: d value / du; d2f: f'' where known (Halley steps), else 0
+};
+
+/// The extreme of value(u) near node i, which the samples say is a local extreme. `probe` gives a
+/// Probe at u; `larger` says which way is extreme. Newton steps on f start from the vertex of the
+/// parabola through the samples at the nodes i - 1, i and i + 1 (from u[i] where `samples` is
+/// null) and must settle inside (u[i-1], u[i+1]) on an extreme of the right kind within a few
+/// steps; otherwise the roots of f in [u[i-1], u[i]] and [u[i], u[i+1]] are bracketed. The result
+/// is never less extreme than the sample.
+template <class P>
+double refine(std::span<const double> u, std::size_t i, double sample, const double* samples, const P& probe,
               bool larger) {
+  const auto better = [larger](double a, double b) { return larger ? std::max(a, b) : std::min(a, b); };
+  if (i > 0 && i + 1 < u.size()) {
+    const double lo = u[i - 1], hi = u[i + 1];
+    double x = u[i];
+    if (samples) {  // vertex of the parabola through the three samples
+      const double a = u[i - 1] - u[i], c = u[i + 1] - u[i];
+      const double fa = samples[i - 1] - samples[i], fc = samples[i + 1] - samples[i];
+      const double den = fa * c - fc * a;
+      const double shift = 0.5 * (fa * c * c - fc * a * a) / den;
+      if (den != 0.0 && std::abs(shift) < 0.5 * (hi - lo)) x += shift;
+    }
+    // Settled when the step is 1e-6 of the node spacing, or when what it would still gain, half
+    // the slope times the step (the quadratic model's), is 1e-7 of the value: that gain is then
+    // added, and the result is within ~1e-12 of the extremum (the value is flat there).
+    const double tolerance = 5e-7 * (hi - lo);
+    for (int step = 0; step < 4; ++step) {
+      const Probe p = probe(x);
+      if (!((larger ? p.df < 0.0 : p.df > 0.0))) break;  // not heading for an extreme of this kind
+      const double next = x - 2 * p.f * p.df / (2 * p.df * p.df - p.f * p.d2f);
+      if (!(next > lo && next < hi)) break;
+      const double gain = 0.5 * p.rate * (next - x);
+      if (std::abs(gain) <= 1e-6 * std::abs(p.value)) return better(sample, p.value + gain);
+      if (std::abs(next - x) <= tolerance) return better(sample, p.value);
+      x = next;
+    }
+  }
+  const auto slope = [&probe](double at) {
+    const Probe p = probe(at);
+    return Slope{p.f, p.df};
+  };
   double best = sample;
-  const double di = derivative(u[i]).f;
+  const double di = slope(u[i]).f;
   for (std::size_t j : {i - 1, i + 1}) {
     if (j >= u.size()) continue;  // also i - 1 wrapped at i = 0
-    const double dj = derivative(u[j]).f;
+    const double dj = slope(u[j]).f;
     if ((dj > 0) == (di > 0) || dj == 0.0 || di == 0.0) continue;
-    const double r = j < i ? root_in(derivative, u[j], dj, u[i], di) : root_in(derivative, u[i], di, u[j], dj);
-    const double v = value(r);
-    if (larger ? v > best : v < best) best = v;
+    const double r = j < i ? root_in(slope, u[j], dj, u[i], di) : root_in(slope, u[i], di, u[j], dj);
+    best = better(best, probe(r).value);
   }
   return best;
 }
@@ -154,42 +193,146 @@ double negative_at(const double (&c)[5]) {
   return -1.0;
 }
 
+/// The nodes, ascending in u: 0, the lower end ladder, the risk nodes, the upper end ladder, 1.
+constexpr std::size_t risk_nodes = PathScorer::risk_nodes;
+constexpr std::size_t first_risk = 1 + ladder_steps;
+constexpr std::size_t node_count = 2 + risk_nodes + 2 * ladder_steps;
+static_assert(node_count % 2 == 0);
+
+/// Basis values at the nodes: b4[i][k] = C(4,i) (1-u)^(4-i) u^i at node k, b3 likewise, s1 and s2
+/// the smoothstep's derivatives; b5, the smoothstep s and the weights at the risk nodes only.
+struct Nodes {
+  std::array<double, node_count> u, s1, s2, share;
+  std::array<double, node_count> b4[5], b3[4];
+  std::array<double, risk_nodes> b5[6], s, weight;
+};
+
+const Nodes& nodes() {
+  // The same for every problem: built once (thread-safe static initialisation).
+  static const Nodes table = [] {
+    const GaussLegendreRule rule = gauss_legendre(risk_nodes);
+    Nodes n;
+    n.u.front() = 0.0, n.u.back() = 1.0;
+    double t = rule.nodes.front();
+    for (std::size_t k = 1; k <= ladder_steps; ++k) {
+      t *= ladder_ratio;
+      n.u[first_risk - k] = t, n.u[first_risk + risk_nodes - 1 + k] = 1.0 - t;
+    }
+    for (std::size_t j = 0; j < risk_nodes; ++j) n.u[first_risk + j] = rule.nodes[j];
+    const auto basis = [](int degree, int i, double u) {
+      const double binomial = degree == 5 ? binomial5(i) : degree == 4 ? binomial4(i) : binomial3(i);
+      return binomial * std::pow(1.0 - u, degree - i) * std::pow(u, i);
+    };
+    for (std::size_t k = 0; k < node_count; ++k) {
+      const double at = n.u[k], v = 1.0 - at;
+      for (int i = 0; i <= 4; ++i) n.b4[i][k] = basis(4, i, at);
+      for (int i = 0; i <= 3; ++i) n.b3[i][k] = basis(3, i, at);
+      n.s1[k] = 30 * at * at * v * v;
+      n.s2[k] = 60 * at * v * (1 - 2 * at);
+      // The ladders' share on them and next to them: the first risk node is 8x farther from the end
+      // than the last ladder node, and a spike between them may exceed both samples by over 1/0.8.
+      const bool by_ladder = k <= first_risk || k + 1 >= first_risk + risk_nodes;
+      n.share[k] = by_ladder ? ladder_refine_share : curvature_refine_share;
+    }
+    for (std::size_t j = 0; j < risk_nodes; ++j) {
+      const double at = rule.nodes[j];
+      for (int i = 0; i <= 5; ++i) n.b5[i][j] = basis(5, i, at);
+      n.s[j] = at * at * at * (10 + at * (-15 + 6 * at));
+      n.weight[j] = rule.weights[j];
+    }
+    return n;
+  }();
+  return table;
+}
+
+/// out[i] = e^in[i] for the risk integrand's exponents (<= 0): Cody-Waite reduction by ln 2 and
+/// the Taylor polynomial of degree 12 on |r| <= ln(2)/2 (within ~2 ulp of the correctly rounded
+/// value), branch-free so that the loop vectorises; exponents below -708 (and NaN) go to std::exp.
+[[gnu::always_inline]] inline void exp_of(const double (&in)[risk_nodes], double (&out)[risk_nodes]) {
+  constexpr double shifter = 0x1.8p52, inv_ln2 = 0x1.71547652b82fep0;
+  constexpr double ln2_hi = 0x1.62e42fee00000p-1, ln2_lo = 0x1.a39ef35793c76p-33;  // ln2_hi: 32 bits
+  for (std::size_t i = 0; i < risk_nodes; ++i) {
+    const double x = std::max(in[i], -708.0);
+    const double shifted = x * inv_ln2 + shifter, k = shifted - shifter;  // k = round(x / ln 2)
+    const double r = (x - k * ln2_hi) - k * ln2_lo;
+    double p = 1.0 / 479001600.0;  // 1/12!
+    p = p * r + 1.0 / 39916800.0;
+    p = p * r + 1.0 / 3628800.0;
+    p = p * r + 1.0 / 362880.0;
+    p = p * r + 1.0 / 40320.0;
+    p = p * r + 1.0 / 5040.0;
+    p = p * r + 1.0 / 720.0;
+    p = p * r + 1.0 / 120.0;
+    p = p * r + 1.0 / 24.0;
+    p = p * r + 1.0 / 6.0;
+    p = p * r + 0.5;
+    p = p * r + 1.0;
+    p = p * r + 1.0;
+    // 2^k from the shifted value's low bits (k in [-1022, 0]).
+    const auto bits = (std::bit_cast<std::int64_t>(shifted) - std::bit_cast<std::int64_t>(shifter) + 1023) << 52;
+    out[i] = p * std::bit_cast<double>(bits);
+  }
+  for (std::size_t i = 0; i < risk_nodes; ++i)
+    if (!(in[i] >= -708.0)) out[i] = std::exp(in[i]);
+}
+
+/// One candidate at unit scale, for sample_nodes: Bernstein coefficients of x and of its first
+/// two derivatives, the apex height h (unit scale and metres), the scale and the risk.
+struct NodeInput {
+  const double (&b)[6];
+  const double (&d1)[5];
+  const double (&d2)[4];
+  double h, h_m, scale, rx, ry, decay;
+};
+
+/// Samples at the nodes (see Nodes): at every node x', the speed and |curvature| (at unit
+/// scale); at the risk nodes the heading ratio |y'| / x' (infinite where x' <= 0: 90 deg or more),
+/// the squared distance (m^2) and the risk integrand's exponential.
+struct Samples {
+  double kappa[node_count], xd[node_count], speed[node_count];
+  double ratio[risk_nodes], dist2[risk_nodes], decayed[risk_nodes];
+};
+
+// Branch-free loops, so that they vectorise; where the compiler targets x86-64, also an AVX2
+// version chosen at run time. Neither uses FMA (not in the AVX2 target), so both give the same
+// bits: each lane does the scalar operations.
+#if defined(__x86_64__) && defined(__GNUC__)
+[[gnu::target_clones("avx2", "default")]]
+#endif
+void sample_nodes(const NodeInput& in, Samples& __restrict out) {
+  const Nodes& n = nodes();
+  const double a0 = in.d1[0], a1 = in.d1[1], a2 = in.d1[2], a3 = in.d1[3], a4 = in.d1[4];
+  const double c0 = in.d2[0], c1 = in.d2[1], c2 = in.d2[2], c3 = in.d2[3];
+  const double b0 = in.b[0], b1 = in.b[1], b2 = in.b[2], b3 = in.b[3], b4 = in.b[4], b5 = in.b[5];
+  const double h = in.h, h_m = in.h_m, scale = in.scale, rx = in.rx, ry = in.ry, decay = in.decay;
+  // |N| / D^(3/2), not N^2 / D^3: squaring a small N would underflow (fuzz_evaluate, issue #7).
+  double yd[node_count];
+  for (std::size_t k = 0; k < node_count; ++k) {
+    const double x1 = a0 * n.b4[0][k] + a1 * n.b4[1][k] + a2 * n.b4[2][k] + a3 * n.b4[3][k] + a4 * n.b4[4][k];
+    const double x2 = c0 * n.b3[0][k] + c1 * n.b3[1][k] + c2 * n.b3[2][k] + c3 * n.b3[3][k];
+    const double y1 = h * n.s1[k], y2 = h * n.s2[k];
+    const double cross = x1 * y2 - y1 * x2;
+    const double speed2 = x1 * x1 + y1 * y1, v = std::sqrt(speed2);
+    const double q = std::abs(cross) / (speed2 * v);
+    out.kappa[k] = speed2 > 0.0 ? q : (cross == 0.0 ? 0.0 : INFINITY);
+    out.xd[k] = x1, yd[k] = y1, out.speed[k] = v;
+  }
+  double exponent[risk_nodes];
+  for (std::size_t j = 0; j < risk_nodes; ++j) {
+    const double x1 = out.xd[first_risk + j], y1 = yd[first_risk + j];
+    const double q = std::abs(y1) / x1;
+    out.ratio[j] = x1 > 0.0 ? q : (y1 == 0.0 && x1 == 0.0 ? 0.0 : INFINITY);
+    const double x = b0 * n.b5[0][j] + b1 * n.b5[1][j] + b2 * n.b5[2][j] + b3 * n.b5[3][j] + b4 * n.b5[4][j] + b5 * n.b5[5][j];
+    const double dx = x * scale - rx, dy = h_m * n.s[j] - ry;
+    out.dist2[j] = dx * dx + dy * dy;
+    exponent[j] = -decay * std::sqrt(out.dist2[j]);
+  }
+  exp_of(exponent, out.decayed);
+}
+
 }  // namespace
 
-void PathScorer::Table::add(double at, double w, bool on_ladder) {
-  u.push_back(at);
-  weight.push_back(w);
-  ladder.push_back(on_ladder);
-  const double v = 1.0 - at;
-  for (int i = 0; i <= 5; ++i) b5[i].push_back(binomial5(i) * std::pow(v, 5 - i) * std::pow(at, i));
-  for (int i = 0; i <= 4; ++i) b4[i].push_back(binomial4(i) * std::pow(v, 4 - i) * std::pow(at, i));
-  for (int i = 0; i <= 3; ++i) b3[i].push_back(binomial3(i) * std::pow(v, 3 - i) * std::pow(at, i));
-  s.push_back(at * at * at * (10 + at * (-15 + 6 * at)));
-  s1.push_back(30 * at * at * v * v);
-  s2.push_back(60 * at * v * (1 - 2 * at));
-}
-
-const PathScorer::Table& PathScorer::table() {
-  // The same for every problem: built once (thread-safe static initialisation).
-  static const Table nodes = [] {
-    const GaussLegendreRule rule = gauss_legendre(risk_nodes);
-    std::vector<std::tuple<double, double, bool>> at = {{0.0, 0.0, false}, {1.0, 0.0, false}};
-    for (int i = 0; i < risk_nodes; ++i) at.emplace_back(rule.nodes[i], rule.weights[i], false);
-    double t = rule.nodes.front();
-    for (int k = 1; k <= ladder_steps; ++k) {
-      t *= ladder_ratio;
-      at.emplace_back(t, 0.0, true);
-      at.emplace_back(1.0 - t, 0.0, true);
-    }
-    std::sort(at.begin(), at.end());
-    Table table;
-    for (const auto& [u, w, on_ladder] : at) table.add(u, w, on_ladder);
-    return table;
-  }();
-  return nodes;
-}
-
-PathScorer::PathScorer(const ScorerSetup& setup) : s_(setup), nodes_(&table()) {
+PathScorer::PathScorer(const ScorerSetup& setup) : s_(setup) {
   const int exponent = unit_exponent(s_.x_mirror - s_.x_start);
   scale_ = std::ldexp(1.0, exponent);
   unit_max_curvature_ = std::ldexp(s_.max_curvature, exponent);
@@ -211,51 +354,41 @@ Score PathScorer::score(const AvoidanceParams& p) const {
   const double d1[5] = {5 * (b[1] - b[0]), 5 * (b[2] - b[1]), 5 * (b[3] - b[2]), 5 * (b[4] - b[3]), 5 * (b[5] - b[4])};
   const double d2[4] = {4 * (d1[1] - d1[0]), 4 * (d1[2] - d1[1]), 4 * (d1[3] - d1[2]), 4 * (d1[4] - d1[3])};
   const double h = p.h * to_unit, rx = s_.risk.x, ry = s_.risk.y, k_max = unit_max_curvature_;
-  const Table& n = *nodes_;
-  const std::size_t count = n.u.size();
 
-  // Samples at the nodes (ascending u): |curvature| (at unit scale), heading ratio |y'| / x' (infinite where
-  // x' <= 0: 90 deg or more), squared distance, and the risk integrand.
-  double kappa[max_nodes];
-  double full_x1[max_nodes], full_u[max_nodes];  // x' at the risk nodes and the ends, ascending u
-  std::size_t full = 0;
-  double max_ratio = 0.0, min_d2 = std::numeric_limits<double>::infinity(), integral = 0.0;
+  Samples at;
+  sample_nodes({b, d1, d2, h, p.h, scale, rx, ry, s_.decay}, at);
+  const double *kappa = at.kappa, *xd = at.xd, *speed = at.speed, *ratio = at.ratio, *dist2 = at.dist2, *decayed = at.decayed;
+  const Nodes& n = nodes();
+  // The ends: heading 0 (y' = 0), Q1(0) = (x0, 0) and Q1(1) = (x5, h).
+  double max_ratio = 0.0, integral = 0.0, min_d2 = (x0 - rx) * (x0 - rx) + ry * ry;
   std::size_t at_ratio = 0, at_d = 0;
-  for (std::size_t k = 0; k < count; ++k) {
-    const double x1 = d1[0] * n.b4[0][k] + d1[1] * n.b4[1][k] + d1[2] * n.b4[2][k] + d1[3] * n.b4[3][k] + d1[4] * n.b4[4][k];
-    const double x2 = d2[0] * n.b3[0][k] + d2[1] * n.b3[1][k] + d2[2] * n.b3[2][k] + d2[3] * n.b3[3][k];
-    const double y1 = h * n.s1[k], y2 = h * n.s2[k];
-    const double cross = x1 * y2 - y1 * x2;
-    const double speed2 = x1 * x1 + y1 * y1, speed = std::sqrt(speed2);
-    // |N| / D^(3/2), not N^2 / D^3: squaring a small N would underflow (fuzz_evaluate, issue #7).
-    kappa[k] = speed2 > 0.0 ? std::abs(cross) / (speed2 * speed) : (cross == 0.0 ? 0.0 : INFINITY);
-    if (n.ladder[k]) continue;
-    full_u[full] = n.u[k];
-    full_x1[full++] = x1;
-    const double ratio = x1 > 0.0 ? std::abs(y1) / x1 : (y1 == 0.0 && x1 == 0.0 ? 0.0 : INFINITY);
-    if (!(ratio <= max_ratio)) max_ratio = ratio, at_ratio = k;
-    const double x = b[0] * n.b5[0][k] + b[1] * n.b5[1][k] + b[2] * n.b5[2][k] + b[3] * n.b5[3][k] +
-                     b[4] * n.b5[4][k] + b[5] * n.b5[5][k];
-    const double dx = x * scale - rx, dy = p.h * n.s[k] - ry;
-    const double dist2 = dx * dx + dy * dy;
-    if (dist2 < min_d2) min_d2 = dist2, at_d = k;
-    integral += n.weight[k] * std::exp(-s_.decay * std::sqrt(dist2)) * speed;
+  for (std::size_t j = 0; j < risk_nodes; ++j) {
+    const std::size_t k = first_risk + j;
+    if (!(ratio[j] <= max_ratio)) max_ratio = ratio[j], at_ratio = k;
+    if (dist2[j] < min_d2) min_d2 = dist2[j], at_d = k;
+    integral += n.weight[j] * decayed[j] * speed[k];
   }
+  if (const double end = (x5 - rx) * (x5 - rx) + (p.h - ry) * (p.h - ry); end < min_d2) min_d2 = end, at_d = node_count - 1;
+  // x' at the risk nodes and the ends, ascending u.
+  double full_x1[risk_nodes + 2], full_u[risk_nodes + 2];
+  constexpr std::size_t full = risk_nodes + 2;
+  full_x1[0] = xd[0], full_u[0] = 0.0;
+  full_x1[full - 1] = xd[node_count - 1], full_u[full - 1] = 1.0;
+  for (std::size_t j = 0; j < risk_nodes; ++j) full_x1[j + 1] = xd[first_risk + j], full_u[j + 1] = n.u[first_risk + j];
   const Quintic quintic(b, h);
   const auto jet = [&quintic](double u) { return quintic.at(u); };
 
   // Fit2: heading, extreme at an inflection (N = 0).
   double heading = std::atan(max_ratio);
   if (heading <= s_.max_heading_rad && heading > heading_refine_share * s_.max_heading_rad) {
-    const auto curl = [&jet](double u) {
+    // |heading| changes as sign(y') N / D; y' = h s' has the sign of h inside.
+    const double sign = h < 0 ? -1.0 : 1.0;
+    const auto curl = [&jet, sign](double u) {
       const Jet j = jet(u);
-      return Slope{j.x1 * j.y2 - j.y1 * j.x2, j.x1 * j.y3 - j.y1 * j.x3};
+      const double nn = sign * (j.x1 * j.y2 - j.y1 * j.x2);
+      return Probe{std::atan2(std::abs(j.y1), j.x1), nn / (j.x1 * j.x1 + j.y1 * j.y1), nn, sign * (j.x1 * j.y3 - j.y1 * j.x3)};
     };
-    const auto abs_heading = [&jet](double u) {
-      const Jet j = jet(u);
-      return std::atan2(std::abs(j.y1), j.x1);
-    };
-    heading = refine(n.u, at_ratio, heading, curl, abs_heading, true);
+    heading = refine(n.u, at_ratio, heading, nullptr, curl, true);
   }
   // Where P2 -> P3 runs backwards (x3 < x2), x' can dip below zero between the nodes: a heading of
   // 90 deg or more (180 on a straight line; fuzz_evaluate found such a dip that no node saw).
@@ -274,20 +407,25 @@ Score PathScorer::score(const AvoidanceParams& p) const {
     const auto approach = [&jet, scale, rx, ry](double u) {
       const Jet j = jet(u);
       const double dx = j.x * scale - rx, dy = j.y * scale - ry;
-      return Slope{dx * j.x1 + dy * j.y1, scale * (j.x1 * j.x1 + j.y1 * j.y1) + dx * j.x2 + dy * j.y2};
+      const double distance = std::hypot(dx, dy), approach = dx * j.x1 + dy * j.y1;
+      return Probe{distance, scale * approach / distance, approach, scale * (j.x1 * j.x1 + j.y1 * j.y1) + dx * j.x2 + dy * j.y2};
     };
-    const auto dist = [&jet, scale, rx, ry](double u) {
-      const Jet j = jet(u);
-      return std::hypot(j.x * scale - rx, j.y * scale - ry);
-    };
-    distance = refine(n.u, at_d, distance, approach, dist, false);
+    distance = refine(n.u, at_d, distance, nullptr, approach, false);
   }
   violation += clearance_violation(distance, s_.radius_m);
 
   // Fit1: curvature, from every sampled local maximum of |k| refined to the exact one, or from the
   // exact search where the curve slows inside or backtracks (checked last: only if all else holds).
-  double k = 0.0;
-  for (std::size_t i = 0; i < count; ++i) k = std::max(k, kappa[i]);
+  // The sampled maximum (two running maxima, for speed; NaN samples are skipped either way), and
+  // the nodes whose sample exceeds its refine share of the limit.
+  double k = 0.0, k_odd = 0.0;
+  std::size_t over[node_count], candidates = 0;
+  for (std::size_t i = 0; i < node_count; i += 2) {
+    k = std::max(k, kappa[i]), k_odd = std::max(k_odd, kappa[i + 1]);
+    over[candidates] = i, candidates += kappa[i] > n.share[i] * k_max;
+    over[candidates] = i + 1, candidates += kappa[i + 1] > n.share[i + 1] * k_max;
+  }
+  k = std::max(k, k_odd);
   // An interior local minimum of x' far below its largest value: the curve slows inside. (Small
   // x' at the ends, from a short end leg, is what the end ladders sample.)
   const double max_x1 = *std::max_element(full_x1, full_x1 + full);
@@ -301,23 +439,25 @@ Score PathScorer::score(const AvoidanceParams& p) const {
       const double d = j.x1 * j.x1 + j.y1 * j.y1;
       return std::abs(j.x1 * j.y2 - j.y1 * j.x2) / (d * std::sqrt(d));
     };
-    const auto d_abs_k = [&jet](double u) {  // sign(k) (N' D - 3/2 N D'): the sign of d|k|/du
+    // |k| and sign(k) (N' D - 3/2 N D'), which has the sign of d|k|/du.
+    const auto curvature_probe = [&jet](double u) {
       const Jet j = jet(u);
       const double nn = j.x1 * j.y2 - j.y1 * j.x2, n1 = j.x1 * j.y3 - j.y1 * j.x3;
       const double n2 = j.x2 * j.y3 + j.x1 * j.y4 - j.y2 * j.x3 - j.y1 * j.x4;
       const double d = j.x1 * j.x1 + j.y1 * j.y1, d1 = 2 * (j.x1 * j.x2 + j.y1 * j.y2);
       const double d2 = 2 * (j.x2 * j.x2 + j.x1 * j.x3 + j.y2 * j.y2 + j.y1 * j.y3);
       const double sign = nn < 0 ? -1.0 : 1.0;
-      return Slope{sign * (n1 * d - 1.5 * nn * d1), sign * (n2 * d - 0.5 * n1 * d1 - 1.5 * nn * d2)};
+      const double n3 = 2 * (j.x2 * j.y4 - j.y2 * j.x4) + j.x1 * j.y5 - j.y1 * j.x5;
+      const double d3 = 2 * (3 * (j.x2 * j.x3 + j.y2 * j.y3) + j.x1 * j.x4 + j.y1 * j.y4);
+      const double root_d = std::sqrt(d), f = sign * (n1 * d - 1.5 * nn * d1);
+      return Probe{std::abs(nn) / (d * root_d), f / (d * d * root_d), f, sign * (n2 * d - 0.5 * n1 * d1 - 1.5 * nn * d2),
+                   sign * (n3 * d + 0.5 * n2 * d1 - 2 * n1 * d2 - 1.5 * nn * d3)};
     };
-    for (std::size_t i = 0; i < count && k <= k_max; ++i) {
-      const bool local_max = (i == 0 || kappa[i] >= kappa[i - 1]) && (i + 1 == count || kappa[i] >= kappa[i + 1]);
-      // The ladders' share also next to them: the first risk node is 8x farther from the end than
-      // the last ladder node, and a spike between them may exceed both samples by over 1/0.8.
-      const bool ladder = n.ladder[i] || (i > 0 && n.ladder[i - 1]) || (i + 1 < count && n.ladder[i + 1]);
-      const double threshold = (ladder ? ladder_refine_share : curvature_refine_share) * k_max;
-      if (!local_max || kappa[i] <= threshold) continue;
-      k = std::max(k, refine(n.u, i, kappa[i], d_abs_k, abs_k, true));
+    for (std::size_t c = 0; c < candidates && k <= k_max; ++c) {
+      const std::size_t i = over[c];
+      const bool local_max = (i == 0 || kappa[i] >= kappa[i - 1]) && (i + 1 == node_count || kappa[i] >= kappa[i + 1]);
+      if (!local_max) continue;
+      k = std::max(k, refine(n.u, i, kappa[i], kappa, curvature_probe, true));
     }
     // A backwards leg makes the curvature vary faster than the nodes resolve, and slows the curve
     // inside, where it can turn sharply between them.
@@ -329,7 +469,7 @@ Score PathScorer::score(const AvoidanceParams& p) const {
       }
       for (std::size_t i = 1; i < intervals && k <= k_max; ++i) {
         if (values[i] >= values[i - 1] && values[i] >= values[i + 1] && values[i] > curvature_refine_share * k_max)
-          k = std::max(k, refine(grid, i, values[i], d_abs_k, abs_k, true));
+          k = std::max(k, refine(grid, i, values[i], values.data(), curvature_probe, true));
       }
     };
     if (p.x3 < p.x2 && k <= k_max) {

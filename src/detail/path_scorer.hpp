@@ -11,8 +11,6 @@
 // turns negative anywhere is decided by subdivision; where x' dips inside below 5% of its largest
 // value, the exact root-based search decides the curvature.
 
-#include <vector>
-
 #include "riskpath/avoidance_path.hpp"
 #include "riskpath/optimizer.hpp"
 
@@ -37,17 +35,9 @@ class PathScorer {
   Score score(const AvoidanceParams& params) const;
 
   /// Gauss-Legendre nodes of the risk integral over Q1.
-  static constexpr int risk_nodes = 16;
+  static constexpr std::size_t risk_nodes = 16;
 
  private:
-  // Basis values at node k: b5[i][k] = C(5,i) (1-u)^(5-i) u^i, b4, b3 likewise; s = smoothstep.
-  struct Table {
-    std::vector<double> u, weight;
-    std::vector<bool> ladder;  // end-ladder node: curvature only
-    std::vector<double> b5[6], b4[5], b3[4];
-    std::vector<double> s, s1, s2;
-    void add(double u, double weight, bool on_ladder);
-  };
   ScorerSetup s_;
   // The curve's derivatives are taken at unit scale, its x and h divided by scale_ (a power of two
   // near x5 - x0), so that their products stay normal numbers whatever the problem's size (a
@@ -55,9 +45,6 @@ class PathScorer {
   // two leave every result unchanged within normal ranges.
   double scale_ = 1.0;
   double unit_max_curvature_ = 0.0;  // max_curvature * scale_
-  static constexpr std::size_t max_nodes = 2 + risk_nodes + 2 * 9;
-  static const Table& table();
-  const Table* nodes_;  // ascending u: 0, the end ladders, the risk nodes, 1
 };
 
 }  // namespace riskpath::detail
