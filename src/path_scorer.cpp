@@ -112,10 +112,12 @@ double root_in(const F& f, double a, double fa, double b, double fb) {
   return 0.5 * (a + b);
 }
 
-/// A function's value at u, and `f`, a function with the sign of its derivative by u, with `df`
-/// = f'(u): what Newton steps on f need.
+/// A function v(u) at one u, for steps on f, a function with the sign of v' (u its argument):
+/// v = num / den and v' = f / weight (den, weight > 0); df = f' and d2f = f'' (Halley steps where
+/// known, Newton steps where 0). Kept as quotients, so that a step needs no division but its own.
 struct Probe {
-  double value, rate, f, df, d2f = 0.0;  ///< rate: d value / du; d2f: f'' where known (Halley steps), else 0
+  double num, den, f, weight, df, d2f = 0.0;
+  double value() const { return num / den; }
 };
 
 /// The extreme of value(u) near node i, which the samples say is a local extreme. `probe` gives a
@@ -139,17 +141,17 @@ double refine(std::span<const double> u, std::size_t i, double sample, const dou
       if (den != 0.0 && std::abs(shift) < 0.5 * (hi - lo)) x += shift;
     }
     // Settled when the step is 1e-6 of the node spacing, or when what it would still gain, half
-    // the slope times the step (the quadratic model's), is 1e-7 of the value: that gain is then
-    // added, and the result is within ~1e-12 of the extremum (the value is flat there).
+    // the slope times the step (the quadratic model's), is 1e-6 of the value: that gain is then
+    // added, which leaves ~1e-9 of the value or less (the paper's optimum: 7.5e-10 after one step).
     const double tolerance = 5e-7 * (hi - lo);
     for (int step = 0; step < 4; ++step) {
       const Probe p = probe(x);
       if (!((larger ? p.df < 0.0 : p.df > 0.0))) break;  // not heading for an extreme of this kind
       const double next = x - 2 * p.f * p.df / (2 * p.df * p.df - p.f * p.d2f);
       if (!(next > lo && next < hi)) break;
-      const double gain = 0.5 * p.rate * (next - x);
-      if (std::abs(gain) <= 1e-6 * std::abs(p.value)) return better(sample, p.value + gain);
-      if (std::abs(next - x) <= tolerance) return better(sample, p.value);
+      const double half_rise = 0.5 * p.f * (next - x);  // the gain, times weight
+      if (std::abs(half_rise) * p.den <= 1e-6 * std::abs(p.num) * p.weight) return better(sample, p.value() + half_rise / p.weight);
+      if (std::abs(next - x) <= tolerance) return better(sample, p.value());
       x = next;
     }
   }
@@ -159,12 +161,13 @@ double refine(std::span<const double> u, std::size_t i, double sample, const dou
   };
   double best = sample;
   const double di = slope(u[i]).f;
+  if (di == 0.0) return best;  // stationary at the node itself
   for (std::size_t j : {i - 1, i + 1}) {
     if (j >= u.size()) continue;  // also i - 1 wrapped at i = 0
     const double dj = slope(u[j]).f;
-    if ((dj > 0) == (di > 0) || dj == 0.0 || di == 0.0) continue;
+    if ((dj > 0) == (di > 0) || dj == 0.0) continue;
     const double r = j < i ? root_in(slope, u[j], dj, u[i], di) : root_in(slope, u[i], di, u[j], dj);
-    best = better(best, probe(r).value);
+    best = better(best, probe(r).value());
   }
   return best;
 }
@@ -360,15 +363,30 @@ Score PathScorer::score(const AvoidanceParams& p) const {
   const double *kappa = at.kappa, *xd = at.xd, *speed = at.speed, *ratio = at.ratio, *dist2 = at.dist2, *decayed = at.decayed;
   const Nodes& n = nodes();
   // The ends: heading 0 (y' = 0), Q1(0) = (x0, 0) and Q1(1) = (x5, h).
-  double max_ratio = 0.0, integral = 0.0, min_d2 = (x0 - rx) * (x0 - rx) + ry * ry;
-  std::size_t at_ratio = 0, at_d = 0;
-  for (std::size_t j = 0; j < risk_nodes; ++j) {
-    const std::size_t k = first_risk + j;
-    if (!(ratio[j] <= max_ratio)) max_ratio = ratio[j], at_ratio = k;
-    if (dist2[j] < min_d2) min_d2 = dist2[j], at_d = k;
-    integral += n.weight[j] * decayed[j] * speed[k];
-  }
-  if (const double end = (x5 - rx) * (x5 - rx) + (p.h - ry) * (p.h - ry); end < min_d2) min_d2 = end, at_d = node_count - 1;
+  // Four running sums, maxima and minima (independent chains; the sum's order is fixed). Which
+  // node holds the extreme is looked up only where it is refined. No ratio is NaN; a NaN
+  // distance is skipped.
+  const double start_d2 = (x0 - rx) * (x0 - rx) + ry * ry;
+  double sum[4] = {}, most[4] = {}, least[4] = {start_d2, start_d2, start_d2, start_d2};
+  static_assert(risk_nodes % 4 == 0);
+  for (std::size_t i = 0; i < risk_nodes; i += 4)
+    for (std::size_t l = 0; l < 4; ++l) {
+      const std::size_t j = i + l;
+      sum[l] += n.weight[j] * decayed[j] * speed[first_risk + j];
+      most[l] = std::max(most[l], ratio[j]);
+      least[l] = dist2[j] < least[l] ? dist2[j] : least[l];
+    }
+  const double integral = (sum[0] + sum[1]) + (sum[2] + sum[3]);
+  const double max_ratio = std::max({most[0], most[1], most[2], most[3]});
+  double min_d2 = std::min({least[0], least[1], least[2], least[3]});
+  if (const double end = (x5 - rx) * (x5 - rx) + (p.h - ry) * (p.h - ry); end < min_d2) min_d2 = end;
+  // The first node holding an extreme (0 or the last for an end); ties go to the earlier node.
+  const auto first_at = [&](const double* values, double extreme, double at_start) -> std::size_t {
+    if (extreme == at_start) return 0;
+    for (std::size_t j = 0; j < risk_nodes; ++j)
+      if (values[j] == extreme) return first_risk + j;
+    return node_count - 1;
+  };
   // x' at the risk nodes and the ends, ascending u.
   double full_x1[risk_nodes + 2], full_u[risk_nodes + 2];
   constexpr std::size_t full = risk_nodes + 2;
@@ -385,10 +403,10 @@ Score PathScorer::score(const AvoidanceParams& p) const {
     const double sign = h < 0 ? -1.0 : 1.0;
     const auto curl = [&jet, sign](double u) {
       const Jet j = jet(u);
-      const double nn = sign * (j.x1 * j.y2 - j.y1 * j.x2);
-      return Probe{std::atan2(std::abs(j.y1), j.x1), nn / (j.x1 * j.x1 + j.y1 * j.y1), nn, sign * (j.x1 * j.y3 - j.y1 * j.x3)};
+      const double nn = sign * (j.x1 * j.y2 - j.y1 * j.x2);  // |heading|' = nn / D
+      return Probe{std::atan2(std::abs(j.y1), j.x1), 1.0, nn, j.x1 * j.x1 + j.y1 * j.y1, sign * (j.x1 * j.y3 - j.y1 * j.x3)};
     };
-    heading = refine(n.u, at_ratio, heading, nullptr, curl, true);
+    heading = refine(n.u, first_at(ratio, max_ratio, 0.0), heading, nullptr, curl, true);
   }
   // Where P2 -> P3 runs backwards (x3 < x2), x' can dip below zero between the nodes: a heading of
   // 90 deg or more (180 on a straight line; fuzz_evaluate found such a dip that no node saw).
@@ -407,10 +425,10 @@ Score PathScorer::score(const AvoidanceParams& p) const {
     const auto approach = [&jet, scale, rx, ry](double u) {
       const Jet j = jet(u);
       const double dx = j.x * scale - rx, dy = j.y * scale - ry;
-      const double distance = std::hypot(dx, dy), approach = dx * j.x1 + dy * j.y1;
-      return Probe{distance, scale * approach / distance, approach, scale * (j.x1 * j.x1 + j.y1 * j.y1) + dx * j.x2 + dy * j.y2};
+      const double distance = std::sqrt(dx * dx + dy * dy), approach = dx * j.x1 + dy * j.y1;  // distance' = approach scale / distance
+      return Probe{distance, 1.0, approach, distance / scale, scale * (j.x1 * j.x1 + j.y1 * j.y1) + dx * j.x2 + dy * j.y2};
     };
-    distance = refine(n.u, at_d, distance, nullptr, approach, false);
+    distance = refine(n.u, first_at(dist2, min_d2, start_d2), distance, nullptr, approach, false);
   }
   violation += clearance_violation(distance, s_.radius_m);
 
@@ -439,7 +457,7 @@ Score PathScorer::score(const AvoidanceParams& p) const {
       const double d = j.x1 * j.x1 + j.y1 * j.y1;
       return std::abs(j.x1 * j.y2 - j.y1 * j.x2) / (d * std::sqrt(d));
     };
-    // |k| and sign(k) (N' D - 3/2 N D'), which has the sign of d|k|/du.
+    // |k| = |N| / D^(3/2) and f = sign(k) (N' D - 3/2 N D'), with |k|' = f / D^(5/2).
     const auto curvature_probe = [&jet](double u) {
       const Jet j = jet(u);
       const double nn = j.x1 * j.y2 - j.y1 * j.x2, n1 = j.x1 * j.y3 - j.y1 * j.x3;
@@ -450,7 +468,7 @@ Score PathScorer::score(const AvoidanceParams& p) const {
       const double n3 = 2 * (j.x2 * j.y4 - j.y2 * j.x4) + j.x1 * j.y5 - j.y1 * j.x5;
       const double d3 = 2 * (3 * (j.x2 * j.x3 + j.y2 * j.y3) + j.x1 * j.x4 + j.y1 * j.y4);
       const double root_d = std::sqrt(d), f = sign * (n1 * d - 1.5 * nn * d1);
-      return Probe{std::abs(nn) / (d * root_d), f / (d * d * root_d), f, sign * (n2 * d - 0.5 * n1 * d1 - 1.5 * nn * d2),
+      return Probe{std::abs(nn), d * root_d, f, d * d * root_d, sign * (n2 * d - 0.5 * n1 * d1 - 1.5 * nn * d2),
                    sign * (n3 * d + 0.5 * n2 * d1 - 2 * n1 * d2 - 1.5 * nn * d3)};
     };
     for (std::size_t c = 0; c < candidates && k <= k_max; ++c) {
