@@ -35,7 +35,7 @@ constexpr double ladder_ratio = 0.125;
 // between the neighbours of each slowest risk node (spacing <= ~1/250 in u), before the local
 // maxima are refined.
 constexpr double speed_dip_share = 0.05;
-constexpr int backtrack_samples = 64;
+constexpr int backtrack_samples = 64;  // at most 65: refine() takes up to 64 nodes
 constexpr int local_samples = 48;
 
 double binomial5(int i) { return i == 0 || i == 5 ? 1 : i == 1 || i == 4 ? 5 : 10; }
@@ -112,62 +112,83 @@ double root_in(const F& f, double a, double fa, double b, double fb) {
   return 0.5 * (a + b);
 }
 
-/// A function v(u) at one u, for steps on f, a function with the sign of v' (u its argument):
-/// v = num / den and v' = f / weight (den, weight > 0); df = f' and d2f = f'' (Halley steps where
-/// known, Newton steps where 0). Kept as quotients, so that a step needs no division but its own.
+/// A function v(u) >= 0 at one u, for steps on f, a function with the sign of v': v' = f / weight
+/// (weight > 0); df = f' and d2f = f'' (Halley steps where known, Newton steps where 0). The test
+/// for settling needs only f and v weight, so that a step divides once (and the curvature's
+/// weight, with its square root, is computed only where a step settles).
 struct Probe {
-  double num, den, f, weight, df, d2f = 0.0;
-  double value() const { return num / den; }
+  double f, df, d2f, v_weight, weight;
+  double value() const { return v_weight / weight; }
 };
 
-/// The extreme of value(u) near node i, which the samples say is a local extreme. `probe` gives a
-/// Probe at u; `larger` says which way is extreme. Newton steps on f start from the vertex of the
-/// parabola through the samples at the nodes i - 1, i and i + 1 (from u[i] where `samples` is
-/// null) and must settle inside (u[i-1], u[i+1]) on an extreme of the right kind within a few
-/// steps; otherwise the roots of f in [u[i-1], u[i]] and [u[i], u[i+1]] are bracketed. The result
-/// is never less extreme than the sample.
+/// The most extreme of `best` and of value(u) near each node in `at`, which the samples say are
+/// local extremes. `probe` gives a Probe at u; `larger` says which way is extreme. Near each node
+/// i, Newton steps on f start from the vertex of the parabola through the samples at the nodes
+/// i - 1, i and i + 1 (from u[i] where `samples` is null) and must settle inside (u[i-1], u[i+1])
+/// on an extreme of the right kind within a few steps; the nodes step in lockstep, so that their
+/// independent steps overlap in the processor. Where a node's steps do not settle, the roots of f
+/// in [u[i-1], u[i]] and [u[i], u[i+1]] are bracketed. At most 64 nodes.
 template <class P>
-double refine(std::span<const double> u, std::size_t i, double sample, const double* samples, const P& probe,
-              bool larger) {
+double refine(std::span<const double> u, std::span<const std::size_t> at, const double* samples, double best,
+              const P& probe, bool larger) {
   const auto better = [larger](double a, double b) { return larger ? std::max(a, b) : std::min(a, b); };
-  if (i > 0 && i + 1 < u.size()) {
-    const double lo = u[i - 1], hi = u[i + 1];
-    double x = u[i];
-    if (samples) {  // vertex of the parabola through the three samples
-      const double a = u[i - 1] - u[i], c = u[i + 1] - u[i];
-      const double fa = samples[i - 1] - samples[i], fc = samples[i + 1] - samples[i];
-      const double den = fa * c - fc * a;
-      const double shift = 0.5 * (fa * c * c - fc * a * a) / den;
-      if (den != 0.0 && std::abs(shift) < 0.5 * (hi - lo)) x += shift;
+  double x[64];
+  bool open[64];  // still stepping
+  std::size_t unsettled = 0, bracket[64];
+  const std::size_t count = std::min<std::size_t>(at.size(), 64);
+  for (std::size_t c = 0; c < count; ++c) {
+    const std::size_t i = at[c];
+    x[c] = u[i];
+    open[c] = i > 0 && i + 1 < u.size();
+    if (!open[c]) {
+      bracket[unsettled++] = i;
+      continue;
     }
-    // Settled when the step is 1e-6 of the node spacing, or when what it would still gain, half
-    // the slope times the step (the quadratic model's), is 1e-6 of the value: that gain is then
-    // added, which leaves ~1e-9 of the value or less (the paper's optimum: 7.5e-10 after one step).
-    const double tolerance = 5e-7 * (hi - lo);
-    for (int step = 0; step < 4; ++step) {
-      const Probe p = probe(x);
-      if (!((larger ? p.df < 0.0 : p.df > 0.0))) break;  // not heading for an extreme of this kind
-      const double next = x - 2 * p.f * p.df / (2 * p.df * p.df - p.f * p.d2f);
-      if (!(next > lo && next < hi)) break;
-      const double half_rise = 0.5 * p.f * (next - x);  // the gain, times weight
-      if (std::abs(half_rise) * p.den <= 1e-6 * std::abs(p.num) * p.weight) return better(sample, p.value() + half_rise / p.weight);
-      if (std::abs(next - x) <= tolerance) return better(sample, p.value());
-      x = next;
+    if (samples) {  // vertex of the parabola through the three samples
+      const double a = u[i - 1] - u[i], b = u[i + 1] - u[i];
+      const double fa = samples[i - 1] - samples[i], fb = samples[i + 1] - samples[i];
+      const double den = fa * b - fb * a;
+      const double shift = 0.5 * (fa * b * b - fb * a * a) / den;
+      if (den != 0.0 && std::abs(shift) < 0.5 * (b - a)) x[c] += shift;
     }
   }
+  // Settled when the step is 1e-6 of the node spacing, or when what it would still gain, half
+  // the slope times the step (the quadratic model's), is 1e-6 of the value: that gain is then
+  // added, which leaves ~1e-9 of the value or less (the paper's optimum: 7.5e-10 after one step).
+  for (int step = 0; step < 4; ++step) {
+    for (std::size_t c = 0; c < count; ++c) {
+      if (!open[c]) continue;
+      const double lo = u[at[c] - 1], hi = u[at[c] + 1];
+      const Probe p = probe(x[c]);
+      const double next = x[c] - 2 * p.f * p.df / (2 * p.df * p.df - p.f * p.d2f);
+      const double half_rise = 0.5 * p.f * (next - x[c]);  // the gain, times weight
+      if (!(larger ? p.df < 0.0 : p.df > 0.0) || !(next > lo && next < hi)) {  // not heading for an extreme of this kind
+        open[c] = false, bracket[unsettled++] = at[c];
+      } else if (std::abs(half_rise) <= 1e-6 * p.v_weight) {
+        open[c] = false, best = better(best, (p.v_weight + half_rise) / p.weight);
+      } else if (std::abs(next - x[c]) <= 5e-7 * (hi - lo)) {
+        open[c] = false, best = better(best, p.value());
+      }
+      x[c] = next;
+    }
+  }
+  for (std::size_t c = 0; c < count; ++c)
+    if (open[c]) bracket[unsettled++] = at[c];
   const auto slope = [&probe](double at) {
     const Probe p = probe(at);
     return Slope{p.f, p.df};
   };
-  double best = sample;
-  const double di = slope(u[i]).f;
-  if (di == 0.0) return best;  // stationary at the node itself
-  for (std::size_t j : {i - 1, i + 1}) {
-    if (j >= u.size()) continue;  // also i - 1 wrapped at i = 0
-    const double dj = slope(u[j]).f;
-    if ((dj > 0) == (di > 0) || dj == 0.0) continue;
-    const double r = j < i ? root_in(slope, u[j], dj, u[i], di) : root_in(slope, u[i], di, u[j], dj);
-    best = better(best, probe(r).value());
+  for (std::size_t c = 0; c < unsettled; ++c) {
+    const std::size_t i = bracket[c];
+    const double di = slope(u[i]).f;
+    if (di == 0.0) continue;  // stationary at the node itself
+    for (std::size_t j : {i - 1, i + 1}) {
+      if (j >= u.size()) continue;  // also i - 1 wrapped at i = 0
+      const double dj = slope(u[j]).f;
+      if ((dj > 0) == (di > 0) || dj == 0.0) continue;
+      const double r = j < i ? root_in(slope, u[j], dj, u[i], di) : root_in(slope, u[i], di, u[j], dj);
+      best = better(best, probe(r).value());
+    }
   }
   return best;
 }
@@ -404,9 +425,11 @@ Score PathScorer::score(const AvoidanceParams& p) const {
     const auto curl = [&jet, sign](double u) {
       const Jet j = jet(u);
       const double nn = sign * (j.x1 * j.y2 - j.y1 * j.x2);  // |heading|' = nn / D
-      return Probe{std::atan2(std::abs(j.y1), j.x1), 1.0, nn, j.x1 * j.x1 + j.y1 * j.y1, sign * (j.x1 * j.y3 - j.y1 * j.x3)};
+      const double d = j.x1 * j.x1 + j.y1 * j.y1;
+      return Probe{nn, sign * (j.x1 * j.y3 - j.y1 * j.x3), 0.0, std::atan2(std::abs(j.y1), j.x1) * d, d};
     };
-    heading = refine(n.u, first_at(ratio, max_ratio, 0.0), heading, nullptr, curl, true);
+    const std::size_t at = first_at(ratio, max_ratio, 0.0);
+    heading = refine(n.u, {&at, 1}, nullptr, heading, curl, true);
   }
   // Where P2 -> P3 runs backwards (x3 < x2), x' can dip below zero between the nodes: a heading of
   // 90 deg or more (180 on a straight line; fuzz_evaluate found such a dip that no node saw).
@@ -426,9 +449,10 @@ Score PathScorer::score(const AvoidanceParams& p) const {
       const Jet j = jet(u);
       const double dx = j.x * scale - rx, dy = j.y * scale - ry;
       const double distance = std::sqrt(dx * dx + dy * dy), approach = dx * j.x1 + dy * j.y1;  // distance' = approach scale / distance
-      return Probe{distance, 1.0, approach, distance / scale, scale * (j.x1 * j.x1 + j.y1 * j.y1) + dx * j.x2 + dy * j.y2};
+      return Probe{approach, scale * (j.x1 * j.x1 + j.y1 * j.y1) + dx * j.x2 + dy * j.y2, 0.0, distance * distance / scale, distance / scale};
     };
-    distance = refine(n.u, first_at(dist2, min_d2, start_d2), distance, nullptr, approach, false);
+    const std::size_t at = first_at(dist2, min_d2, start_d2);
+    distance = refine(n.u, {&at, 1}, nullptr, distance, approach, false);
   }
   violation += clearance_violation(distance, s_.radius_m);
 
@@ -467,16 +491,16 @@ Score PathScorer::score(const AvoidanceParams& p) const {
       const double sign = nn < 0 ? -1.0 : 1.0;
       const double n3 = 2 * (j.x2 * j.y4 - j.y2 * j.x4) + j.x1 * j.y5 - j.y1 * j.x5;
       const double d3 = 2 * (3 * (j.x2 * j.x3 + j.y2 * j.y3) + j.x1 * j.x4 + j.y1 * j.y4);
-      const double root_d = std::sqrt(d), f = sign * (n1 * d - 1.5 * nn * d1);
-      return Probe{std::abs(nn), d * root_d, f, d * d * root_d, sign * (n2 * d - 0.5 * n1 * d1 - 1.5 * nn * d2),
-                   sign * (n3 * d + 0.5 * n2 * d1 - 2 * n1 * d2 - 1.5 * nn * d3)};
+      return Probe{sign * (n1 * d - 1.5 * nn * d1), sign * (n2 * d - 0.5 * n1 * d1 - 1.5 * nn * d2),
+                   sign * (n3 * d + 0.5 * n2 * d1 - 2 * n1 * d2 - 1.5 * nn * d3), std::abs(nn) * d, d * d * std::sqrt(d)};
     };
-    for (std::size_t c = 0; c < candidates && k <= k_max; ++c) {
+    std::size_t peaks[node_count], count = 0;
+    for (std::size_t c = 0; c < candidates; ++c) {
       const std::size_t i = over[c];
-      const bool local_max = (i == 0 || kappa[i] >= kappa[i - 1]) && (i + 1 == node_count || kappa[i] >= kappa[i + 1]);
-      if (!local_max) continue;
-      k = std::max(k, refine(n.u, i, kappa[i], kappa, curvature_probe, true));
+      peaks[count] = i;
+      count += (i == 0 || kappa[i] >= kappa[i - 1]) && (i + 1 == node_count || kappa[i] >= kappa[i + 1]);  // local max
     }
+    k = refine(n.u, {peaks, count}, kappa, k, curvature_probe, true);
     // A backwards leg makes the curvature vary faster than the nodes resolve, and slows the curve
     // inside, where it can turn sharply between them.
     const auto sample_between = [&](double lo, double hi, auto& grid, auto& values) {
@@ -485,10 +509,12 @@ Score PathScorer::score(const AvoidanceParams& p) const {
         grid[i] = lo + (hi - lo) * static_cast<double>(i) / static_cast<double>(intervals);
         values[i] = abs_k(grid[i]);
       }
-      for (std::size_t i = 1; i < intervals && k <= k_max; ++i) {
-        if (values[i] >= values[i - 1] && values[i] >= values[i + 1] && values[i] > curvature_refine_share * k_max)
-          k = std::max(k, refine(grid, i, values[i], values.data(), curvature_probe, true));
+      std::size_t peaks[backtrack_samples], count = 0;
+      for (std::size_t i = 1; i < intervals; ++i) {
+        peaks[count] = i;
+        count += values[i] >= values[i - 1] && values[i] >= values[i + 1] && values[i] > curvature_refine_share * k_max;
       }
+      k = refine(grid, {peaks, count}, values.data(), k, curvature_probe, true);
     };
     if (p.x3 < p.x2 && k <= k_max) {
       std::array<double, backtrack_samples + 1> grid, values;

@@ -26,6 +26,8 @@ constexpr double min_gap_share = 1e-9;
 /// Fit4 (x0 < x1 < x2 and x3 < x4 < x5) as a graded violation: the gaps that are not above
 /// min_gap_share (x5 - x0), relative to x5 - x0.
 inline double ordering_violation(const double (&gaps)[4], double scale) {
+  const double least = min_gap_share * scale;
+  if (gaps[0] > least && gaps[1] > least && gaps[2] > least && gaps[3] > least) return 0.0;  // the common case
   double v = 0.0;
   for (double g : gaps)
     if (!(g > min_gap_share * scale)) v += (std::isnan(g) ? 1.0 : min_gap_share - g / scale) + boundary_violation;
