@@ -2,12 +2,11 @@
 
 #include <algorithm>
 #include <array>
-#include <bit>
-#include <cstdint>
 #include <cmath>
 #include <limits>
 #include <span>
 
+#include "detail/batch_exp.hpp"
 #include "detail/bernstein.hpp"
 #include "detail/gauss_legendre.hpp"
 #include "detail/violation.hpp"
@@ -269,37 +268,6 @@ const Nodes& nodes() {
   return table;
 }
 
-/// out[i] = e^in[i] for the risk integrand's exponents (<= 0): Cody-Waite reduction by ln 2 and
-/// the Taylor polynomial of degree 12 on |r| <= ln(2)/2 (within ~2 ulp of the correctly rounded
-/// value), branch-free so that the loop vectorises; exponents below -708 (and NaN) go to std::exp.
-[[gnu::always_inline]] inline void exp_of(const double (&in)[risk_nodes], double (&out)[risk_nodes]) {
-  constexpr double shifter = 0x1.8p52, inv_ln2 = 0x1.71547652b82fep0;
-  constexpr double ln2_hi = 0x1.62e42fee00000p-1, ln2_lo = 0x1.a39ef35793c76p-33;  // ln2_hi: 32 bits
-  for (std::size_t i = 0; i < risk_nodes; ++i) {
-    const double x = std::max(in[i], -708.0);
-    const double shifted = x * inv_ln2 + shifter, k = shifted - shifter;  // k = round(x / ln 2)
-    const double r = (x - k * ln2_hi) - k * ln2_lo;
-    double p = 1.0 / 479001600.0;  // 1/12!
-    p = p * r + 1.0 / 39916800.0;
-    p = p * r + 1.0 / 3628800.0;
-    p = p * r + 1.0 / 362880.0;
-    p = p * r + 1.0 / 40320.0;
-    p = p * r + 1.0 / 5040.0;
-    p = p * r + 1.0 / 720.0;
-    p = p * r + 1.0 / 120.0;
-    p = p * r + 1.0 / 24.0;
-    p = p * r + 1.0 / 6.0;
-    p = p * r + 0.5;
-    p = p * r + 1.0;
-    p = p * r + 1.0;
-    // 2^k from the shifted value's low bits (k in [-1022, 0]).
-    const auto bits = (std::bit_cast<std::int64_t>(shifted) - std::bit_cast<std::int64_t>(shifter) + 1023) << 52;
-    out[i] = p * std::bit_cast<double>(bits);
-  }
-  for (std::size_t i = 0; i < risk_nodes; ++i)
-    if (!(in[i] >= -708.0)) out[i] = std::exp(in[i]);
-}
-
 /// One candidate at unit scale, for sample_nodes: Bernstein coefficients of x and of its first
 /// two derivatives, the apex height h (unit scale and metres), the scale and the risk.
 struct NodeInput {
@@ -351,7 +319,7 @@ void sample_nodes(const NodeInput& in, Samples& __restrict out) {
     out.dist2[j] = dx * dx + dy * dy;
     exponent[j] = -decay * std::sqrt(out.dist2[j]);
   }
-  exp_of(exponent, out.decayed);
+  batch_exp(exponent, out.decayed);
 }
 
 }  // namespace

@@ -8,6 +8,7 @@
 #include <optional>
 #include <random>
 
+#include "detail/batch_exp.hpp"
 #include "riskpath/error.hpp"
 #include "riskpath/fitness.hpp"
 
@@ -165,6 +166,36 @@ TEST(FitnessTest, ScoreNeverPassesWhatTheExactReportRejects) {
   }
   EXPECT_GT(feasible, 100 * problems);
   EXPECT_GT(backtracking, 2500 * problems);
+}
+
+TEST(FitnessTest, BatchExpIsWithinTwoUlpOfStdExp) {
+  // The fast scorer's vectorised e^x (risk integrand): seeded exponents over the whole range it
+  // computes itself, [-708, 0], then the ends and what it hands to std::exp (below -708, NaN).
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> wide(-708.0, 0.0), narrow(-2.0, 0.0);
+  double worst = 0.0;
+  for (int batch = 0; batch < 20000; ++batch) {
+    double in[16], out[16];
+    for (double& x : in) x = batch % 2 ? wide(rng) : narrow(rng);
+    if (batch == 0) {
+      const double ends[] = {0.0, -0.0, -1e-300, -708.0, -0.5 * std::numbers::ln2, -708.0001, -745.0, -800.0,
+                             -INFINITY, NAN};
+      std::copy(std::begin(ends), std::end(ends), in);
+    }
+    detail::batch_exp(in, out);
+    for (int i = 0; i < 16; ++i) {
+      const double expected = std::exp(in[i]);
+      if (std::isnan(in[i])) {
+        EXPECT_TRUE(std::isnan(out[i]));
+      } else if (!(in[i] >= -708.0)) {
+        EXPECT_EQ(out[i], expected) << in[i];
+      } else {
+        const double ulp = std::nextafter(expected, INFINITY) - expected;
+        worst = std::max(worst, std::abs(out[i] - expected) / ulp);
+      }
+    }
+  }
+  EXPECT_LE(worst, 2.0);
 }
 
 TEST(FitnessTest, ScoreIsAccurateNearTheOptimum) {
