@@ -6,10 +6,12 @@
 // Limits are checked at the Gauss-Legendre nodes of the risk integral plus geometric ladders
 // (ratio 8, down to ~4e-11) at both ends, where a vanishing control leg makes the curvature spike
 // in a sliver of u (model.md §2); a sample near its limit (within 10-50%) is refined to the exact
-// extremum by root-finding on its derivative. Where the P2 -> P3 leg runs backwards, the curvature
-// is also sampled on a uniform grid and on a finer one around the slowest node, and whether x'
-// turns negative anywhere is decided by subdivision; where x' dips inside below 5% of its largest
-// value, the exact root-based search decides the curvature.
+// extremum by Halley or Newton steps on its derivative (bracketed root-finding where they do not
+// settle). Where the P2 -> P3 leg runs backwards, the curvature is also sampled on a uniform grid
+// and on a finer one around the slowest node, and whether x' turns negative anywhere is decided by
+// subdivision; where x' dips inside below 5% of its largest value, the exact root-based search
+// decides the curvature. The node samples are taken in branch-free loops that the compiler
+// vectorises (on x86-64 an AVX2 version is chosen at run time; it gives the same bits).
 
 #include "riskpath/avoidance_path.hpp"
 #include "riskpath/optimizer.hpp"
