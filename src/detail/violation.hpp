@@ -14,8 +14,9 @@ constexpr double max_relative_excess = 1e6;
 
 /// Relative excess of value over bound (> 0), 0 within it; NaN and infinity count as the maximum.
 inline double excess(double value, double bound) {
+  if (value <= bound) return 0.0;  // the common case first (bound > 0)
   if (!(value <= bound * (1.0 + max_relative_excess))) return max_relative_excess;
-  return value > bound ? value / bound - 1.0 + boundary_violation : 0.0;
+  return value / bound - 1.0 + boundary_violation;
 }
 
 /// The shortest control leg Fit4 accepts, as a share of x5 - x0: a shorter end leg makes the
