@@ -113,22 +113,22 @@ double root_in(const F& f, double a, double fa, double b, double fb) {
 
 /// What a step needs of a function v(u) >= 0 at one u: f, a function with the sign of v', with
 /// v' = f / w for some w > 0; df = f' and d2f = f'' (Halley steps where known, Newton steps where
-/// 0); and v_weight = v w, so that the test for settling needs no division.
+/// 0); v; and v_weight = v w, so that the test for settling needs no division.
 struct Probe {
-  double f, df, d2f, v_weight;
+  double f, df, d2f, v, v_weight;
 };
 
 /// The most extreme of `best` and of value(u) near each node in `at`, which the samples say are
 /// local extremes. `probe` gives a Probe at u, `value` gives v(u); `larger` says which way is
-/// extreme. Near each node
-/// i, Newton steps on f start from the vertex of the parabola through the samples at the nodes
+/// extreme; `limit` is v's limit, near which the result must match the exact report. Near each
+/// node i, Newton steps on f start from the vertex of the parabola through the samples at the nodes
 /// i - 1, i and i + 1 (from u[i] where `samples` is null) and must settle inside (u[i-1], u[i+1])
 /// on an extreme of the right kind within a few steps; the nodes step in lockstep, so that their
 /// independent steps overlap in the processor. Where a node's steps do not settle, the roots of f
 /// in [u[i-1], u[i]] and [u[i], u[i+1]] are bracketed. At most 64 nodes.
 template <class P, class V>
 double refine(std::span<const double> u, std::span<const std::size_t> at, const double* samples, double best,
-              const P& probe, const V& value, bool larger) {
+              const P& probe, const V& value, bool larger, double limit) {
   const auto better = [larger](double a, double b) { return larger ? std::max(a, b) : std::min(a, b); };
   double x[64];
   bool open[64];  // still stepping
@@ -151,11 +151,12 @@ double refine(std::span<const double> u, std::span<const std::size_t> at, const 
     }
   }
   // Settled when the step is 1e-6 of the node spacing, or when what it would still gain, half
-  // the slope times the step (the quadratic model's), is 1e-6 of the value; the value is then
-  // taken where the step lands, whose distance from the extremum is of the order of the step
-  // squared (Newton) or cubed (Halley): there the value is flat, and matches the extremum to
-  // ~1e-15. (Adding the predicted gain instead left ~1e-10 of the curvature, which was enough to
-  // put pagmo's champions at the limit just outside the exact check's.)
+  // the slope times the step (the quadratic model's), is 1e-6 of the value. The value plus that
+  // gain is then within ~1e-9 of the extremum (the paper's optimum: 7.5e-10), which is what is
+  // taken away from the limit. Within 1e-6 of the limit the value is taken where the step lands,
+  // whose distance from the extremum is of the order of the step squared (Newton) or cubed
+  // (Halley): there the value is flat and matches the extremum to ~1e-15, as the exact report's
+  // does. (The estimate's 1e-10 at the limit put pagmo's champions just outside the exact check.)
   for (int step = 0; step < 4; ++step) {
     for (std::size_t c = 0; c < count; ++c) {
       if (!open[c]) continue;
@@ -165,7 +166,10 @@ double refine(std::span<const double> u, std::span<const std::size_t> at, const 
       const double half_rise = 0.5 * p.f * (next - x[c]);  // the gain, times w
       if (!(larger ? p.df < 0.0 : p.df > 0.0) || !(next > lo && next < hi)) {  // not heading for an extreme of this kind
         open[c] = false, bracket[unsettled++] = at[c];
-      } else if (std::abs(half_rise) <= 1e-6 * p.v_weight || std::abs(next - x[c]) <= 5e-7 * (hi - lo)) {
+      } else if (std::abs(half_rise) <= 1e-6 * p.v_weight) {
+        const double estimate = p.v + p.v * (half_rise / p.v_weight);
+        open[c] = false, best = better(best, std::abs(estimate - limit) > 1e-6 * limit ? estimate : value(next));
+      } else if (std::abs(next - x[c]) <= 5e-7 * (hi - lo)) {
         open[c] = false, best = better(best, value(next));
       }
       x[c] = next;
@@ -394,14 +398,15 @@ Score PathScorer::score(const AvoidanceParams& p) const {
       const Jet j = jet(u);
       const double nn = sign * (j.x1 * j.y2 - j.y1 * j.x2);  // |heading|' = nn / D
       const double d = j.x1 * j.x1 + j.y1 * j.y1;
-      return Probe{nn, sign * (j.x1 * j.y3 - j.y1 * j.x3), 0.0, std::atan2(std::abs(j.y1), j.x1) * d};
+      const double heading = std::atan2(std::abs(j.y1), j.x1);
+      return Probe{nn, sign * (j.x1 * j.y3 - j.y1 * j.x3), 0.0, heading, heading * d};
     };
     const auto abs_heading = [&jet](double u) {
       const Jet j = jet(u);
       return std::atan2(std::abs(j.y1), j.x1);
     };
     const std::size_t at = first_at(ratio, max_ratio, 0.0);
-    heading = refine(n.u, {&at, 1}, nullptr, heading, curl, abs_heading, true);
+    heading = refine(n.u, {&at, 1}, nullptr, heading, curl, abs_heading, true, s_.max_heading_rad);
   }
   // Where P2 -> P3 runs backwards (x3 < x2), x' can dip below zero between the nodes: a heading of
   // 90 deg or more (180 on a straight line; fuzz_evaluate found such a dip that no node saw).
@@ -421,15 +426,16 @@ Score PathScorer::score(const AvoidanceParams& p) const {
       const Jet j = jet(u);
       const double dx = j.x * scale - rx, dy = j.y * scale - ry;
       // distance' = approach scale / distance: w = distance / scale
+      const double d2 = dx * dx + dy * dy;
       return Probe{dx * j.x1 + dy * j.y1, scale * (j.x1 * j.x1 + j.y1 * j.y1) + dx * j.x2 + dy * j.y2, 0.0,
-                   (dx * dx + dy * dy) / scale};
+                   std::sqrt(d2), d2 / scale};
     };
     const auto dist = [&jet, scale, rx, ry](double u) {
       const Jet j = jet(u);
       return std::hypot(j.x * scale - rx, j.y * scale - ry);
     };
     const std::size_t at = first_at(dist2, min_d2, start_d2);
-    distance = refine(n.u, {&at, 1}, nullptr, distance, approach, dist, false);
+    distance = refine(n.u, {&at, 1}, nullptr, distance, approach, dist, false, s_.radius_m);
   }
   violation += clearance_violation(distance, s_.radius_m);
 
@@ -469,7 +475,8 @@ Score PathScorer::score(const AvoidanceParams& p) const {
       const double n3 = 2 * (j.x2 * j.y4 - j.y2 * j.x4) + j.x1 * j.y5 - j.y1 * j.x5;
       const double d3 = 2 * (3 * (j.x2 * j.x3 + j.y2 * j.y3) + j.x1 * j.x4 + j.y1 * j.y4);
       return Probe{sign * (n1 * d - 1.5 * nn * d1), sign * (n2 * d - 0.5 * n1 * d1 - 1.5 * nn * d2),
-                   sign * (n3 * d + 0.5 * n2 * d1 - 2 * n1 * d2 - 1.5 * nn * d3), std::abs(nn) * d};
+                   sign * (n3 * d + 0.5 * n2 * d1 - 2 * n1 * d2 - 1.5 * nn * d3), std::abs(nn) / (d * std::sqrt(d)),
+                   std::abs(nn) * d};
     };
     std::size_t peaks[node_count], count = 0;
     for (std::size_t c = 0; c < candidates; ++c) {
@@ -477,7 +484,7 @@ Score PathScorer::score(const AvoidanceParams& p) const {
       peaks[count] = i;
       count += (i == 0 || kappa[i] >= kappa[i - 1]) && (i + 1 == node_count || kappa[i] >= kappa[i + 1]);  // local max
     }
-    k = refine(n.u, {peaks, count}, kappa, k, curvature_probe, abs_k, true);
+    k = refine(n.u, {peaks, count}, kappa, k, curvature_probe, abs_k, true, k_max);
     // A backwards leg makes the curvature vary faster than the nodes resolve, and slows the curve
     // inside, where it can turn sharply between them.
     const auto sample_between = [&](double lo, double hi, auto& grid, auto& values) {
@@ -491,7 +498,7 @@ Score PathScorer::score(const AvoidanceParams& p) const {
         peaks[count] = i;
         count += values[i] >= values[i - 1] && values[i] >= values[i + 1] && values[i] > curvature_refine_share * k_max;
       }
-      k = refine(grid, {peaks, count}, values.data(), k, curvature_probe, abs_k, true);
+      k = refine(grid, {peaks, count}, values.data(), k, curvature_probe, abs_k, true, k_max);
     };
     if (p.x3 < p.x2 && k <= k_max) {
       std::array<double, backtrack_samples + 1> grid, values;

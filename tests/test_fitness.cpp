@@ -238,6 +238,34 @@ TEST(FitnessTest, ScoreIsAccurateNearTheOptimum) {
   EXPECT_GT(near_clearance, 100);
 }
 
+TEST(FitnessTest, ScoreMatchesTheExactReportOnTheCurvatureLimit) {
+  // Candidates placed on the curvature limit (bisection on x1 until the exact peak is k_max to
+  // ~1e-15): there the fast score's curvature must be the exact report's to 1e-13, or optimisers
+  // that push to the limit end on candidates the exact check rejects (1e-10 did that to pagmo).
+  const Fitness f(paper_problem({10, 0}));
+  std::mt19937_64 rng(3);
+  std::uniform_real_distribution<double> jitter(-0.05, 0.05);
+  int on_limit = 0;
+  for (int trial = 0; trial < 40; ++trial) {
+    std::vector<double> genes = {0.7225, 2.0928, 7.3079, 9.4809, 2.7001};
+    for (std::size_t g = 1; g < genes.size(); ++g) genes[g] += jitter(rng);
+    const auto excess_at = [&](double x1) {
+      genes[0] = x1;
+      return f.evaluate(Fitness::to_params(genes)).metrics.max_curvature - f.max_curvature();
+    };
+    double lo = 0.3, hi = 1.5;  // a shorter first leg turns harder
+    if (!(excess_at(lo) > 0.0 && excess_at(hi) < 0.0)) continue;
+    for (int it = 0; it < 80; ++it) (excess_at(0.5 * (lo + hi)) > 0.0 ? lo : hi) = 0.5 * (lo + hi);
+    genes[0] = hi;
+    const Score s = f.score(genes);
+    const Evaluation e = f.evaluate(Fitness::to_params(genes));
+    ASSERT_NEAR(e.metrics.max_curvature / f.max_curvature(), 1.0, 1e-14) << trial;
+    EXPECT_NEAR((s.margins[0] + 1.0) * f.max_curvature() / e.metrics.max_curvature, 1.0, 1e-13) << trial;
+    ++on_limit;
+  }
+  EXPECT_GT(on_limit, 20);
+}
+
 TEST(FitnessTest, DefaultBoundsFollowTheHeadingLimit) {
   const Fitness f(paper_problem({10, 0}));
   const Bounds& b = f.bounds();
