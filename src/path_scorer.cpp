@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <limits>
 #include <span>
 
 #include "detail/batch_exp.hpp"
@@ -121,11 +120,11 @@ struct Probe {
 /// The most extreme of `best` and of value(u) near each node in `at`, which the samples say are
 /// local extremes. `probe` gives a Probe at u, `value` gives v(u); `larger` says which way is
 /// extreme; `limit` is v's limit, near which the result must match the exact report. Near each
-/// node i, Newton steps on f start from the vertex of the parabola through the samples at the nodes
-/// i - 1, i and i + 1 (from u[i] where `samples` is null) and must settle inside (u[i-1], u[i+1])
-/// on an extreme of the right kind within a few steps; the nodes step in lockstep, so that their
-/// independent steps overlap in the processor. Where a node's steps do not settle, the roots of f
-/// in [u[i-1], u[i]] and [u[i], u[i+1]] are bracketed. At most 64 nodes.
+/// node i, Halley (or Newton) steps on f start from the vertex of the parabola through the
+/// samples at the nodes i - 1, i and i + 1 (from u[i] where `samples` is null) and must settle
+/// inside (u[i-1], u[i+1]) on an extreme of the right kind within a few steps; the nodes step in
+/// lockstep, so that their independent steps overlap in the processor. Where a node's steps do
+/// not settle, the roots of f in [u[i-1], u[i]] and [u[i], u[i+1]] are bracketed. At most 64 nodes.
 template <class P, class V>
 double refine(std::span<const double> u, std::span<const std::size_t> at, const double* samples, double best,
               const P& probe, const V& value, bool larger, double limit) {
@@ -164,7 +163,8 @@ double refine(std::span<const double> u, std::span<const std::size_t> at, const 
       const Probe p = probe(x[c]);
       const double next = x[c] - 2 * p.f * p.df / (2 * p.df * p.df - p.f * p.d2f);
       const double half_rise = 0.5 * p.f * (next - x[c]);  // the gain, times w
-      if (!(larger ? p.df < 0.0 : p.df > 0.0) || !(next > lo && next < hi)) {  // not heading for an extreme of this kind
+      const bool toward_extreme = larger ? p.df < 0.0 : p.df > 0.0;  // of this kind
+      if (!toward_extreme || !(next > lo && next < hi)) {
         open[c] = false, bracket[unsettled++] = at[c];
       } else if (std::abs(half_rise) <= 1e-6 * p.v_weight) {
         const double estimate = p.v + p.v * (half_rise / p.v_weight);
@@ -318,7 +318,8 @@ void sample_nodes(const NodeInput& in, Samples& __restrict out) {
     const double x1 = out.xd[first_risk + j], y1 = yd[first_risk + j];
     const double q = std::abs(y1) / x1;
     out.ratio[j] = x1 > 0.0 ? q : (y1 == 0.0 && x1 == 0.0 ? 0.0 : INFINITY);
-    const double x = b0 * n.b5[0][j] + b1 * n.b5[1][j] + b2 * n.b5[2][j] + b3 * n.b5[3][j] + b4 * n.b5[4][j] + b5 * n.b5[5][j];
+    const double x = b0 * n.b5[0][j] + b1 * n.b5[1][j] + b2 * n.b5[2][j] + b3 * n.b5[3][j] + b4 * n.b5[4][j] +
+                     b5 * n.b5[5][j];
     const double dx = x * scale - rx, dy = h_m * n.s[j] - ry;
     out.dist2[j] = dx * dx + dy * dy;
     exponent[j] = -decay * std::sqrt(out.dist2[j]);
@@ -353,7 +354,8 @@ Score PathScorer::score(const AvoidanceParams& p) const {
 
   Samples at;
   sample_nodes({b, d1, d2, h, p.h, scale, rx, ry, s_.decay}, at);
-  const double *kappa = at.kappa, *xd = at.xd, *speed = at.speed, *ratio = at.ratio, *dist2 = at.dist2, *decayed = at.decayed;
+  const double *kappa = at.kappa, *xd = at.xd, *speed = at.speed;
+  const double *ratio = at.ratio, *dist2 = at.dist2, *decayed = at.decayed;
   const Nodes& n = nodes();
   // The risk integral, the largest heading ratio and the smallest squared distance, on four
   // independent chains (the sum's order is fixed); which node holds an extreme is looked up only
