@@ -13,9 +13,9 @@
 namespace riskpath::detail {
 namespace {
 
-// Every local maximum of the sampled |k| above a share of the limit is refined to the exact local
-// maximum: 0.8 among the risk nodes, 0.5 on the coarser end ladders; so are a sampled heading and
-// distance within these shares of their limits.
+// Every local maximum of the sampled |k| above a share of the limit is refined to the local
+// maximum (see refine): 0.8 among the risk nodes, 0.5 on the coarser end ladders; so are a sampled
+// heading and distance within these shares of their limits.
 constexpr double curvature_refine_share = 0.8;
 constexpr double ladder_refine_share = 0.5;
 constexpr double heading_refine_share = 0.9;
@@ -36,9 +36,12 @@ constexpr double speed_dip_share = 0.05;
 constexpr int backtrack_samples = 64;  // at most 65: refine() takes up to 64 nodes
 constexpr int local_samples = 48;
 
-double binomial5(int i) { return i == 0 || i == 5 ? 1 : i == 1 || i == 4 ? 5 : 10; }
-double binomial4(int i) { return i == 0 || i == 4 ? 1 : i == 2 ? 6 : 4; }
-double binomial3(int i) { return i == 0 || i == 3 ? 1 : 3; }
+/// C(n, i) (exact for the small n here).
+double binomial(int n, int i) {
+  double c = 1.0;
+  for (int j = 1; j <= i; ++j) c = c * (n - i + j) / j;
+  return c;
+}
 
 /// Position and derivatives (by u) of Q1 at u.
 struct Jet {
@@ -227,11 +230,13 @@ constexpr std::size_t node_count = 2 + risk_nodes + 2 * ladder_steps;
 static_assert(node_count % 2 == 0);
 
 /// Basis values at the nodes: b4[i][k] = C(4,i) (1-u)^(4-i) u^i at node k, b3 likewise, s1 and s2
-/// the smoothstep's derivatives; b5, the smoothstep s and the weights at the risk nodes only.
+/// the smoothstep's derivatives; b5, the smoothstep s and the weights at the risk nodes only;
+/// full_u, u at the risk nodes and the ends, ascending.
 struct Nodes {
   std::array<double, node_count> u, s1, s2, share;
   std::array<double, node_count> b4[5], b3[4];
   std::array<double, risk_nodes> b5[6], s, weight;
+  std::array<double, risk_nodes + 2> full_u;
 };
 
 const Nodes& nodes() {
@@ -245,10 +250,10 @@ const Nodes& nodes() {
       t *= ladder_ratio;
       n.u[first_risk - k] = t, n.u[first_risk + risk_nodes - 1 + k] = 1.0 - t;
     }
-    for (std::size_t j = 0; j < risk_nodes; ++j) n.u[first_risk + j] = rule.nodes[j];
+    for (std::size_t j = 0; j < risk_nodes; ++j) n.u[first_risk + j] = n.full_u[j + 1] = rule.nodes[j];
+    n.full_u.front() = 0.0, n.full_u.back() = 1.0;
     const auto basis = [](int degree, int i, double u) {
-      const double binomial = degree == 5 ? binomial5(i) : degree == 4 ? binomial4(i) : binomial3(i);
-      return binomial * std::pow(1.0 - u, degree - i) * std::pow(u, i);
+      return binomial(degree, i) * std::pow(1.0 - u, degree - i) * std::pow(u, i);
     };
     for (std::size_t k = 0; k < node_count; ++k) {
       const double at = n.u[k], v = 1.0 - at;
@@ -295,8 +300,7 @@ struct Samples {
 #if defined(__x86_64__) && defined(__GNUC__)
 [[gnu::target_clones("avx2", "default")]]
 #endif
-void sample_nodes(const NodeInput& in, Samples& __restrict out) {
-  const Nodes& n = nodes();
+void sample_nodes(const Nodes& n, const NodeInput& in, Samples& __restrict out) {
   const double a0 = in.d1[0], a1 = in.d1[1], a2 = in.d1[2], a3 = in.d1[3], a4 = in.d1[4];
   const double c0 = in.d2[0], c1 = in.d2[1], c2 = in.d2[2], c3 = in.d2[3];
   const double b0 = in.b[0], b1 = in.b[1], b2 = in.b[2], b3 = in.b[3], b4 = in.b[4], b5 = in.b[5];
@@ -352,11 +356,11 @@ Score PathScorer::score(const AvoidanceParams& p) const {
   const double d2[4] = {4 * (d1[1] - d1[0]), 4 * (d1[2] - d1[1]), 4 * (d1[3] - d1[2]), 4 * (d1[4] - d1[3])};
   const double h = p.h * to_unit, rx = s_.risk.x, ry = s_.risk.y, k_max = unit_max_curvature_;
 
+  const Nodes& n = nodes();
   Samples at;
-  sample_nodes({b, d1, d2, h, p.h, scale, rx, ry, s_.decay}, at);
+  sample_nodes(n, {b, d1, d2, h, p.h, scale, rx, ry, s_.decay}, at);
   const double *kappa = at.kappa, *xd = at.xd, *speed = at.speed;
   const double *ratio = at.ratio, *dist2 = at.dist2, *decayed = at.decayed;
-  const Nodes& n = nodes();
   // The risk integral, the largest heading ratio and the smallest squared distance, on four
   // independent chains (the sum's order is fixed); which node holds an extreme is looked up only
   // where it is refined. No ratio is NaN; a NaN distance is skipped. At the ends the heading is 0
@@ -382,12 +386,11 @@ Score PathScorer::score(const AvoidanceParams& p) const {
       if (values[j] == extreme) return first_risk + j;
     return node_count - 1;
   };
-  // x' at the risk nodes and the ends, ascending u.
-  double full_x1[risk_nodes + 2], full_u[risk_nodes + 2];
+  // x' at the risk nodes and the ends, ascending u (at n.full_u).
   constexpr std::size_t full = risk_nodes + 2;
-  full_x1[0] = xd[0], full_u[0] = 0.0;
-  full_x1[full - 1] = xd[node_count - 1], full_u[full - 1] = 1.0;
-  for (std::size_t j = 0; j < risk_nodes; ++j) full_x1[j + 1] = xd[first_risk + j], full_u[j + 1] = n.u[first_risk + j];
+  double full_x1[full];
+  full_x1[0] = xd[0], full_x1[full - 1] = xd[node_count - 1];
+  std::copy(xd + first_risk, xd + first_risk + risk_nodes, full_x1 + 1);
   const Quintic quintic(b, h);
   const auto jet = [&quintic](double u) { return quintic.at(u); };
 
@@ -509,7 +512,7 @@ Score PathScorer::score(const AvoidanceParams& p) const {
     for (std::size_t m = 1; p.x3 < p.x2 && m + 1 < full && k <= k_max; ++m) {
       if (!(full_x1[m] <= full_x1[m - 1] && full_x1[m] <= full_x1[m + 1])) continue;
       std::array<double, local_samples + 1> grid, values;
-      sample_between(full_u[m - 1], full_u[m + 1], grid, values);
+      sample_between(n.full_u[m - 1], n.full_u[m + 1], grid, values);
     }
   }
   k /= scale;  // back to 1/m

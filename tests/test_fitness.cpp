@@ -221,7 +221,7 @@ TEST(FitnessTest, ScoreIsAccurateNearTheOptimum) {
       if (!e.feasible()) continue;
       ++feasible;
       EXPECT_NEAR(s.objective / e.metrics.risk, 1.0, 1e-9) << i;
-      // Near a limit the score's extrema are the exact ones (the core issue: 1e-6 relative).
+      // Near a limit the score's extrema match the exact ones (the core issue: 1e-6 relative).
       const double k = (s.margins[0] + 1.0) * f.max_curvature(), d = (1.0 - s.margins[2]) * f.problem().vehicle.radius_m;
       if (e.metrics.max_curvature > 0.8 * f.max_curvature()) {
         EXPECT_NEAR(k / e.metrics.max_curvature, 1.0, 1e-6) << i;

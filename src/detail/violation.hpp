@@ -31,7 +31,7 @@ inline double ordering_violation(const double (&gaps)[4], double scale) {
   if (gaps[0] > least && gaps[1] > least && gaps[2] > least && gaps[3] > least) return 0.0;  // the common case
   double v = 0.0;
   for (double g : gaps)
-    if (!(g > min_gap_share * scale)) v += (std::isnan(g) ? 1.0 : min_gap_share - g / scale) + boundary_violation;
+    if (!(g > least)) v += (std::isnan(g) ? 1.0 : min_gap_share - g / scale) + boundary_violation;
   return v;
 }
 
