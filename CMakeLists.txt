@@ -49,6 +49,7 @@ add_library(riskpath_lib
   src/optimizer.cpp
   src/iga.cpp
   src/local_refine.cpp
+  src/multistart.cpp
   src/planner.cpp
   src/geo.cpp
   src/scenario.cpp

@@ -35,14 +35,6 @@ std::int64_t iga_children(const IgaParams& p) {
   return n - std::max<std::int64_t>(2, elite + roulette);
 }
 
-/// The GA stage of the default planner: the IGA's operators with the fast population and generations.
-IgaParams fast_stage(const OptimizerSettings& s) {
-  IgaParams p = s.iga;
-  p.population = s.fast.population;
-  p.generations = s.fast.generations;
-  return p;
-}
-
 std::optional<Algorithm> planner_named(const std::string& name) {
   for (Algorithm a : planner_algorithms())
     if (name == to_string(a)) return a;
@@ -154,7 +146,7 @@ std::int64_t iga_evaluations(const IgaParams& params) {
 std::int64_t default_budget(const OptimizerSettings& settings) {
   switch (settings.algorithm) {
     case Algorithm::iga: return iga_evaluations(settings.iga);
-    case Algorithm::fast: return iga_evaluations(fast_stage(settings)) + settings.fast.local.max_evaluations;
+    case Algorithm::fast: return static_cast<std::int64_t>(fast_evaluation_count(settings.fast));
   }
   throw Error("default_budget: unknown algorithm");
 }
@@ -175,19 +167,16 @@ OptimizerSettings settings_for_budget(const OptimizerSettings& base, std::int64_
       return s;
     }
     case Algorithm::fast: {
-      // The COBYLA stage keeps its evaluations; the GA stage gets the rest.
-      const IgaParams stage = fast_stage(base);
-      const std::int64_t children = iga_children(stage);
-      const std::int64_t rest = budget - stage.population - base.fast.local.max_evaluations;
-      const std::int64_t generations = children > 0 ? rest / children : 0;
-      if (generations < 1) {
-        throw Error(fmt::format("evaluation budget {} too small for fast: needs at least {} (population {} + {} "
-                                "children + {} COBYLA evaluations)",
-                                budget, stage.population + children + base.fast.local.max_evaluations,
-                                stage.population, children, base.fast.local.max_evaluations));
+      // The searches keep their evaluations; the samples get the rest. No escalation: the budget
+      // is the budget.
+      const std::int64_t searches = static_cast<std::int64_t>(fast_evaluation_count(base.fast)) - base.fast.samples;
+      const std::int64_t samples = budget - searches;
+      if (samples < 8) {
+        throw Error(fmt::format("evaluation budget {} too small for fast: needs at least {} (8 samples + {} for the "
+                                "local searches)", budget, searches + 8, searches));
       }
-      s.fast.generations = static_cast<int>(std::min<std::int64_t>(generations, 1000000));
-      s.iga.stop_after_stall = 0;
+      s.fast.samples = static_cast<int>(std::min<std::int64_t>(samples, 100000));
+      s.fast.escalation_evaluations = 0;
       return s;
     }
   }
@@ -212,8 +201,8 @@ RunRecord run_algorithm(const std::string& algorithm, const Scenario& scenario, 
     r.time_ms = p.runtime_ms;
     how = *planner == Algorithm::iga
               ? fmt::format("population {}, {} generations", s.iga.population, s.iga.generations)
-              : fmt::format("GA population {}, {} generations, then COBYLA <= {} evaluations", s.fast.population,
-                            s.fast.generations, s.fast.local.max_evaluations);
+              : fmt::format("{} samples, successive-halving COBYLA from {} starts, polish <= {} evaluations",
+                            s.fast.samples, s.fast.starts, s.fast.local.polish_evaluations);
   } else if (algorithm == cubic_baseline_name) {
     const CubicGaParams p = cubic_params_for_budget(budget, seed);
     const auto start = std::chrono::steady_clock::now();

@@ -4,10 +4,10 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
-#include <random>
 
 #include <fmt/format.h>
 
+#include "detail/random.hpp"
 #include "riskpath/error.hpp"
 #include "riskpath/risk_field.hpp"
 #include "riskpath/vehicle.hpp"
@@ -15,22 +15,7 @@
 namespace riskpath {
 namespace {
 
-// Uniform and normal numbers from mt19937_64 (whose sequence the standard fixes), converted by hand
-// so that runs are bit-identical across standard libraries.
-class Random {
- public:
-  explicit Random(std::uint64_t seed) : engine_(seed) {}
-  double uniform() { return static_cast<double>(engine_() >> 11) * 0x1.0p-53; }  // [0, 1)
-  double uniform(double lo, double hi) { return lo + (hi - lo) * uniform(); }
-  std::size_t index(std::size_t n) { return std::min(n - 1, static_cast<std::size_t>(uniform() * static_cast<double>(n))); }
-  double normal() {  // Box-Muller
-    const double u = 1.0 - uniform();  // (0, 1]
-    return std::sqrt(-2.0 * std::log(u)) * std::cos(2.0 * std::numbers::pi * uniform());
-  }
-
- private:
-  std::mt19937_64 engine_;
-};
+using detail::Random;
 
 struct Individual {
   std::vector<double> genes;
@@ -42,10 +27,7 @@ double end_x(const PlanningProblem& problem) { return 2.0 * problem.risk.positio
 }  // namespace
 
 void validate(const CubicGaParams& p) {
-  const auto in_range = [](const char* field, double v, double lo, double hi) {
-    require_finite(field, v);
-    if (!(v >= lo && v <= hi)) throw_field_error(field, v, fmt::format("must be in [{}, {}]", lo, hi));
-  };
+  const auto in_range = require_in_range;
   in_range("cubic.pieces", p.pieces, 2, 8);
   in_range("cubic.population", p.population, 4, 100000);
   in_range("cubic.generations", p.generations, 1, 1000000);

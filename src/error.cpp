@@ -24,6 +24,11 @@ void require_at_least(std::string_view field, double value, double lo) {
   if (!(value >= lo)) throw_field_error(field, value, fmt::format("must be >= {}", lo));
 }
 
+void require_in_range(std::string_view field, double value, double lo, double hi) {
+  require_finite(field, value);
+  if (!(value >= lo && value <= hi)) throw_field_error(field, value, fmt::format("must be in [{}, {}]", lo, hi));
+}
+
 void require_open_interval(std::string_view field, double value, double lo, double hi) {
   require_finite(field, value);
   if (!(value > lo && value < hi)) throw_field_error(field, value, fmt::format("must be in ({}, {})", lo, hi));

@@ -83,14 +83,18 @@ void validate(const PlanningProblem& problem) {
 }
 
 std::string Violation::describe() const {
-  if (limit == "max_curvature") return fmt::format("max curvature {:.6g} > {:.6g} 1/m", value, bound);
-  if (limit == "max_heading") return fmt::format("max heading {:.6g} > {:.6g} deg", value, bound);
+  const double over = 100.0 * (value / bound - 1.0);
+  if (limit == "max_curvature")
+    return fmt::format("max curvature {:.6g} > {:.6g} 1/m ({:.3g}% over)", value, bound, over);
+  if (limit == "max_heading") return fmt::format("max heading {:.6g} > {:.6g} deg ({:.3g} deg over)", value, bound, value - bound);
   if (limit == "min_distance")
-    return fmt::format("min distance to the risk centre {:.6g} <= vehicle radius {:.6g} m", value, bound);
+    return fmt::format("min distance to the risk centre {:.6g} <= vehicle radius {:.6g} m ({:.3g} m short)", value,
+                       bound, bound - value);
   if (limit == "ordering")
     return fmt::format("control points out of order: x0 < x1 < x2 and x3 < x4 < x5 need every gap > {:.3g} m "
                        "(1e-9 of x5 - x0), smallest gap {:.6g} m", bound, value);
-  if (limit == "corridor") return fmt::format("lateral offset |h| {:.6g} > corridor {:.6g} m", value, bound);
+  if (limit == "corridor")
+    return fmt::format("lateral offset |h| {:.6g} > corridor {:.6g} m ({:.3g} m over)", value, bound, value - bound);
   return fmt::format("{} {:.6g} breaks {:.6g}", limit, value, bound);
 }
 

@@ -3,19 +3,16 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <random>
 
 #include <fmt/format.h>
 
+#include "detail/random.hpp"
 #include "riskpath/error.hpp"
 
 namespace riskpath {
 
 void validate(const IgaParams& p) {
-  const auto in_range = [](const char* field, double v, double lo, double hi) {
-    require_finite(field, v);
-    if (!(v >= lo && v <= hi)) throw_field_error(field, v, fmt::format("must be in [{}, {}]", lo, hi));
-  };
+  const auto in_range = require_in_range;
   in_range("optimizer.population", p.population, 4, max_iga_population);
   in_range("optimizer.generations", p.generations, 1, 1000000);
   in_range("optimizer.elite_fraction", p.elite_fraction, 0.0, 0.5);
@@ -52,18 +49,7 @@ struct Individual {
   Score score;
 };
 
-// Uniform numbers from mt19937_64, whose output sequence the C++ standard fixes, converted by hand
-// so that runs are bit-identical across standard libraries.
-class Random {
- public:
-  explicit Random(std::uint64_t seed) : engine_(seed) {}
-  double uniform() { return static_cast<double>(engine_() >> 11) * 0x1.0p-53; }  // [0, 1)
-  double uniform(double lo, double hi) { return lo + (hi - lo) * uniform(); }
-  std::size_t index(std::size_t n) { return static_cast<std::size_t>(uniform() * static_cast<double>(n)); }
-
- private:
-  std::mt19937_64 engine_;
-};
+using detail::Random;
 
 void sort_population(std::vector<Individual>& pop) {
   std::stable_sort(pop.begin(), pop.end(), [](const Individual& a, const Individual& b) { return better(a.score, b.score); });

@@ -20,6 +20,11 @@ constexpr double curvature_refine_share = 0.8;
 constexpr double ladder_refine_share = 0.5;
 constexpr double heading_refine_share = 0.9;
 constexpr double distance_refine_share = 1.05;
+// A sampled extreme past its limit by up to this factor is refined too (a distance, down to the
+// radius over it), so that the graded violation and the margins are continuous across the limit:
+// a local optimiser that follows them was drawn to candidates whose sampled curvature peak sat
+// 1.6e-5 past the limit while the true one was 5% past it.
+constexpr double refine_past_limit = 1.25;
 
 // Geometric ladders from the first Gauss-Legendre node towards each end: ratio 8, 9 steps, down
 // to ~4e-11, so that a curvature spike of any width above that has a sampled local maximum next
@@ -130,18 +135,23 @@ struct Probe {
 /// not settle, the roots of f in [u[i-1], u[i]] and [u[i], u[i+1]] are bracketed. At most 64 nodes.
 template <class P, class V>
 double refine(std::span<const double> u, std::span<const std::size_t> at, const double* samples, double best,
-              const P& probe, const V& value, bool larger, double limit) {
+              const P& probe, const V& value, bool larger, double limit, double* found = nullptr) {
   const auto better = [larger](double a, double b) { return larger ? std::max(a, b) : std::min(a, b); };
+  // Each node's extreme also goes to found[c] (nodes that find none leave it as it was).
+  const auto take = [&](std::size_t c, double v) {
+    best = better(best, v);
+    if (found) found[c] = better(found[c], v);
+  };
   double x[64];
   bool open[64];  // still stepping
-  std::size_t unsettled = 0, bracket[64];
+  std::size_t unsettled = 0, bracket[64];  // indices into `at`
   const std::size_t count = std::min<std::size_t>(at.size(), 64);
   for (std::size_t c = 0; c < count; ++c) {
     const std::size_t i = at[c];
     x[c] = u[i];
     open[c] = i > 0 && i + 1 < u.size();
     if (!open[c]) {
-      bracket[unsettled++] = i;
+      bracket[unsettled++] = c;
       continue;
     }
     if (samples) {  // vertex of the parabola through the three samples
@@ -168,24 +178,24 @@ double refine(std::span<const double> u, std::span<const std::size_t> at, const 
       const double half_rise = 0.5 * p.f * (next - x[c]);  // the gain, times w
       const bool toward_extreme = larger ? p.df < 0.0 : p.df > 0.0;  // of this kind
       if (!toward_extreme || !(next > lo && next < hi)) {
-        open[c] = false, bracket[unsettled++] = at[c];
+        open[c] = false, bracket[unsettled++] = c;
       } else if (std::abs(half_rise) <= 1e-6 * p.v_weight) {
         const double estimate = p.v + p.v * (half_rise / p.v_weight);
-        open[c] = false, best = better(best, std::abs(estimate - limit) > 1e-6 * limit ? estimate : value(next));
+        open[c] = false, take(c, std::abs(estimate - limit) > 1e-6 * limit ? estimate : value(next));
       } else if (std::abs(next - x[c]) <= 5e-7 * (hi - lo)) {
-        open[c] = false, best = better(best, value(next));
+        open[c] = false, take(c, value(next));
       }
       x[c] = next;
     }
   }
   for (std::size_t c = 0; c < count; ++c)
-    if (open[c]) bracket[unsettled++] = at[c];
+    if (open[c]) bracket[unsettled++] = c;
   const auto slope = [&probe](double at) {
     const Probe p = probe(at);
     return Slope{p.f, p.df};
   };
-  for (std::size_t c = 0; c < unsettled; ++c) {
-    const std::size_t i = bracket[c];
+  for (std::size_t b = 0; b < unsettled; ++b) {
+    const std::size_t c = bracket[b], i = at[c];
     const double di = slope(u[i]).f;
     if (di == 0.0) continue;  // stationary at the node itself
     for (std::size_t j : {i - 1, i + 1}) {
@@ -193,7 +203,7 @@ double refine(std::span<const double> u, std::span<const std::size_t> at, const 
       const double dj = slope(u[j]).f;
       if ((dj > 0) == (di > 0) || dj == 0.0) continue;
       const double r = j < i ? root_in(slope, u[j], dj, u[i], di) : root_in(slope, u[i], di, u[j], dj);
-      best = better(best, value(r));
+      take(c, value(r));
     }
   }
   return best;
@@ -291,6 +301,7 @@ struct NodeInput {
 /// the squared distance (m^2) and the risk integrand's exponential.
 struct Samples {
   double kappa[node_count], xd[node_count], speed[node_count];
+  double signed_kappa[node_count];  // kappa with the sign of the curvature (> 0 turning left)
   double ratio[risk_nodes], dist2[risk_nodes], decayed[risk_nodes];
 };
 
@@ -315,6 +326,7 @@ void sample_nodes(const Nodes& n, const NodeInput& in, Samples& __restrict out) 
     const double speed2 = x1 * x1 + y1 * y1, v = std::sqrt(speed2);
     const double q = std::abs(cross) / (speed2 * v);
     out.kappa[k] = speed2 > 0.0 ? q : (cross == 0.0 ? 0.0 : INFINITY);
+    out.signed_kappa[k] = std::copysign(out.kappa[k], cross);
     out.xd[k] = x1, yd[k] = y1, out.speed[k] = v;
   }
   double exponent[risk_nodes];
@@ -343,7 +355,12 @@ Score PathScorer::score(const AvoidanceParams& p) const {
   const double x0 = s_.x_start, x5 = s_.x_mirror;
   const double gaps[] = {p.x1 - x0, p.x2 - p.x1, p.x4 - p.x3, x5 - p.x4};
   const double ordering = ordering_violation(gaps, x5 - x0);
-  if (ordering > 0.0) return {0.0, 1.0 + ordering, 1.0 + ordering, {0.0, 0.0, 0.0, 1.0 + ordering}};  // behind all ordered
+  if (ordering > 0.0) {  // behind every ordered candidate
+    const double per_span = 1.0 / (x5 - x0);
+    const auto gap_margin = [&](double gap) { return min_gap_share - gap * per_span; };
+    return {0.0, 1.0 + ordering, 1.0 + ordering,
+            {0.0, 0.0, 0.0, 0.0, gap_margin(gaps[0]), gap_margin(gaps[1]), gap_margin(gaps[2]), gap_margin(gaps[3])}};
+  }
   double violation = 0.0;
   if (p.h > s_.h_upper || p.h < s_.h_lower) {
     const double bound = p.h > 0 ? s_.h_upper : -s_.h_lower;
@@ -396,7 +413,8 @@ Score PathScorer::score(const AvoidanceParams& p) const {
 
   // Fit2: heading, extreme at an inflection (N = 0).
   double heading = std::atan(max_ratio);
-  if (heading <= s_.max_heading_rad && heading > heading_refine_share * s_.max_heading_rad) {
+  if (heading <= refine_past_limit * s_.max_heading_rad && heading > heading_refine_share * s_.max_heading_rad &&
+      max_ratio < INFINITY) {
     // |heading| changes as sign(y') N / D; y' = h s' has the sign of h inside.
     const double sign = h < 0 ? -1.0 : 1.0;
     const auto curl = [&jet, sign](double u) {
@@ -426,7 +444,7 @@ Score PathScorer::score(const AvoidanceParams& p) const {
 
   // Fit3: clearance, closest where (B - r) . B' changes sign.
   double distance = std::sqrt(min_d2);
-  if (distance > s_.radius_m && distance < distance_refine_share * s_.radius_m) {
+  if (distance > s_.radius_m / refine_past_limit && distance < distance_refine_share * s_.radius_m) {
     const auto approach = [&jet, scale, rx, ry](double u) {
       const Jet j = jet(u);
       const double dx = j.x * scale - rx, dy = j.y * scale - ry;
@@ -446,16 +464,18 @@ Score PathScorer::score(const AvoidanceParams& p) const {
 
   // Fit1: curvature, from every sampled local maximum of |k| refined to the exact one, or from the
   // exact search where the curve slows inside or backtracks (checked last: only if all else holds).
-  // The sampled maximum (two running maxima, for speed; NaN samples are skipped either way), and
-  // the nodes whose sample exceeds its refine share of the limit.
-  double k = 0.0, k_odd = 0.0;
+  // Kept apart for the stretches that turn left (k > 0) and right (k < 0): each is a smooth
+  // function of the genes where their maximum is not, for local optimisers that follow the
+  // margins. The sampled maxima (NaN samples are skipped), and the nodes whose sample exceeds its
+  // refine share of the limit.
+  const double* signed_kappa = at.signed_kappa;
+  double k_left = 0.0, k_right = 0.0;
   std::size_t over[node_count], candidates = 0;
-  for (std::size_t i = 0; i < node_count; i += 2) {
-    k = std::max(k, kappa[i]), k_odd = std::max(k_odd, kappa[i + 1]);
+  for (std::size_t i = 0; i < node_count; ++i) {
+    k_left = std::max(k_left, signed_kappa[i]), k_right = std::max(k_right, -signed_kappa[i]);
     over[candidates] = i, candidates += kappa[i] > n.share[i] * k_max;
-    over[candidates] = i + 1, candidates += kappa[i + 1] > n.share[i + 1] * k_max;
   }
-  k = std::max(k, k_odd);
+  double k = std::max(k_left, k_right);
   // An interior local minimum of x' far below its largest value: the curve slows inside. (Small
   // x' at the ends, from a short end leg, is what the end ladders sample.)
   const double max_x1 = *std::max_element(full_x1, full_x1 + full);
@@ -463,7 +483,7 @@ Score PathScorer::score(const AvoidanceParams& p) const {
   for (std::size_t i = 1; i + 1 < full; ++i)
     if (full_x1[i] <= full_x1[i - 1] && full_x1[i] <= full_x1[i + 1] && !(full_x1[i] > speed_dip_share * max_x1))
       exact = true;
-  if (!exact && k <= k_max) {
+  if (!exact && k <= refine_past_limit * k_max) {
     const auto abs_k = [&jet](double u) {
       const Jet j = jet(u);
       const double d = j.x1 * j.x1 + j.y1 * j.y1;
@@ -483,47 +503,73 @@ Score PathScorer::score(const AvoidanceParams& p) const {
                    sign * (n3 * d + 0.5 * n2 * d1 - 2 * n1 * d2 - 1.5 * nn * d3), std::abs(nn) / (d * std::sqrt(d)),
                    std::abs(nn) * d};
     };
+    // Every local maximum refined in one lockstep pass, each then counted in its turning direction.
+    const auto refine_lobes = [&](std::span<const double> u, const std::size_t* peaks, std::size_t count,
+                                  const double* values, const auto& turns_left) {
+      double found[64];  // refine takes at most 64 nodes
+      std::fill(found, found + std::min<std::size_t>(count, 64), 0.0);
+      refine(u, {peaks, count}, values, 0.0, curvature_probe, abs_k, true, k_max, found);
+      for (std::size_t c = 0; c < std::min<std::size_t>(count, 64); ++c) {
+        double& lobe = turns_left(peaks[c]) ? k_left : k_right;
+        lobe = std::max(lobe, found[c]);
+      }
+      k = std::max(k_left, k_right);
+    };
     std::size_t peaks[node_count], count = 0;
     for (std::size_t c = 0; c < candidates; ++c) {
       const std::size_t i = over[c];
       peaks[count] = i;
       count += (i == 0 || kappa[i] >= kappa[i - 1]) && (i + 1 == node_count || kappa[i] >= kappa[i + 1]);  // local max
     }
-    k = refine(n.u, {peaks, count}, kappa, k, curvature_probe, abs_k, true, k_max);
+    refine_lobes(n.u, peaks, count, kappa, [signed_kappa](std::size_t i) { return signed_kappa[i] > 0.0; });
     // A backwards leg makes the curvature vary faster than the nodes resolve, and slows the curve
     // inside, where it can turn sharply between them.
     const auto sample_between = [&](double lo, double hi, auto& grid, auto& values) {
       const std::size_t intervals = grid.size() - 1;
+      bool turns_left[backtrack_samples + 1];
       for (std::size_t i = 0; i <= intervals; ++i) {
         grid[i] = lo + (hi - lo) * static_cast<double>(i) / static_cast<double>(intervals);
-        values[i] = abs_k(grid[i]);
+        const Jet j = jet(grid[i]);
+        const double d = j.x1 * j.x1 + j.y1 * j.y1, cross = j.x1 * j.y2 - j.y1 * j.x2;
+        values[i] = std::abs(cross) / (d * std::sqrt(d));
+        turns_left[i] = cross > 0.0;
       }
       std::size_t peaks[backtrack_samples], count = 0;
       for (std::size_t i = 1; i < intervals; ++i) {
         peaks[count] = i;
         count += values[i] >= values[i - 1] && values[i] >= values[i + 1] && values[i] > curvature_refine_share * k_max;
       }
-      k = refine(grid, {peaks, count}, values.data(), k, curvature_probe, abs_k, true, k_max);
+      refine_lobes(grid, peaks, count, values.data(), [&turns_left](std::size_t i) { return turns_left[i]; });
     };
-    if (p.x3 < p.x2 && k <= k_max) {
+    if (p.x3 < p.x2 && k <= refine_past_limit * k_max) {
       std::array<double, backtrack_samples + 1> grid, values;
       sample_between(0.0, 1.0, grid, values);
     }
-    for (std::size_t m = 1; p.x3 < p.x2 && m + 1 < full && k <= k_max; ++m) {
+    for (std::size_t m = 1; p.x3 < p.x2 && m + 1 < full && k <= refine_past_limit * k_max; ++m) {
       if (!(full_x1[m] <= full_x1[m - 1] && full_x1[m] <= full_x1[m + 1])) continue;
       std::array<double, local_samples + 1> grid, values;
       sample_between(n.full_u[m - 1], n.full_u[m + 1], grid, values);
     }
   }
-  k /= scale;  // back to 1/m
-  if (exact && k <= s_.max_curvature && violation == 0.0) k = AvoidancePath({x0, x5}, p).max_abs_curvature().value;
+  k *= to_unit, k_left *= to_unit, k_right *= to_unit;  // back to 1/m (to_unit is a power of two)
+  if (exact && k <= s_.max_curvature && violation == 0.0) {
+    // The exact maximum belongs to the lobe that turns its way (Q2 mirrors Q1 with the same sign).
+    const CurveExtremum peak = AvoidancePath({x0, x5}, p).max_abs_curvature();
+    const Jet j = jet(peak.u > 1.0 ? 2.0 - peak.u : peak.u);
+    const bool peak_left = j.x1 * j.y2 - j.y1 * j.x2 > 0.0;
+    k = peak.value;
+    (peak_left ? k_left : k_right) = k;
+    (peak_left ? k_right : k_left) = std::min(peak_left ? k_right : k_left, k);
+  }
   violation += excess(k, s_.max_curvature);
 
   // Q2 mirrors Q1 about the line through the risk: twice Q1's integral.
   const double risk = 2.0 * s_.risk_scale * integral * scale;
-  const double min_gap = std::min({gaps[0], gaps[1], gaps[2], gaps[3]});
-  const std::array<double, 4> margins = {k / s_.max_curvature - 1.0, heading / s_.max_heading_rad - 1.0,
-                                         1.0 - distance / s_.radius_m, -min_gap / (x5 - x0)};
+  const double per_span = 1.0 / (x5 - x0), per_k_max = 1.0 / s_.max_curvature;
+  const auto gap_margin = [&](double gap) { return min_gap_share - gap * per_span; };
+  const Margins margins = {k_left * per_k_max - 1.0, k_right * per_k_max - 1.0,
+                           heading / s_.max_heading_rad - 1.0, 1.0 - distance / s_.radius_m,
+                           gap_margin(gaps[0]), gap_margin(gaps[1]), gap_margin(gaps[2]), gap_margin(gaps[3])};
   if (violation > 0.0) return {risk, violation, violation, margins};
   return {risk, 0.0, *std::max_element(margins.begin(), margins.end()), margins};
 }

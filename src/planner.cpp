@@ -1,8 +1,11 @@
 #include "riskpath/planner.hpp"
 
 #include <algorithm>
+#include <array>
 #include <chrono>
+#include <cmath>
 
+#include "detail/random.hpp"
 #include "riskpath/error.hpp"
 
 namespace riskpath {
@@ -25,12 +28,26 @@ const char* to_string(PlanStatus status) {
 
 void validate(const OptimizerSettings& settings) {
   validate(settings.iga);
-  IgaParams global = settings.iga;
-  global.population = settings.fast.population;
-  global.generations = settings.fast.generations;
-  validate(global);
-  validate(settings.fast.local);
+  const FastParams& f = settings.fast;
+  require_in_range("optimizer.samples", f.samples, 8, 100000);
+  require_in_range("optimizer.starts", f.starts, 1, 64);
+  require_greater("optimizer.local_step_share", f.local_step_share, 0.0);
+  require_in_range("optimizer.local_step_share", f.local_step_share, 0.0, 1.0);
+  require_greater("optimizer.polish_step_share", f.polish_step_share, 0.0);
+  require_in_range("optimizer.polish_step_share", f.polish_step_share, 0.0, 1.0);
+  require_in_range("optimizer.escalation_evaluations", f.escalation_evaluations, 0, 1e7);
+  validate(f.local);
   validate(IgaParams{.time_budget_ms = settings.time_budget_ms});
+}
+
+double fast_evaluation_count(const FastParams& params) {
+  double total = params.samples + params.local.polish_evaluations;
+  double per_start = params.local.first_evaluations;
+  for (int pool = params.starts; pool >= 1; pool = pool == 1 ? 0 : (pool + 1) / 2) {
+    total += pool * per_start;
+    per_start = std::ceil(per_start * params.local.growth);
+  }
+  return total;
 }
 
 namespace {
@@ -60,31 +77,203 @@ class Archive {
   std::vector<std::pair<std::vector<double>, double>> entries_;
 };
 
-double remaining_ms(const OptimizerSettings& settings, Clock::time_point start) {
-  if (settings.time_budget_ms <= 0.0) return 0.0;
-  const double used = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
-  return std::max(1e-3, settings.time_budget_ms - used);
+double elapsed_ms(Clock::time_point start) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
 }
 
-OptimizerResult run_fast(const ScoreFunction& score, const Bounds& bounds, const OptimizerSettings& settings,
-                         Clock::time_point start) {
-  IgaParams global = settings.iga;
-  global.population = settings.fast.population;
-  global.generations = settings.fast.generations;
-  global.time_budget_ms = settings.time_budget_ms;
-  OptimizerResult result = run_iga(score, bounds, global);
-  if (!result.best_score.feasible() || (settings.time_budget_ms > 0.0 && !result.converged)) return result;
-  LocalRefineParams local = settings.fast.local;
-  local.max_time_ms = remaining_ms(settings, start);
-  const OptimizerResult polished = refine_locally(score, bounds, result.best, local);
-  result.evaluations += polished.evaluations;
-  if (better(polished.best_score, result.best_score)) {
-    result.best = polished.best;
-    result.best_score = polished.best_score;
+double remaining_ms(const OptimizerSettings& settings, Clock::time_point start) {
+  if (settings.time_budget_ms <= 0.0) return 0.0;
+  return std::max(1e-3, settings.time_budget_ms - elapsed_ms(start));
+}
+
+/// The radical inverse of i in `base`: the Halton sequence's coordinate, in [0, 1).
+double radical_inverse(std::uint64_t i, unsigned base) {
+  double digit = 1.0, value = 0.0;
+  for (; i > 0; i /= base) {
+    digit /= base;
+    value += digit * static_cast<double>(i % base);
   }
-  result.history.push_back({result.best_score.objective, result.best_score.violation, 1});
-  result.converged = settings.time_budget_ms <= 0.0 || polished.converged;
+  return value;
+}
+
+/// A sample of the gene box, with its point of the unit cube (for distances between samples).
+struct Sample {
+  std::array<double, 5> unit;
+  std::vector<double> genes;
+  Score score;
+};
+
+/// Halton points of the unit cube, shifted by a seeded random offset (mod 1), mapped onto genes
+/// that keep Fit4's order: x2 = x0 + t1 (x5 - x0), x1 = x0 + t0 (x2 - x0), x3 = x0 + t2 (x5 - x0),
+/// x4 = x3 + t3 (x5 - x3), h across the corridor, or across its left half where the problem is its
+/// own mirror image (a path and its mirror have the same risk and limits).
+class Sampler {
+ public:
+  Sampler(const Bounds& bounds, bool mirror_symmetric, std::uint64_t seed)
+      : bounds_(bounds), h_lower_(mirror_symmetric ? 0.0 : bounds.lower[4]) {
+    detail::Random random(seed);
+    for (double& s : shift_) s = random.uniform();
+  }
+
+  Sample operator()(std::uint64_t index) const {
+    static constexpr unsigned bases[5] = {2, 3, 5, 7, 11};
+    Sample s;
+    for (std::size_t k = 0; k < 5; ++k) {
+      const double t = radical_inverse(index + 1, bases[k]) + shift_[k];
+      s.unit[k] = t >= 1.0 ? t - 1.0 : t;
+    }
+    const double x0 = bounds_.lower[0], x5 = bounds_.upper[0];
+    const double x2 = x0 + s.unit[1] * (x5 - x0), x3 = x0 + s.unit[2] * (x5 - x0);
+    s.genes = {x0 + s.unit[0] * (x2 - x0), x2, x3, x3 + s.unit[3] * (x5 - x3),
+               h_lower_ + s.unit[4] * (bounds_.upper[4] - h_lower_)};
+    return s;
+  }
+
+ private:
+  const Bounds& bounds_;
+  double h_lower_;
+  std::array<double, 5> shift_{};
+};
+
+/// The best `count` samples (Deb's rule), at least `spacing` apart in the unit cube from each
+/// other and from `taken`, half of them from each side of the risk (h >= 0 and h < 0) where both
+/// sides are sampled; `samples` comes back sorted.
+std::vector<std::vector<double>> distinct_best(std::vector<Sample>& samples, std::size_t count,
+                                               std::vector<std::array<double, 5>>& taken) {
+  constexpr double spacing = 0.15;
+  std::stable_sort(samples.begin(), samples.end(), [](const Sample& a, const Sample& b) { return better(a.score, b.score); });
+  const bool both_sides = std::any_of(samples.begin(), samples.end(), [](const Sample& s) { return s.genes[4] < 0.0; });
+  std::vector<std::vector<double>> starts;
+  for (const bool left : {true, false}) {
+    if (!left && !both_sides) break;
+    const std::size_t quota = both_sides ? (left ? (count + 1) / 2 : count / 2) : count;
+    std::size_t chosen = 0;
+    for (const Sample& s : samples) {
+      if (chosen == quota) break;
+      if ((s.genes[4] >= 0.0) != left) continue;
+      const bool apart = std::all_of(taken.begin(), taken.end(), [&](const std::array<double, 5>& t) {
+        double d2 = 0.0;
+        for (std::size_t k = 0; k < 5; ++k) d2 += (s.unit[k] - t[k]) * (s.unit[k] - t[k]);
+        return d2 >= spacing * spacing;
+      });
+      if (!apart) continue;
+      taken.push_back(s.unit);
+      starts.push_back(s.genes);
+      ++chosen;
+    }
+  }
+  return starts;
+}
+
+bool mirror_symmetric(const PlanningProblem& problem) {
+  return problem.risk.position.y == 0.0 && (!problem.corridor || problem.corridor->left_m == problem.corridor->right_m);
+}
+
+/// The default planner: samples, then run_multistart from the best distinct ones; where no
+/// candidate is feasible, rounds of 8x more samples and 2x more starts within the escalation
+/// budget (or the time budget).
+OptimizerResult run_fast(const PlanningProblem& problem, const ScoreFunction& score, const Bounds& bounds,
+                         const OptimizerSettings& settings, Clock::time_point start) {
+  const FastParams& fast = settings.fast;
+  std::int64_t used = 0;
+  const ScoreFunction counted = [&score, &used](const std::vector<double>& genes) {
+    ++used;
+    return score(genes);
+  };
+  const double span = bounds.upper[0] - bounds.lower[0];
+  MultistartParams local = fast.local;
+  local.first_step = fast.local_step_share * span;
+  local.polish_step = fast.polish_step_share * span;
+  const Sampler sampler(bounds, mirror_symmetric(problem), settings.iga.seed);
+
+  OptimizerResult result;
+  std::vector<Sample> samples;
+  std::vector<std::array<double, 5>> taken;
+  std::uint64_t sampled = 0;
+  std::size_t want_samples = static_cast<std::size_t>(fast.samples), want_starts = static_cast<std::size_t>(fast.starts);
+  const double normal = fast_evaluation_count(fast);
+  while (true) {
+    for (; sampled < want_samples; ++sampled) {
+      Sample s = sampler(sampled);
+      s.score = counted(s.genes);
+      samples.push_back(std::move(s));
+    }
+    const std::vector<std::vector<double>> starts = distinct_best(samples, want_starts, taken);
+    if (!starts.empty()) {
+      local.max_time_ms = remaining_ms(settings, start);
+      const OptimizerResult run = run_multistart(counted, bounds, starts, local);
+      result.history.insert(result.history.end(), run.history.begin(), run.history.end());
+      result.generations += run.generations;
+      result.converged = run.converged;
+      if (result.best.empty() || better(run.best_score, result.best_score)) {
+        result.best = run.best;
+        result.best_score = run.best_score;
+      }
+    }
+    if (result.best_score.feasible() || !result.converged) break;
+    // The next round would spend about 8x the samples and 2x the searches of this one.
+    want_samples *= 8, want_starts *= 2;
+    const double next = static_cast<double>(want_samples - want_samples / 8) + 2.0 * want_starts / fast.starts * (normal - fast.samples);
+    if (static_cast<double>(used) - normal + next > fast.escalation_evaluations) break;
+  }
+  result.evaluations = used;
+  if (result.best.empty()) {  // every sample taken, none left to start from: the best sample
+    const auto best = std::min_element(samples.begin(), samples.end(), [](const Sample& a, const Sample& b) { return better(a.score, b.score); });
+    result.best = best->genes;
+    result.best_score = best->score;
+  }
   return result;
+}
+
+}  // namespace
+
+namespace {
+
+/// `problem` with each limit the exact report says `e` breaks tightened by the excess (1e-6 more).
+PlanningProblem tightened(const PlanningProblem& problem, const PlanningProblem& original, const Evaluation& e) {
+  PlanningProblem p = problem;
+  const PathMetrics& m = e.metrics;
+  const double k_max = max_curvature(original.vehicle);
+  if (m.max_curvature > k_max)
+    p.vehicle.max_curvature = max_curvature(p.vehicle) * std::min(1.0 - 1e-9, k_max / m.max_curvature * (1.0 - 1e-6));
+  if (m.max_heading_rad > original.vehicle.max_heading_rad)
+    p.vehicle.max_heading_rad *= std::min(1.0 - 1e-9, original.vehicle.max_heading_rad / m.max_heading_rad * (1.0 - 1e-6));
+  if (!(m.min_distance_m > original.vehicle.radius_m))
+    p.vehicle.radius_m *= std::max(1.0 + 1e-9, original.vehicle.radius_m / m.min_distance_m * (1.0 + 1e-6));
+  return p;
+}
+
+/// Where the exact report rejects what the fast score passed (a limit broken between the scorer's
+/// samples), polishes again against limits tightened by the excess, up to four times, until the
+/// exact report accepts. Returns whether it did.
+bool back_off(const PlanningProblem& problem, const Fitness& fitness, const OptimizerSettings& settings,
+              PlanResult& result) {
+  PlanningProblem tight = problem;
+  std::vector<double> from = Fitness::to_genes(result.params);
+  MultistartParams polish = settings.fast.local;
+  const double span = fitness.bounds().upper[0] - fitness.bounds().lower[0];
+  polish.first_evaluations = std::max(6, polish.polish_evaluations);
+  polish.first_step = polish.polish_step = settings.fast.polish_step_share * span;
+  for (int round = 0; round < 4; ++round) {
+    try {
+      tight = tightened(tight, problem, result.evaluation);
+      const Fitness strict(tight);
+      const ScoreFunction score = [&](const std::vector<double>& genes) { return strict.score(genes); };
+      const OptimizerResult run = run_multistart(score, fitness.bounds(), {from}, polish);
+      result.optimizer.evaluations += run.evaluations;
+      if (!run.best_score.feasible()) return false;
+      from = run.best;
+    } catch (const Error&) {
+      return false;  // the tightened problem is no longer valid: leave it there
+    }
+    const Evaluation e = fitness.evaluate(Fitness::to_params(from));
+    if (e.feasible()) {
+      result.params = Fitness::to_params(from);
+      result.evaluation = e;
+      return true;
+    }
+  }
+  return false;
 }
 
 }  // namespace
@@ -101,7 +290,7 @@ PlanResult plan(const PlanningProblem& problem, const OptimizerSettings& setting
   };
   PlanResult result;
   switch (settings.algorithm) {
-    case Algorithm::fast: result.optimizer = run_fast(score, fitness.bounds(), settings, start); break;
+    case Algorithm::fast: result.optimizer = run_fast(problem, score, fitness.bounds(), settings, start); break;
     case Algorithm::iga: {
       IgaParams iga = settings.iga;
       iga.time_budget_ms = settings.time_budget_ms;
@@ -109,9 +298,12 @@ PlanResult plan(const PlanningProblem& problem, const OptimizerSettings& setting
       break;
     }
   }
-  // The exact report decides: the optimiser's best, or failing that the next archived candidate.
+  // The exact report decides: the optimiser's best, or failing that the next archived candidate;
+  // the default planner then backs off from limits the fast score missed.
   result.params = Fitness::to_params(result.optimizer.best);
   result.evaluation = fitness.evaluate(result.params);
+  const Evaluation first = result.evaluation;
+  const AvoidanceParams first_params = result.params;
   for (const auto& [genes, risk] : archive.entries()) {
     if (result.evaluation.feasible()) break;
     const Evaluation e = fitness.evaluate(Fitness::to_params(genes));
@@ -120,7 +312,11 @@ PlanResult plan(const PlanningProblem& problem, const OptimizerSettings& setting
       result.evaluation = e;
     }
   }
-  result.runtime_ms = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+  if (!result.evaluation.feasible() && result.optimizer.best_score.feasible() && settings.algorithm == Algorithm::fast) {
+    result.params = first_params, result.evaluation = first;
+    if (!back_off(problem, fitness, settings, result)) result.params = first_params, result.evaluation = first;
+  }
+  result.runtime_ms = elapsed_ms(start);
   result.converged = result.optimizer.converged;
   result.status = result.evaluation.feasible() ? PlanStatus::planned : PlanStatus::infeasible;
   for (const Violation& v : result.evaluation.violations) result.reasons.push_back(v.describe());

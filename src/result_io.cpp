@@ -94,6 +94,14 @@ json waypoints_json(const Scenario& scenario, const AvoidancePath& path, const O
   return out;
 }
 
+json params_json(const AvoidanceParams& params) {
+  return {{"x1", number(params.x1)},
+          {"x2", number(params.x2)},
+          {"x3", number(params.x3)},
+          {"x4", number(params.x4)},
+          {"h", number(params.h)}};
+}
+
 /// Adds the keys of a path (control points, params, metrics, waypoints) to `out`.
 void add_path(json& out, const Scenario& scenario, const AvoidanceParams& params, const Evaluation& evaluation,
               const OutputOptions& options) {
@@ -107,11 +115,7 @@ void add_path(json& out, const Scenario& scenario, const AvoidanceParams& params
     for (Vec2 p : points) geodetic.push_back(lon_lat(scenario.geo->from_path(p)));
     out["control_points_geodetic"] = std::move(geodetic);
   }
-  out["params"] = {{"x1", number(params.x1)},
-                   {"x2", number(params.x2)},
-                   {"x3", number(params.x3)},
-                   {"x4", number(params.x4)},
-                   {"h", number(params.h)}};
+  out["params"] = params_json(params);
   out["metrics"] = metrics_json(evaluation);
   out["waypoints"] = waypoints_json(scenario, path, options);
 }
@@ -122,14 +126,18 @@ json optimizer_json(const Scenario& scenario, const OptimizerResult& result) {
     history.push_back(g.best_violation == 0.0 ? number(g.best_objective) : json(nullptr));
   }
   const OptimizerSettings& settings = scenario.optimizer;
-  const bool fast = settings.algorithm == Algorithm::fast;
-  return {{"algorithm", to_string(settings.algorithm)},
-          {"seed", settings.iga.seed},
-          {"population", fast ? settings.fast.population : settings.iga.population},
-          {"generations", result.generations},
-          {"evaluations", result.evaluations},
-          {"converged", result.converged},
-          {"history", std::move(history)}};
+  json out = {{"algorithm", to_string(settings.algorithm)}, {"seed", settings.iga.seed}};
+  if (settings.algorithm == Algorithm::fast) {
+    out["samples"] = settings.fast.samples;
+    out["starts"] = settings.fast.starts;
+  } else {
+    out["population"] = settings.iga.population;
+  }
+  out["generations"] = result.generations;
+  out["evaluations"] = result.evaluations;
+  out["converged"] = result.converged;
+  out["history"] = std::move(history);
+  return out;
 }
 
 void check_spacing(const OutputOptions& options) { require_greater("spacing_m", options.spacing_m, 0.0); }
@@ -165,6 +173,8 @@ json plan_to_json(const Scenario& scenario, const PlanResult& result, const Outp
     add_path(out, scenario, result.params, result.evaluation, options);
   } else {
     out["reasons"] = result.reasons;
+    // The candidate that breaks the limits least, and by how much (its metrics' violations).
+    out["closest"] = {{"params", params_json(result.params)}, {"metrics", metrics_json(result.evaluation)}};
   }
   out["optimizer"] = optimizer_json(scenario, result.optimizer);
   out["runtime_ms"] = number(result.runtime_ms);

@@ -12,6 +12,7 @@
 #include <initializer_list>
 #include <iterator>
 #include <limits>
+#include <span>
 #include <numbers>
 #include <string>
 #include <system_error>
@@ -21,6 +22,7 @@
 
 #include "riskpath/error.hpp"
 #include "riskpath/iga.hpp"
+#include "riskpath/planner.hpp"
 
 namespace riskpath {
 
@@ -291,18 +293,22 @@ Vehicle read_vehicle(const YAML::Node& node) {
 }
 
 OptimizerSettings read_optimizer(const YAML::Node& node) {
-  const MapReader map(node, "optimizer",
-                      {"algorithm", "population", "generations", "elite_fraction", "roulette_fraction",
-                       "mutation_rate", "local_radius_m", "stall_generations", "improvement_share",
-                       "dominant_probability", "stop_after_stall", "seed", "local_evaluations", "local_step_m",
-                       "time_budget_ms"});
+  // Keys of one algorithm only; the other's are refused, since they would change nothing.
+  static constexpr std::string_view iga_keys[] = {
+      "population",       "generations",       "elite_fraction",       "roulette_fraction", "mutation_rate",
+      "local_radius_m",   "stall_generations", "improvement_share",    "dominant_probability", "stop_after_stall"};
+  static constexpr std::string_view fast_keys[] = {"samples",           "starts",            "local_evaluations",
+                                                   "local_step_share",  "polish_evaluations", "escalation_evaluations"};
+  std::vector<std::string_view> keys = {"algorithm", "seed", "time_budget_ms"};
+  keys.insert(keys.end(), std::begin(iga_keys), std::end(iga_keys));
+  keys.insert(keys.end(), std::begin(fast_keys), std::end(fast_keys));
+  const MapReader map(node, "optimizer", keys);
   OptimizerSettings settings;
   settings.algorithm = map.enumeration_or("algorithm", settings.algorithm, {Algorithm::fast, Algorithm::iga});
-  IgaParams& iga = settings.iga;
-  // population and generations size the chosen algorithm's GA (the default planner's GA stage).
   const bool fast = settings.algorithm == Algorithm::fast;
-  map.integer_into("population", fast ? settings.fast.population : iga.population);
-  map.integer_into("generations", fast ? settings.fast.generations : iga.generations);
+  IgaParams& iga = settings.iga;
+  map.integer_into("population", iga.population);
+  map.integer_into("generations", iga.generations);
   map.number_into("elite_fraction", iga.elite_fraction);
   map.number_into("roulette_fraction", iga.roulette_fraction);
   map.number_into("mutation_rate", iga.mutation_rate);
@@ -312,9 +318,20 @@ OptimizerSettings read_optimizer(const YAML::Node& node) {
   map.number_into("dominant_probability", iga.dominant_probability);
   map.integer_into("stop_after_stall", iga.stop_after_stall);
   map.integer_into("seed", iga.seed);
-  map.integer_into("local_evaluations", settings.fast.local.max_evaluations);
-  map.number_into("local_step_m", settings.fast.local.initial_step);
+  FastParams& f = settings.fast;
+  map.integer_into("samples", f.samples);
+  map.integer_into("starts", f.starts);
+  map.integer_into("local_evaluations", f.local.first_evaluations);
+  map.number_into("local_step_share", f.local_step_share);
+  map.integer_into("polish_evaluations", f.local.polish_evaluations);
+  map.integer_into("escalation_evaluations", f.escalation_evaluations);
   map.number_into("time_budget_ms", settings.time_budget_ms);
+  for (std::string_view key : fast ? std::span<const std::string_view>(iga_keys) : std::span<const std::string_view>(fast_keys)) {
+    if (map.has(key)) {
+      throw Error(fmt::format("optimizer.{}: applies to algorithm {} only (this scenario plans with {})", key,
+                              fast ? "iga" : "fast", fast ? "fast" : "iga"));
+    }
+  }
   return settings;
 }
 

@@ -3,12 +3,12 @@
 #include <algorithm>
 #include <cmath>
 #include <deque>
-#include <random>
 #include <utility>
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
+#include "detail/random.hpp"
 #include "riskpath/error.hpp"
 #include "riskpath/scenario.hpp"
 
@@ -21,21 +21,19 @@ constexpr double route_spacing_m = 0.02;
 /// The sensor sees a risk at exactly its range despite rounding in the driven distance, m.
 constexpr double detection_tolerance_m = 1e-6;
 
-/// Gaussian noise from mt19937_64 (whose sequence the standard fixes) by Box-Muller, converted by
-/// hand so that runs are bit-identical across standard libraries.
+/// Gaussian noise in the plane (Box-Muller, both branches), from the project's seeded generator.
 class Noise {
  public:
-  Noise(std::uint64_t seed, double sigma) : engine_(seed), sigma_(sigma) {}
+  Noise(std::uint64_t seed, double sigma) : random_(seed), sigma_(sigma) {}
   Vec2 draw() {
     if (sigma_ == 0.0) return {};
-    const double radius = sigma_ * std::sqrt(-2.0 * std::log(1.0 - uniform()));
-    const double angle = 2.0 * std::numbers::pi * uniform();
+    const double radius = sigma_ * std::sqrt(-2.0 * std::log(1.0 - random_.uniform()));
+    const double angle = 2.0 * std::numbers::pi * random_.uniform();
     return {radius * std::cos(angle), radius * std::sin(angle)};
   }
 
  private:
-  double uniform() { return static_cast<double>(engine_() >> 11) * 0x1.0p-53; }  // [0, 1)
-  std::mt19937_64 engine_;
+  detail::Random random_;
   double sigma_;
 };
 

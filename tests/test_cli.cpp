@@ -195,9 +195,22 @@ TEST_F(CliTest, InfeasiblePlanExitsTwoWithoutAPath) {
   EXPECT_EQ(result.at("status"), "infeasible");
   EXPECT_FALSE(result.at("reasons").empty());
   for (const char* key : {"waypoints", "control_points", "params", "metrics"}) EXPECT_FALSE(result.contains(key)) << key;
+  // The closest candidate: within the 0.5 m corridor the path crosses x = 10 at |y| <= 0.5, so it
+  // comes at most 0.5 m from the risk centre, 2.2 m short of the vehicle radius; the search gets
+  // close to that best.
+  const json& closest = result.at("closest");
+  EXPECT_EQ(closest.at("params").size(), 5u);
+  const double distance = closest.at("metrics").at("min_distance_m");
+  EXPECT_LE(distance, 0.5 + 1e-9);
+  EXPECT_GT(distance, 0.45);
+  bool clearance_reported = false;
+  for (const json& v : closest.at("metrics").at("violations"))
+    clearance_reported = clearance_reported || v.at("limit") == "min_distance";
+  EXPECT_TRUE(clearance_reported);
   const std::vector<std::string> lines = run.err_lines();
   ASSERT_EQ(lines.size(), 1u) << run.err;
-  EXPECT_EQ(lines[0].rfind("riskpath: no feasible path: ", 0), 0u) << lines[0];
+  EXPECT_EQ(lines[0].rfind("riskpath: no feasible path; the closest candidate found misses by: ", 0), 0u) << lines[0];
+  EXPECT_NE(lines[0].find(" m short)"), std::string::npos) << lines[0];
   EXPECT_NE(lines[0].find("--csv"), std::string::npos) << lines[0];
   EXPECT_FALSE(fs::exists(csv));
 }

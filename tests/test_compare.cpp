@@ -103,15 +103,17 @@ TEST(IgaBudget, GenerationsFollowFromTheBudget) {
     EXPECT_LE(r.optimizer.evaluations, budget);
     EXPECT_GT(r.optimizer.evaluations, budget - 50);
   }
-  // The default planner: its COBYLA stage keeps its evaluations, the GA stage gets the rest.
+  // The default planner: 128 samples, 8 starts for 40 evaluations, then 4 x 60, 2 x 90, 1 x 135,
+  // a 100-evaluation polish; under a budget the searches keep theirs and the samples get the rest.
   OptimizerSettings fast;
   fast.algorithm = Algorithm::fast;
-  EXPECT_EQ(default_budget(fast), fast.fast.population + 30 * 20 + fast.fast.local.max_evaluations);
+  EXPECT_EQ(default_budget(fast), 128 + 8 * 40 + 4 * 60 + 2 * 90 + 135 + 100);
   for (std::int64_t budget : {1000, 5000}) {
     const OptimizerSettings s = settings_for_budget(fast, budget);
+    EXPECT_EQ(s.fast.samples, budget - (default_budget(fast) - 128));
     const PlanResult r = plan(scenario_1().problem, s);
     EXPECT_LE(r.optimizer.evaluations, budget);
-    EXPECT_GT(r.optimizer.evaluations, budget - 20 - fast.fast.local.max_evaluations);
+    EXPECT_GE(r.optimizer.evaluations, s.fast.samples);  // COBYLA may stop early on its tolerance
   }
 }
 

@@ -10,6 +10,7 @@
 
 #include "detail/batch_exp.hpp"
 #include "riskpath/error.hpp"
+#include "riskpath/avoidance_path.hpp"
 #include "riskpath/fitness.hpp"
 
 namespace riskpath {
@@ -222,7 +223,8 @@ TEST(FitnessTest, ScoreIsAccurateNearTheOptimum) {
       ++feasible;
       EXPECT_NEAR(s.objective / e.metrics.risk, 1.0, 1e-9) << i;
       // Near a limit the score's extrema match the exact ones (the core issue: 1e-6 relative).
-      const double k = (s.margins[0] + 1.0) * f.max_curvature(), d = (1.0 - s.margins[2]) * f.problem().vehicle.radius_m;
+      const double k = (std::max(s.margins[0], s.margins[1]) + 1.0) * f.max_curvature();
+      const double d = (1.0 - s.margins[3]) * f.problem().vehicle.radius_m;
       if (e.metrics.max_curvature > 0.8 * f.max_curvature()) {
         EXPECT_NEAR(k / e.metrics.max_curvature, 1.0, 1e-6) << i;
         ++near_curvature;
@@ -260,10 +262,87 @@ TEST(FitnessTest, ScoreMatchesTheExactReportOnTheCurvatureLimit) {
     const Score s = f.score(genes);
     const Evaluation e = f.evaluate(Fitness::to_params(genes));
     ASSERT_NEAR(e.metrics.max_curvature / f.max_curvature(), 1.0, 1e-14) << trial;
-    EXPECT_NEAR((s.margins[0] + 1.0) * f.max_curvature() / e.metrics.max_curvature, 1.0, 1e-13) << trial;
+    EXPECT_NEAR((std::max(s.margins[0], s.margins[1]) + 1.0) * f.max_curvature() / e.metrics.max_curvature, 1.0, 1e-13)
+        << trial;
     ++on_limit;
   }
   EXPECT_GT(on_limit, 20);
+}
+
+TEST(FitnessTest, CurvatureSampledJustPastTheLimitIsRefined) {
+  // Regression: a broad curvature peak between two nodes whose samples sat 1.6e-5 past the limit
+  // while the true peak was 5% past it. Unrefined past the limit, the score reported 1.6e-5 of
+  // violation, and a local optimiser that follows the margins was drawn there (a 2% worse plan).
+  PlanningProblem p;
+  p.risk = {{45.572467776724004, 0.0}, 6.4381637147640385, 0.21506563226105552};
+  p.vehicle.wheelbase_m = 2.5903900357510792;
+  p.vehicle.speed_mps = 5.979879578308176;
+  p.vehicle.radius_m = 3.0446072020471684;
+  p.vehicle.max_heading_rad = 0.60180576860303281;
+  p.vehicle.max_curvature = 0.059465978454487485;
+  const Fitness f(p);
+  const double x5 = p.risk.position.x;
+  const std::vector<double> genes = {0.11938 * x5, 0.31158 * x5, 0.68841 * x5, 0.88062 * x5, 21.06079 * (1 - 1e-5)};
+  const Score s = f.score(genes);
+  const Evaluation e = f.evaluate(Fitness::to_params(genes));
+  ASSERT_GT(e.metrics.max_curvature, 1.05 * f.max_curvature());
+  const double k = (std::max(s.margins[0], s.margins[1]) + 1.0) * f.max_curvature();
+  EXPECT_NEAR(k / e.metrics.max_curvature, 1.0, 1e-9);
+  EXPECT_NEAR(s.violation, e.violation, 1e-9);
+}
+
+/// The largest k > 0 and the largest -k of a curve, independently of the scorer: 20001 uniform
+/// samples plus geometric ladders to 1e-12 at both ends (where a short leg makes a narrow spike),
+/// each local maximum of |k| then refined by golden-section search between its neighbours.
+std::pair<double, double> lobe_maxima(const BezierCurve& q) {
+  std::vector<double> u;
+  for (int j = 0; j <= 20000; ++j) u.push_back(j / 20000.0);
+  for (double t = 1e-5; t > 1e-12; t *= 0.5) u.push_back(t), u.push_back(1.0 - t);
+  std::sort(u.begin(), u.end());
+  double best[2] = {0.0, 0.0};
+  const auto abs_k = [&q](double at) { return std::abs(q.curvature(at)); };
+  for (std::size_t j = 1; j + 1 < u.size(); ++j) {
+    if (!(abs_k(u[j]) >= abs_k(u[j - 1]) && abs_k(u[j]) >= abs_k(u[j + 1]))) continue;
+    double a = u[j - 1], b = u[j + 1];
+    constexpr double r = 0.6180339887498949;
+    for (int it = 0; it < 80; ++it) {
+      const double c = b - r * (b - a), d = a + r * (b - a);
+      (abs_k(c) > abs_k(d) ? b : a) = abs_k(c) > abs_k(d) ? d : c;
+    }
+    const double at = 0.5 * (a + b), k = q.curvature(at);
+    best[k > 0 ? 0 : 1] = std::max(best[k > 0 ? 0 : 1], std::abs(k));
+  }
+  return {best[0], best[1]};
+}
+
+TEST(FitnessTest, CurvatureMarginsFollowEachTurningDirection) {
+  // margins[0] is the largest curvature where the path turns left (k > 0), margins[1] where it
+  // turns right, each as a share of the limit: checked against an independent search for each
+  // (lobe_maxima) near good paths, where both lobes are near the limit, below the 1.25 k_max up to
+  // which the score refines them.
+  struct Case {
+    Vec2 risk;
+    std::vector<double> good;
+  };
+  int checked = 0;
+  for (const Case& c : {Case{{10, 0}, {0.7225, 2.0928, 7.3079, 9.4809, 2.7001}},
+                        Case{{8, -6}, {0.2522, 1.2708, 2.0083, 7.9611, 0.5669}}}) {
+    const Fitness f(paper_problem(c.risk));
+    std::mt19937_64 rng(9);
+    std::uniform_real_distribution<double> jitter(-0.05, 0.05);
+    for (int i = 0; i < 200; ++i) {
+      std::vector<double> genes = c.good;
+      for (double& g : genes) g += jitter(rng);
+      const Score s = f.score(genes);
+      if (s.violation >= 1.0) continue;  // out of order: no curvature is computed
+      const auto [left, right] = lobe_maxima(AvoidancePath(f.anchor(), Fitness::to_params(genes)).first());
+      if (std::min(left, right) < 0.85 * f.max_curvature() || std::max(left, right) > 1.2 * f.max_curvature()) continue;
+      EXPECT_NEAR((s.margins[0] + 1.0) * f.max_curvature() / left, 1.0, 1e-6) << i;
+      EXPECT_NEAR((s.margins[1] + 1.0) * f.max_curvature() / right, 1.0, 1e-6) << i;
+      ++checked;
+    }
+  }
+  EXPECT_GT(checked, 100);
 }
 
 TEST(FitnessTest, DefaultBoundsFollowTheHeadingLimit) {

@@ -169,9 +169,9 @@ TEST(ReliabilityTest, LargestSettingsAreRejected) {
   expect_error(minimal + "optimizer: {algorithm: iga, population: 100000, generations: 1000000}\n",
                "optimizer.population");
   expect_error(minimal + "optimizer: {algorithm: iga, population: 5000, generations: 1000000}\n", "evaluations");
-  expect_error(minimal + "optimizer: {population: 4, generations: 1000000, local_evaluations: 1000001}\n",
+  expect_error(minimal + "optimizer: {local_evaluations: 1000001}\n",
                "optimizer.local_evaluations");
-  expect_error(minimal + "optimizer: {population: 100, generations: 1000000}\n", "evaluations");
+  expect_error(minimal + "optimizer: {algorithm: iga, population: 100, generations: 1000000}\n", "evaluations");
   expect_error(minimal + "optimizer: {time_budget_ms: 1e10}\n", "optimizer.time_budget_ms");
   expect_error(minimal + "optimizer: {time_budget_ms: -1}\n", "optimizer.time_budget_ms");
 }

@@ -42,7 +42,7 @@ vehicle:
   radius_m: 2.41
   curvature_model: paper
   max_steer_deg: 50
-optimizer: {local_radius_m: 0.1, seed: 18446744073709551615}
+optimizer: {algorithm: iga, local_radius_m: 0.1, seed: 18446744073709551615}
 )yaml";
 
 /// Expects parse_scenario(text, "case.yaml") to throw one line starting with the source and
@@ -211,7 +211,7 @@ TEST(ScenarioTest, JsonParsesLikeYaml) {
   "risks": [{"position": {"lon_deg": "108d16m08.02sE", "lat_deg": "34d31m47.46sN"}, "peak": 1.0, "decay": 0.03}],
   "vehicle": {"wheelbase_m": 3.466, "max_lateral_accel_g": 0.4, "gravity_mps2": 10, "speed_mps": 4.0,
               "radius_m": 2.41, "curvature_model": "paper", "max_steer_deg": 50},
-  "optimizer": {"local_radius_m": 0.1, "seed": 18446744073709551615}
+  "optimizer": {"algorithm": "iga", "local_radius_m": 0.1, "seed": 18446744073709551615}
 })json");
   EXPECT_EQ(json.frame, yaml.frame);
   EXPECT_EQ(json.geo->origin().lon_deg, yaml.geo->origin().lon_deg);

@@ -167,10 +167,9 @@ struct PlanOverrides {
 };
 
 std::string describe(const OptimizerSettings& s) {
-  const bool fast = s.algorithm == Algorithm::fast;
-  std::string text = fmt::format("{}, population {}, {} generations", to_string(s.algorithm),
-                                 fast ? s.fast.population : s.iga.population, fast ? s.fast.generations : s.iga.generations);
-  if (fast) text += fmt::format(" + up to {} COBYLA evaluations", s.fast.local.max_evaluations);
+  std::string text = s.algorithm == Algorithm::fast
+                         ? fmt::format("fast, {} samples, {} starts", s.fast.samples, s.fast.starts)
+                         : fmt::format("iga, population {}, {} generations", s.iga.population, s.iga.generations);
   if (s.time_budget_ms > 0) text += fmt::format(", time budget {} ms", s.time_budget_ms);
   return text + fmt::format(", seed {}", s.iga.seed);
 }
@@ -188,7 +187,8 @@ int run_plan(const CommonArgs& args, const PlanOverrides& overrides) {
     std::string skipped;
     if (!args.csv.empty()) skipped += " --csv";
     if (!args.geojson.empty()) skipped += " --geojson";
-    std::cerr << fmt::format("riskpath: no feasible path: {}{}\n", fmt::join(result.reasons, "; "),
+    std::cerr << fmt::format("riskpath: no feasible path; the closest candidate found misses by: {}{}\n",
+                             fmt::join(result.reasons, "; "),
                              skipped.empty() ? "" : fmt::format(" (not written:{})", skipped));
     return exit_infeasible;
   }

@@ -19,6 +19,8 @@ class Error : public std::runtime_error {
 /// Throws unless `value` is finite and lo < value (strict) or lo <= value (inclusive).
 void require_greater(std::string_view field, double value, double lo);
 void require_at_least(std::string_view field, double value, double lo);
+/// Throws unless `value` is finite and lo <= value <= hi.
+void require_in_range(std::string_view field, double value, double lo, double hi);
 /// Throws unless `value` is finite and lo < value < hi.
 void require_open_interval(std::string_view field, double value, double lo, double hi);
 /// Throws unless `value` is finite.

@@ -8,6 +8,9 @@
 
 namespace riskpath {
 
+/// Signed constraint margins of a candidate, each <= 0 where its limit holds.
+using Margins = std::array<double, 8>;
+
 /// A candidate's objective and graded constraint violation (0 iff feasible).
 struct Score {
   double objective = 0.0;  ///< to minimise; meaningful for feasible candidates
@@ -17,9 +20,10 @@ struct Score {
   /// share of it) where feasible.
   double margin = 0.0;
   /// Per-limit signed margins, each <= 0 inside its limit, for optimisers that follow several
-  /// constraints (all 0 where a score function gives none). For the avoidance path: curvature,
-  /// heading, clearance and control-point ordering, as shares of their limits.
-  std::array<double, 4> margins{};
+  /// constraints (all 0 where a score function gives none). For the avoidance path: the curvature
+  /// where the path turns left and where it turns right, heading and clearance, as shares of their
+  /// limits, and the four control-point gaps of Fit4 (min gap minus gap, as a share of x5 - x0).
+  Margins margins{};
   bool feasible() const { return violation == 0.0; }
 };
 

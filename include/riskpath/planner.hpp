@@ -7,22 +7,37 @@
 #include "riskpath/avoidance_path.hpp"
 #include "riskpath/fitness.hpp"
 #include "riskpath/iga.hpp"
-#include "riskpath/local_refine.hpp"
+#include "riskpath/multistart.hpp"
 #include "riskpath/optimizer.hpp"
 
 namespace riskpath {
 
 enum class Algorithm {
-  fast,  ///< the default: a short run of the improved GA, then COBYLA from its best (this project's)
+  fast,  ///< the default: Halton samples, then successive-halving COBYLA from the best (this project's)
   iga,   ///< the paper's improved GA exactly as published (§5.2)
 };
 
-/// The default planner's budget; its GA operators, seed and local radius come from `iga`.
+/// The default planner (this project's, not the paper's): Halton samples of the gene box, then
+/// successive-halving COBYLA from the best distinct samples on each side of the risk and a polish
+/// of the best (run_multistart); where none of that is feasible, more samples and more starts
+/// within `escalation_evaluations` before the planner says "no feasible path".
 struct FastParams {
-  int population = 40;            ///< GA stage population, [4, max_iga_population = 5000]; default 40
-  int generations = 30;           ///< GA stage generations, [1, 1000000]; default 30
-  LocalRefineParams local;        ///< COBYLA stage (default 200 evaluations from a 0.02 m step)
+  int samples = 128;               ///< quasi-random candidates scored first, [8, 100000]; default 128
+  /// Local searches begun from the best distinct samples: half on each side of the risk, all on
+  /// one where the problem is its own mirror image, [1, 64]; default 8.
+  int starts = 8;
+  double local_step_share = 0.05;  ///< COBYLA's first step, share of x5 - x0, (0, 1]; default 0.05
+  double polish_step_share = 0.01; ///< the polish's first step, share of x5 - x0, (0, 1]; default 0.01
+  /// Rounds, growth, polish (its steps in gene units are set from the shares above).
+  MultistartParams local;
+  /// Further evaluations spent looking for any feasible path before "no feasible path", in rounds
+  /// of 8x more samples and 2x more starts, [0, 1e7]; default 30000.
+  int escalation_evaluations = 30000;
 };
+
+/// Evaluations the default planner spends without escalation or back-off: the samples, the
+/// halving rounds and the polish.
+double fast_evaluation_count(const FastParams& params);
 
 /// Which optimiser plans, and its parameters.
 struct OptimizerSettings {
@@ -41,7 +56,9 @@ enum class PlanStatus {
 
 struct PlanResult {
   PlanStatus status = PlanStatus::infeasible;
-  AvoidanceParams params;     ///< the best candidate (a path only when planned)
+  /// The best candidate: the path when planned; otherwise the closest candidate found, the one
+  /// that breaks the limits least (graded violation), whose report says by how much.
+  AvoidanceParams params;
   Evaluation evaluation;      ///< its full report
   OptimizerResult optimizer;  ///< history, evaluations, generations
   double runtime_ms = 0.0;    ///< wall time of the optimisation, ms
