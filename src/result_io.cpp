@@ -136,6 +136,8 @@ void check_spacing(const OutputOptions& options) { require_greater("spacing_m", 
 
 }  // namespace
 
+json number_or_null(double value) { return number(value); }
+
 json frame_json(const Scenario& scenario) {
   if (scenario.geo) {
     const GeoPoint origin = scenario.geo->origin();

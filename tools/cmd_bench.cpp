@@ -11,6 +11,8 @@
 
 #include <fmt/format.h>
 
+#include "bench_stats.hpp"
+#include "bench_suite.hpp"
 #include "cli.hpp"
 #include "riskpath/baselines.hpp"
 #include "riskpath/best_known.hpp"
@@ -29,16 +31,6 @@ struct BenchArgs {
   std::string out;
   bool quiet = false;
 };
-
-double percentile(std::vector<double> v, double q) {
-  std::sort(v.begin(), v.end());
-  const double at = q * static_cast<double>(v.size() - 1);
-  const auto lo = static_cast<std::size_t>(std::floor(at));
-  const std::size_t hi = std::min(lo + 1, v.size() - 1);
-  return v[lo] + (at - static_cast<double>(lo)) * (v[hi] - v[lo]);
-}
-
-double gap_percent(double risk, double best) { return 100.0 * (risk / best - 1.0); }
 
 /// One planner's runs over seeds 1..runs.
 json bench_planner(const Scenario& scenario, Algorithm algorithm, int runs, double best) {
@@ -153,13 +145,33 @@ int run_bench(const BenchArgs& args) {
 
 Command add_bench(CLI::App& app) {
   auto args = std::make_shared<BenchArgs>();
-  CLI::App* command = app.add_subcommand("bench", "Time the planners and compare with pagmo at the same gap");
-  command->add_option("scenario", args->scenario, "Scenario file (YAML or JSON)")->required();
+  auto suite = std::make_shared<SuiteArgs>();
+  CLI::App* command = app.add_subcommand(
+      "bench", "Time the planners and compare with pagmo at the same gap; or, with --suite DIR, the scenario suite "
+               "against its best-known values and CMA-ES (docs/suite.md)");
+  CLI::Option* scenario = command->add_option("scenario", args->scenario, "Scenario file (YAML or JSON)");
+  CLI::Option* dir = command->add_option("--suite", suite->dir, "Benchmark every *.yaml of this suite directory instead");
+  scenario->excludes(dir);
   command->add_option("--runs", args->runs, "Seeds per planner")->capture_default_str();
   command->add_option("--pagmo-runs", args->pagmo_runs, "Seeds per pagmo optimiser and budget")->capture_default_str();
+  command->add_option("--seeds", suite->seeds, "--suite: seeds 1..N per scenario and solver")->capture_default_str();
+  command->add_option("--threads", suite->threads, "--suite: scenarios side by side (1 keeps times clean)")->capture_default_str();
+  command->add_option("--best-known", suite->best_known, "--suite: best-known file (default DIR/best_known.json)");
+  command->add_flag("--refresh-best-known", suite->refresh, "--suite: compute the best-known file instead");
+  command->add_option("--refresh-seeds", suite->refresh_seeds, "--refresh-best-known: default-planner seeds with a large budget")
+      ->capture_default_str();
   command->add_option("--out", args->out, "Write the figures as JSON to this file");
   command->add_flag("-q,--quiet", args->quiet, "No progress on stderr");
-  return {command, [args] { return run_bench(*args); }};
+  return {command, [args, suite, dir] {
+            if (dir->count() == 0) {
+              if (args->scenario.empty()) throw Error("bench: give a SCENARIO file or --suite DIR");
+              return run_bench(*args);
+            }
+            suite->out = args->out;
+            suite->quiet = args->quiet;
+            require_greater("--refresh-seeds", suite->refresh_seeds, 0.0);
+            return run_bench_suite(*suite);
+          }};
 }
 
 }  // namespace riskpath::cli

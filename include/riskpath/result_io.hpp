@@ -16,6 +16,9 @@ struct OutputOptions {
   double spacing_m = 0.1;  ///< waypoint spacing along the path, m, > 0; default 0.1
 };
 
+/// A number for JSON: null where it is not finite (JSON has no NaN or infinity).
+nlohmann::json number_or_null(double value);
+
 /// The `frame` key of every result: the path frame's origin and direction in the scenario's frame.
 nlohmann::json frame_json(const Scenario& scenario);
 /// The `limits` key of every result: the vehicle's limits (k_max, heading, R_V, a_y, v, model).

@@ -1,0 +1,489 @@
+// riskpath bench --suite DIR [--refresh-best-known]: the scenario suite of docs/suite.md.
+
+#include "bench_suite.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <limits>
+#include <mutex>
+#include <sstream>
+#include <vector>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include "bench_stats.hpp"
+#include "cli.hpp"
+#include "detail/parallel.hpp"
+#include "riskpath/baselines.hpp"
+#include "riskpath/best_known.hpp"
+#include "riskpath/error.hpp"
+#include "riskpath/result_io.hpp"
+#include "riskpath/scenario.hpp"
+
+namespace riskpath::cli {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+namespace {
+
+constexpr double nan = std::numeric_limits<double>::quiet_NaN();
+constexpr double inf = std::numeric_limits<double>::infinity();
+constexpr std::int64_t best_known_budget = 10100;  // best_known(): 4 runs of 25 x this
+constexpr int refine_evaluations = 3000;           // COBYLA on the best planner run (exact report)
+constexpr std::int64_t cmaes_min_budget = 40;      // pagmo cmaes: population 20 + one generation
+constexpr std::int64_t cmaes_max_budget = 10'000'000;
+constexpr double below_best_share = 1e-9;          // a risk this far below best known is a new best
+constexpr int worst_listed = 10;
+
+/// Largest |h| any curve reaches at x = x_risk, starting and ending at heading 0 with |k| <= k_max
+/// and |heading| <= theta: the heading at x is at most asin(k_max x) from either end, so
+/// y = int tan(heading) dx is at most that of two arcs of radius 1/k_max joined by a straight
+/// at theta where the arcs alone would exceed it.
+double reach_m(double x_risk, double k_max, double theta) {
+  const double r = 1.0 / k_max;
+  const double half = x_risk / 2.0;
+  if (half <= r * std::sin(theta)) return 2.0 * r * (1.0 - std::cos(std::asin(half / r)));
+  return 2.0 * r * (1.0 - std::cos(theta)) + (x_risk - 2.0 * r * std::sin(theta)) * std::tan(theta);
+}
+
+std::vector<fs::path> suite_files(const std::string& dir) {
+  if (!fs::is_directory(dir)) throw Error(fmt::format("--suite {}: not a directory", dir));
+  std::vector<fs::path> files;
+  for (const auto& entry : fs::directory_iterator(dir))
+    if (entry.is_regular_file() && entry.path().extension() == ".yaml") files.push_back(entry.path());
+  std::sort(files.begin(), files.end());
+  if (files.empty()) throw Error(fmt::format("--suite {}: no *.yaml scenario files", dir));
+  return files;
+}
+
+std::string best_known_file(const SuiteArgs& args) {
+  return args.best_known.empty() ? (fs::path(args.dir) / "best_known.json").string() : args.best_known;
+}
+
+json params_json(const AvoidanceParams& p) {
+  return {{"x1", number_or_null(p.x1)}, {"x2", number_or_null(p.x2)}, {"x3", number_or_null(p.x3)},
+          {"x4", number_or_null(p.x4)}, {"h", number_or_null(p.h)}};
+}
+
+AvoidanceParams params_of(const json& j) {
+  return {j.at("x1").get<double>(), j.at("x2").get<double>(), j.at("x3").get<double>(), j.at("x4").get<double>(),
+          j.at("h").get<double>()};
+}
+
+json read_json(const std::string& file) {
+  std::ifstream in(file);
+  if (!in) throw Error(fmt::format("{}: cannot read (run riskpath bench --suite DIR --refresh-best-known)", file));
+  try {
+    return json::parse(in);
+  } catch (const json::exception& e) {
+    throw Error(fmt::format("{}: not valid JSON ({})", file, e.what()));
+  }
+}
+
+double ms_since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+}
+
+// ---- best known ------------------------------------------------------------------------------
+
+/// One scenario's best-known entry: the least risk over best_known(), the default planner over
+/// many seeds with a large budget (its best refined by COBYLA), and the previous entry if its
+/// curve still passes the exact report.
+json refresh_one(const fs::path& file, const SuiteArgs& args, const json& previous, double& seconds) {
+  const auto start = std::chrono::steady_clock::now();
+  const Scenario scenario = load_scenario(file);
+  const PlanningProblem& problem = scenario.problem;
+  const Fitness fitness(problem);
+  const std::optional<std::string> proof = infeasibility_proof(problem);
+
+  double best = inf;
+  AvoidanceParams best_params;
+  std::string method;
+  std::int64_t evaluations = 0;
+  const auto offer = [&](double risk, const AvoidanceParams& p, const std::string& how) {
+    if (risk < best) best = risk, best_params = p, method = how;
+  };
+
+  const BestKnown long_runs = best_known(problem, best_known_budget, 1);
+  evaluations += long_runs.evaluations;
+  if (long_runs.evaluation.feasible() && std::isfinite(long_runs.risk)) {
+    const auto at = long_runs.method.rfind("best: ");
+    offer(long_runs.risk, long_runs.params,
+          "best_known(): " + (at == std::string::npos ? long_runs.method : long_runs.method.substr(at + 6)));
+  }
+
+  OptimizerSettings settings = scenario.optimizer;
+  settings.algorithm = Algorithm::fast;
+  settings.time_budget_ms = 0.0;
+  settings.fast.population = 100;
+  settings.fast.generations = 200;
+  settings.fast.local.max_evaluations = 2000;
+  double planner_best = inf;
+  AvoidanceParams planner_params;
+  int planner_seed = 0;
+  for (int seed = 1; seed <= args.refresh_seeds; ++seed) {
+    settings.iga.seed = static_cast<std::uint64_t>(seed);
+    const PlanResult r = plan(problem, settings);
+    evaluations += r.optimizer.evaluations;
+    if (r.status == PlanStatus::planned && r.evaluation.metrics.risk < planner_best)
+      planner_best = r.evaluation.metrics.risk, planner_params = r.params, planner_seed = seed;
+  }
+  if (planner_seed > 0) {
+    const AvoidanceParams refined = refine_cobyla(fitness, planner_params, refine_evaluations, evaluations);
+    const Evaluation e = fitness.evaluate(refined);
+    offer(planner_best, planner_params, fmt::format("fast seed {} (population 100, 200 generations, 2000 COBYLA)", planner_seed));
+    if (e.feasible()) offer(e.metrics.risk, refined, fmt::format("fast seed {} (population 100, 200 generations, 2000 COBYLA) + COBYLA", planner_seed));
+  }
+  if (previous.is_object() && previous.value("feasible", false) && previous.contains("params")) {
+    const AvoidanceParams p = params_of(previous["params"]);
+    const Evaluation e = fitness.evaluate(p);
+    if (e.feasible()) offer(e.metrics.risk, p, previous.value("method", std::string("previous best known")));
+  }
+
+  const bool feasible = std::isfinite(best);
+  if (feasible && proof)
+    throw Error(fmt::format("{}: a feasible path (risk {}) contradicts the infeasibility argument: {}", file.string(), best, *proof));
+  seconds = ms_since(start) / 1000.0;
+  json entry = {{"feasible", feasible},
+                {"risk", feasible ? json(best) : json(nullptr)},
+                {"params", feasible ? params_json(best_params) : json(nullptr)},
+                {"method", feasible ? method : std::string("no feasible curve found")},
+                {"evaluations", evaluations},
+                {"seconds", std::round(seconds * 100.0) / 100.0}};
+  if (!feasible) entry["argument"] = proof ? *proof : std::string("none found by any optimiser");
+  return entry;
+}
+
+int refresh_best_known(const SuiteArgs& args) {
+  const std::vector<fs::path> files = suite_files(args.dir);
+  const std::string out = best_known_file(args);
+  json previous = json::object();
+  if (fs::exists(out)) previous = read_json(out).value("scenarios", json::object());
+  std::vector<json> entries(files.size());
+  std::vector<double> seconds(files.size(), 0.0);
+  std::mutex mutex;
+  std::size_t done = 0;
+  const auto start = std::chrono::steady_clock::now();
+  detail::parallel_for(files.size(), std::max(1u, args.threads), [&](std::size_t i) {
+    const std::string name = files[i].filename().string();
+    entries[i] = refresh_one(files[i], args, previous.value(name, json(nullptr)), seconds[i]);
+    const std::lock_guard<std::mutex> lock(mutex);
+    ++done;
+    const json& e = entries[i];
+    log(args.quiet, fmt::format("[{}/{}] {}: {} ({:.1f} s)", done, files.size(), name,
+                                e["feasible"].get<bool>() ? fmt::format("best known {:.9g} by {}", e["risk"].get<double>(),
+                                                                        e["method"].get<std::string>())
+                                                          : "infeasible, " + e["argument"].get<std::string>(),
+                                seconds[i]));
+  });
+  json scenarios = json::object();
+  for (std::size_t i = 0; i < files.size(); ++i) scenarios[files[i].filename().string()] = entries[i];
+  const json result = {
+      {"generated_by", fmt::format("riskpath bench --suite {} --refresh-best-known --refresh-seeds {}", args.dir, args.refresh_seeds)},
+      {"method",
+       fmt::format("per scenario the least risk that passes Fitness::evaluate over: best_known() with budget {} (4 long runs "
+                   "of {} evaluations: iga seeds 1 and 2, pagmo sade and cmaes seed 1, each refined by COBYLA); the "
+                   "default planner with population 100, 200 generations and 2000 COBYLA evaluations over seeds 1..{}, "
+                   "its best refined by COBYLA ({} evaluations); and the previous entry of this file if its curve "
+                   "still passes. Infeasible: no run found a feasible curve; `argument` is a proof where one exists.",
+                   best_known_budget, 25 * best_known_budget, args.refresh_seeds, refine_evaluations)},
+      {"scenarios", scenarios}};
+  write_file_atomic(out, result.dump(1) + "\n");
+  int feasible = 0, proven = 0;
+  for (const json& e : entries) {
+    if (e["feasible"].get<bool>()) ++feasible;
+    else if (e["argument"].get<std::string>().rfind("proven", 0) == 0) ++proven;
+  }
+  std::cout << fmt::format("{}: {} scenarios, {} feasible, {} infeasible ({} proven); {:.0f} s on {} thread(s)\n", out,
+                           files.size(), feasible, files.size() - feasible, proven, ms_since(start) / 1000.0,
+                           std::max(1u, args.threads));
+  return exit_ok;
+}
+
+// ---- bench -----------------------------------------------------------------------------------
+
+struct Run {
+  bool planned = false;
+  double risk = nan;
+  double time_ms = 0.0;
+  std::int64_t evaluations = 0;
+};
+
+constexpr int solver_count = 3;
+const char* const solver_names[solver_count] = {"fast (default)", "cmaes, equal evaluations", "cmaes, equal wall time"};
+const char* const solver_keys[solver_count] = {"fast", "cmaes_equal_evaluations", "cmaes_equal_time"};
+
+struct ScenarioRuns {
+  std::string name;
+  bool feasible = false;  ///< per best known
+  bool proven = false;    ///< infeasible with a proof
+  double best = nan;
+  std::vector<Run> runs[solver_count];
+  double cmaes_ms_per_evaluation = 0.0;
+};
+
+Run cmaes_run(const PlanningProblem& problem, std::int64_t budget, std::uint64_t seed) {
+  const BaselineRun r = run_baseline("cmaes", problem, std::clamp(budget, cmaes_min_budget, cmaes_max_budget), seed);
+  return {r.feasible(), r.feasible() ? r.evaluation.metrics.risk : nan, r.time_ms, r.evaluations};
+}
+
+ScenarioRuns bench_one(const fs::path& file, const json& known, int seeds) {
+  const Scenario scenario = load_scenario(file);
+  ScenarioRuns s;
+  s.name = file.filename().string();
+  s.feasible = known.at("feasible").get<bool>();
+  s.best = s.feasible ? known.at("risk").get<double>() : nan;
+  s.proven = !s.feasible && known.value("argument", std::string()).rfind("proven", 0) == 0;
+  OptimizerSettings settings = scenario.optimizer;
+  settings.time_budget_ms = 0.0;
+  std::vector<double> ms_per_evaluation;
+  for (int seed = 1; seed <= seeds; ++seed) {
+    settings.iga.seed = static_cast<std::uint64_t>(seed);
+    const PlanResult r = plan(scenario.problem, settings);
+    const bool planned = r.status == PlanStatus::planned;
+    s.runs[0].push_back({planned, planned ? r.evaluation.metrics.risk : nan, r.runtime_ms, r.optimizer.evaluations});
+    s.runs[1].push_back(cmaes_run(scenario.problem, r.optimizer.evaluations, static_cast<std::uint64_t>(seed)));
+    ms_per_evaluation.push_back(s.runs[1].back().time_ms / static_cast<double>(s.runs[1].back().evaluations));
+  }
+  // Equal wall time: CMA-ES's cost per evaluation on this scenario (median over the equal-evaluation
+  // runs, setup included) turns each planner run's wall time into an evaluation budget.
+  s.cmaes_ms_per_evaluation = percentile(ms_per_evaluation, 0.5);
+  for (int seed = 1; seed <= seeds; ++seed) {
+    const double budget = s.runs[0][static_cast<std::size_t>(seed - 1)].time_ms / s.cmaes_ms_per_evaluation;
+    s.runs[2].push_back(cmaes_run(scenario.problem, std::llround(budget), static_cast<std::uint64_t>(seed)));
+  }
+  return s;
+}
+
+double run_gap(const ScenarioRuns& s, const Run& r) { return r.planned ? gap_percent(r.risk, s.best) : inf; }
+
+std::string percent(double v) {
+  if (std::isinf(v)) return "inf";
+  return std::abs(v) < 0.01 && v != 0.0 ? fmt::format("{:.2e}%", v) : fmt::format("{:.3f}%", v);
+}
+
+std::string quantiles(const std::vector<double>& v, std::initializer_list<double> qs, bool as_percent) {
+  if (v.empty()) return "-";
+  std::string out;
+  for (double q : qs) {
+    if (!out.empty()) out += " / ";
+    const double x = percentile(v, q);
+    out += as_percent ? percent(x) : fmt::format("{:.3g}", x);
+  }
+  return out;
+}
+
+json quantile_json(const std::vector<double>& v, std::initializer_list<std::pair<const char*, double>> qs) {
+  json out = json::object();
+  for (const auto& [key, q] : qs) {
+    if (v.empty()) out[key] = nullptr;
+    else {
+      const double x = percentile(v, q);
+      out[key] = std::isinf(x) ? json("inf") : json(x);
+    }
+  }
+  return out;
+}
+
+struct Summary {
+  int runs = 0, feasible_runs = 0, false_infeasible = 0, infeasible_runs = 0, called_infeasible = 0,
+      found_on_infeasible = 0, below_best = 0;
+  std::vector<double> gaps, times, verdict_times, evaluations;
+};
+
+Summary summarise(const std::vector<ScenarioRuns>& all, int solver) {
+  Summary m;
+  for (const ScenarioRuns& s : all) {
+    for (const Run& r : s.runs[solver]) {
+      ++m.runs;
+      m.times.push_back(r.time_ms);
+      m.evaluations.push_back(static_cast<double>(r.evaluations));
+      if (s.feasible) {
+        ++m.feasible_runs;
+        if (!r.planned) ++m.false_infeasible;
+        m.gaps.push_back(run_gap(s, r));
+        if (r.planned && r.risk < s.best * (1.0 - below_best_share)) ++m.below_best;
+      } else {
+        ++m.infeasible_runs;
+        if (r.planned) ++m.found_on_infeasible;
+        else ++m.called_infeasible, m.verdict_times.push_back(r.time_ms);
+      }
+    }
+  }
+  return m;
+}
+
+json summary_json(const Summary& m) {
+  return {{"runs", m.runs},
+          {"runs_on_feasible_scenarios", m.feasible_runs},
+          {"false_infeasible", m.false_infeasible},
+          {"runs_below_best_known", m.below_best},
+          {"gap_percent", quantile_json(m.gaps, {{"median", 0.5}, {"p90", 0.9}, {"p99", 0.99}, {"max", 1.0}})},
+          {"time_ms", quantile_json(m.times, {{"median", 0.5}, {"p99", 0.99}, {"max", 1.0}})},
+          {"evaluations", quantile_json(m.evaluations, {{"median", 0.5}, {"max", 1.0}})},
+          {"runs_on_infeasible_scenarios", m.infeasible_runs},
+          {"called_infeasible", m.called_infeasible},
+          {"found_a_path_on_infeasible", m.found_on_infeasible},
+          {"verdict_time_ms", quantile_json(m.verdict_times, {{"median", 0.5}, {"max", 1.0}})}};
+}
+
+json runs_json(const ScenarioRuns& s) {
+  json out = {{"feasible", s.feasible}, {"best_known", s.feasible ? json(s.best) : json(nullptr)},
+              {"cmaes_ms_per_evaluation", s.cmaes_ms_per_evaluation}};
+  for (int k = 0; k < solver_count; ++k) {
+    json runs = json::array();
+    for (const Run& r : s.runs[k])
+      runs.push_back({{"planned", r.planned}, {"risk", number_or_null(r.risk)}, {"time_ms", r.time_ms},
+                      {"evaluations", r.evaluations},
+                      {"gap_percent", s.feasible && r.planned ? json(run_gap(s, r)) : json(nullptr)}});
+    out[solver_keys[k]] = runs;
+  }
+  return out;
+}
+
+std::string progress_line(const ScenarioRuns& s, std::size_t done, std::size_t total) {
+  std::string line = fmt::format("[{}/{}] {}:", done, total, s.name);
+  for (int k = 0; k < solver_count; ++k) {
+    int planned = 0;
+    std::vector<double> gaps, times;
+    for (const Run& r : s.runs[k]) {
+      planned += r.planned;
+      times.push_back(r.time_ms);
+      if (s.feasible) gaps.push_back(run_gap(s, r));
+    }
+    line += fmt::format("{} {} {}/{} planned", k ? ";" : "", solver_keys[k], planned, s.runs[k].size());
+    if (s.feasible) line += ", worst gap " + percent(percentile(gaps, 1.0));
+    line += fmt::format(", median {:.3g} ms", percentile(times, 0.5));
+  }
+  return line + (s.feasible ? "" : s.proven ? " (proven infeasible)" : " (infeasible per best known)");
+}
+
+std::string summary_table(const SuiteArgs& args, const std::vector<ScenarioRuns>& all, const Summary* m) {
+  int feasible = 0, proven = 0;
+  for (const ScenarioRuns& s : all) feasible += s.feasible, proven += s.proven;
+  const int infeasible = static_cast<int>(all.size()) - feasible;
+  std::string t = fmt::format(
+      "Suite {}: {} scenarios ({} feasible per best known, {} infeasible of which {} proven), seeds 1..{}, "
+      "{} thread(s).\nWall times on a shared 2-core VM: expect noise of tens of percent (docs/performance.md). "
+      "Gaps to best known; a run that finds no path on a feasible scenario (false infeasible) counts as an "
+      "infinite gap.\n\n",
+      args.dir, all.size(), feasible, infeasible, proven, args.seeds, std::max(1u, args.threads));
+  t += "| solver | runs | on feasible | false infeasible | gap median / p90 / p99 / max | time median / p99 / max, ms | evaluations median |\n";
+  t += "|---|---|---|---|---|---|---|\n";
+  for (int k = 0; k < solver_count; ++k) {
+    t += fmt::format("| {} | {} | {} | {} | {} | {} | {:.0f} |\n", solver_names[k], m[k].runs, m[k].feasible_runs,
+                     m[k].false_infeasible, quantiles(m[k].gaps, {0.5, 0.9, 0.99, 1.0}, true),
+                     quantiles(m[k].times, {0.5, 0.99, 1.0}, false), percentile(m[k].evaluations, 0.5));
+  }
+  t += fmt::format("\nInfeasible scenarios ({}, {} runs each solver):\n\n", infeasible, m[0].infeasible_runs);
+  t += "| solver | said infeasible | found a path (best known must be refreshed) | verdict time median / max, ms |\n|---|---|---|---|\n";
+  for (int k = 0; k < solver_count; ++k) {
+    t += fmt::format("| {} | {}/{} | {} | {} |\n", solver_names[k], m[k].called_infeasible, m[k].infeasible_runs,
+                     m[k].found_on_infeasible, quantiles(m[k].verdict_times, {0.5, 1.0}, false));
+  }
+  t += "\n(Verdict target for the default planner: <= 50 ms.)\n";
+  for (int k = 0; k < solver_count; ++k)
+    if (m[k].below_best) t += fmt::format("{}: {} runs below best known (refresh best_known.json)\n", solver_names[k], m[k].below_best);
+
+  std::vector<std::pair<double, const ScenarioRuns*>> worst;
+  for (const ScenarioRuns& s : all) {
+    if (!s.feasible) continue;
+    double g = -inf;
+    for (const Run& r : s.runs[0]) g = std::max(g, run_gap(s, r));
+    worst.push_back({g, &s});
+  }
+  std::stable_sort(worst.begin(), worst.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
+  t += fmt::format("\nWorst {} scenarios by the default planner's worst gap over seeds:\n\n", worst_listed);
+  t += "| scenario | worst gap | median gap | false infeasible | time median / max, ms |\n|---|---|---|---|---|\n";
+  for (std::size_t i = 0; i < worst.size() && i < worst_listed; ++i) {
+    const ScenarioRuns& s = *worst[i].second;
+    std::vector<double> gaps, times;
+    int missed = 0;
+    for (const Run& r : s.runs[0]) gaps.push_back(run_gap(s, r)), times.push_back(r.time_ms), missed += !r.planned;
+    t += fmt::format("| {} | {} | {} | {}/{} | {:.3g} / {:.3g} |\n", s.name, percent(worst[i].first),
+                     percent(percentile(gaps, 0.5)), missed, s.runs[0].size(), percentile(times, 0.5), percentile(times, 1.0));
+  }
+  return t;
+}
+
+int bench_suite(const SuiteArgs& args) {
+  require_greater("--seeds", args.seeds, 0.0);
+  const std::vector<fs::path> files = suite_files(args.dir);
+  const json known = read_json(best_known_file(args)).value("scenarios", json::object());
+  for (const fs::path& f : files)
+    if (!known.contains(f.filename().string()))
+      throw Error(fmt::format("{}: no entry in {} (run --refresh-best-known)", f.string(), best_known_file(args)));
+  std::vector<ScenarioRuns> all(files.size());
+  std::mutex mutex;
+  std::size_t done = 0;
+  const auto start = std::chrono::steady_clock::now();
+  detail::parallel_for(files.size(), std::max(1u, args.threads), [&](std::size_t i) {
+    all[i] = bench_one(files[i], known[files[i].filename().string()], args.seeds);
+    const std::lock_guard<std::mutex> lock(mutex);
+    log(args.quiet, progress_line(all[i], ++done, files.size()));
+    const ScenarioRuns& s = all[i];
+    for (int k = 0; k < solver_count; ++k)
+      for (std::size_t j = 0; j < s.runs[k].size(); ++j) {
+        const Run& r = s.runs[k][j];
+        if (s.feasible && r.planned && r.risk < s.best * (1.0 - below_best_share))
+          std::cerr << fmt::format("warning: {} seed {}: {} found risk {:.9g} below best known {:.9g} (gap {}): "
+                                   "refresh best_known.json\n", s.name, j + 1, solver_keys[k], r.risk, s.best,
+                                   percent(run_gap(s, r)));
+        else if (!s.feasible && r.planned)
+          std::cerr << fmt::format("warning: {} seed {}: {} found a path (risk {:.9g}) on a scenario best known "
+                                   "as infeasible: refresh best_known.json\n", s.name, j + 1, solver_keys[k], r.risk);
+      }
+  });
+  Summary m[solver_count];
+  for (int k = 0; k < solver_count; ++k) m[k] = summarise(all, k);
+  const std::string table = summary_table(args, all, m);
+  if (!args.out.empty()) {
+    json result = {{"suite", args.dir}, {"seeds", args.seeds}, {"threads", std::max(1u, args.threads)},
+                   {"equal_wall_time", "CMA-ES budget = planner wall time of the run / CMA-ES ms per evaluation "
+                                       "(median of this scenario's equal-evaluation runs, setup included)"},
+                   {"wall_time_s", ms_since(start) / 1000.0}};
+    for (int k = 0; k < solver_count; ++k) result["summary"][solver_keys[k]] = summary_json(m[k]);
+    for (const ScenarioRuns& s : all) result["scenarios"][s.name] = runs_json(s);
+    write_file_atomic(args.out, result.dump(1) + "\n");
+  }
+  std::cout << table << std::flush;
+  log(args.quiet, fmt::format("bench --suite: {:.0f} s", ms_since(start) / 1000.0));
+  return exit_ok;
+}
+
+}  // namespace
+
+std::optional<std::string> infeasibility_proof(const PlanningProblem& problem) {
+  const Fitness fitness(problem);
+  const double x = problem.risk.position.x, y = problem.risk.position.y;
+  const double radius = problem.vehicle.radius_m;
+  const double theta = problem.vehicle.max_heading_rad;
+  const double reach = reach_m(x, fitness.max_curvature(), theta);
+  const double lower = fitness.bounds().lower[4], upper = fitness.bounds().upper[4];
+  // h must leave (y - R_V, y + R_V) with a margin for rounding: claim a proof only beyond 1e-9 m.
+  const double margin = 1e-9;
+  const auto clears = [&](double lo, double hi) { return lo <= hi && (hi > y + radius - margin || lo < y - radius + margin); };
+  if (clears(std::max(lower, -reach), std::min(upper, reach))) return std::nullopt;
+  const std::string clearance = fmt::format(
+      "P5 = (x_risk, h) lies on every path, so clearance needs h outside [{:.6g}, {:.6g}] m (y_risk {:.6g} -+ R_V {:.6g})",
+      y - radius, y + radius, y, radius);
+  if (!clears(lower, upper)) {
+    return fmt::format("proven: {}; every h the corridor allows, [{:.6g}, {:.6g}] m, is inside it", clearance, lower, upper);
+  }
+  const std::string bound = fmt::format(
+      "from heading 0 back to heading 0 within k_max {:.6g} 1/m and {:.6g} deg no curve gets farther aside at x_risk "
+      "{:.6g} m than arc-straight-arc, |h| <= {:.6g} m", fitness.max_curvature(), theta * 180.0 / std::acos(-1.0), x, reach);
+  if (!clears(-reach, reach)) return fmt::format("proven: {}; {}", clearance, bound);
+  return fmt::format("proven: {}; {}; together with the corridor [{:.6g}, {:.6g}] m no h is left", clearance, bound,
+                     lower, upper);
+}
+
+int run_bench_suite(const SuiteArgs& args) { return args.refresh ? refresh_best_known(args) : bench_suite(args); }
+
+}  // namespace riskpath::cli

@@ -1,0 +1,33 @@
+#pragma once
+// `riskpath bench --suite DIR`: the default planner against the suite's best-known values and
+// against pagmo's CMA-ES at equal evaluations and at equal wall time; `--refresh-best-known`
+// computes those values (docs/suite.md). Built into riskpath-compare (pagmo).
+
+#include <optional>
+#include <string>
+
+#include "riskpath/fitness.hpp"
+
+namespace riskpath::cli {
+
+struct SuiteArgs {
+  std::string dir;           ///< the suite: every *.yaml in it, in name order
+  std::string best_known;    ///< best-known file; default DIR/best_known.json
+  int seeds = 10;            ///< bench: seeds 1..seeds per scenario and solver
+  int refresh_seeds = 50;    ///< refresh: default-planner seeds 1..refresh_seeds with a large budget
+  unsigned threads = 1;      ///< scenarios run side by side (bench default 1: clean times)
+  std::string out;           ///< bench: JSON of every run
+  bool refresh = false;      ///< compute and write the best-known file instead of benchmarking
+  bool quiet = false;
+};
+
+int run_bench_suite(const SuiteArgs& args);
+
+/// A proof that no curve of the model is feasible, or nullopt where this argument finds none.
+/// P5 = (x_risk, h) lies on every path, so clearance needs |h - y_risk| > R_V; h is bounded by
+/// the corridor (or the default gene bounds); and no curve from heading 0 back to heading 0 within
+/// k_max and the heading limit reaches further aside than arc, straight, arc (docs/suite.md).
+/// The text starts with "proven: ".
+std::optional<std::string> infeasibility_proof(const PlanningProblem& problem);
+
+}  // namespace riskpath::cli
