@@ -1,0 +1,79 @@
+// `riskpath bench --suite` (issue #12, docs/suite.md): best-known refresh with its infeasibility
+// proof, the suite table and JSON, and the warning when a run beats the best-known value.
+#include <gtest/gtest.h>
+
+#include <sys/wait.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include <fmt/format.h>
+
+#include "output_checks.hpp"
+
+namespace riskpath {
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+int run(const std::string& command) {
+  const int status = std::system(command.c_str());
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+TEST(BenchSuiteCli, RefreshesBestKnownThenReportsEverySolver) {
+  const fs::path dir = testing::fresh_temp_dir("bench-suite");
+  const fs::path suite = dir / "suite";
+  fs::create_directories(suite);
+  for (const char* name : {"infeasible-strip-001.yaml", "readme-vehicle-4.00mps.yaml"})
+    fs::copy_file(fs::path(RISKPATH_SOURCE_DIR) / "bench/suite" / name, suite / name);
+
+  ASSERT_EQ(run(fmt::format("'{}' bench --suite '{}' --refresh-best-known --refresh-seeds 2 --threads 2 -q > '{}' 2>&1",
+                            RISKPATH_CLI, suite.string(), (dir / "refresh").string())), 0)
+      << testing::read_text(dir / "refresh");
+  const json known = json::parse(testing::read_text(suite / "best_known.json")).at("scenarios");
+  const json& strip = known.at("infeasible-strip-001.yaml");
+  EXPECT_FALSE(strip.at("feasible").get<bool>());
+  EXPECT_EQ(strip.at("argument").get<std::string>().rfind("proven: ", 0), 0u) << strip.dump();
+  const json& readme = known.at("readme-vehicle-4.00mps.yaml");
+  ASSERT_TRUE(readme.at("feasible").get<bool>());
+  EXPECT_GT(readme.at("risk").get<double>(), 0.0);
+
+  ASSERT_EQ(run(fmt::format("'{}' bench --suite '{}' --seeds 2 --out '{}' > '{}' 2> '{}'", RISKPATH_CLI, suite.string(),
+                            (dir / "b.json").string(), (dir / "table").string(), (dir / "err").string())), 0)
+      << testing::read_text(dir / "err");
+  const std::string table = testing::read_text(dir / "table");
+  for (const char* row : {"| fast (default) |", "| cmaes, equal evaluations |", "| cmaes, equal wall time |", "Worst 10"})
+    EXPECT_NE(table.find(row), std::string::npos) << row << " missing from\n" << table;
+  const std::string progress = testing::read_text(dir / "err");
+  EXPECT_NE(progress.find("[2/2] "), std::string::npos) << progress;
+  EXPECT_EQ(progress.find("warning"), std::string::npos) << progress;
+  const json b = json::parse(testing::read_text(dir / "b.json"));
+  const json& fast = b.at("summary").at("fast");
+  EXPECT_EQ(fast.at("runs"), 4);
+  EXPECT_EQ(fast.at("runs_on_feasible_scenarios"), 2);
+  EXPECT_EQ(fast.at("runs_on_infeasible_scenarios"), 2);
+  EXPECT_EQ(fast.at("called_infeasible"), 2);
+  EXPECT_EQ(b.at("scenarios").size(), 2u);
+
+  // A best-known value above what the planner finds: every run is below it, and says so.
+  json edited = json::parse(testing::read_text(suite / "best_known.json"));
+  edited["scenarios"]["readme-vehicle-4.00mps.yaml"]["risk"] = 2.0 * readme.at("risk").get<double>();
+  std::ofstream(suite / "best_known.json") << edited.dump();
+  ASSERT_EQ(run(fmt::format("'{}' bench --suite '{}' --seeds 1 > '{}' 2> '{}'", RISKPATH_CLI, suite.string(),
+                            (dir / "table").string(), (dir / "err").string())), 0);
+  EXPECT_NE(testing::read_text(dir / "err").find("warning: readme-vehicle-4.00mps.yaml seed 1: fast found risk"),
+            std::string::npos) << testing::read_text(dir / "err");
+  EXPECT_NE(testing::read_text(dir / "table").find("runs below best known"), std::string::npos);
+
+  EXPECT_EQ(run(fmt::format("'{}' bench --suite '{}' -q 2> '{}'", RISKPATH_CLI, (dir / "nowhere").string(),
+                            (dir / "err").string())), 1);
+  EXPECT_NE(testing::read_text(dir / "err").find("not a directory"), std::string::npos);
+  fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace riskpath
