@@ -59,14 +59,15 @@ TEST(BenchSuiteCli, RefreshesBestKnownThenReportsEverySolver) {
   EXPECT_EQ(fast.at("called_infeasible"), 2);
   EXPECT_EQ(b.at("scenarios").size(), 2u);
 
-  // A best-known value above what the planner finds: every run is below it, and says so.
+  // A best-known value twice the real one: every run that finds a path is below it, and says so.
   json edited = json::parse(testing::read_text(suite / "best_known.json"));
   edited["scenarios"]["readme-vehicle-4.00mps.yaml"]["risk"] = 2.0 * readme.at("risk").get<double>();
   std::ofstream(suite / "best_known.json") << edited.dump();
   ASSERT_EQ(run(fmt::format("'{}' bench --suite '{}' --seeds 1 > '{}' 2> '{}'", RISKPATH_CLI, suite.string(),
                             (dir / "table").string(), (dir / "err").string())), 0);
-  EXPECT_NE(testing::read_text(dir / "err").find("warning: readme-vehicle-4.00mps.yaml seed 1: fast found risk"),
-            std::string::npos) << testing::read_text(dir / "err");
+  const std::string warnings = testing::read_text(dir / "err");
+  EXPECT_NE(warnings.find("warning: readme-vehicle-4.00mps.yaml seed 1: "), std::string::npos) << warnings;
+  EXPECT_NE(warnings.find("below best known"), std::string::npos) << warnings;
   EXPECT_NE(testing::read_text(dir / "table").find("runs below best known"), std::string::npos);
 
   EXPECT_EQ(run(fmt::format("'{}' bench --suite '{}' -q 2> '{}'", RISKPATH_CLI, (dir / "nowhere").string(),
