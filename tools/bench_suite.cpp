@@ -40,6 +40,7 @@ constexpr std::int64_t cmaes_min_budget = 40;      // pagmo cmaes: population 20
 constexpr std::int64_t cmaes_max_budget = 10'000'000;
 constexpr double below_best_share = 1e-9;          // a risk this far below best known is a new best
 constexpr int worst_listed = 10;
+constexpr int equal_time_attempts = 4;             // CMA-ES runs to match one planner run's wall time
 
 /// Largest |h| any curve reaches at x = x_risk, starting and ending at heading 0 with |k| <= k_max
 /// and |heading| <= theta: the heading at x is at most asin(k_max x) from either end, so
@@ -252,11 +253,20 @@ ScenarioRuns bench_one(const fs::path& file, const json& known, int seeds) {
     ms_per_evaluation.push_back(s.runs[1].back().time_ms / static_cast<double>(s.runs[1].back().evaluations));
   }
   // Equal wall time: CMA-ES's cost per evaluation on this scenario (median over the equal-evaluation
-  // runs, setup included) turns each planner run's wall time into an evaluation budget.
+  // runs, setup included) turns each planner run's wall time into a first budget; the budget is
+  // rescaled by the measured time, up to 3 times, until the run takes 0.8-1.25x the planner's.
   s.cmaes_ms_per_evaluation = percentile(ms_per_evaluation, 0.5);
   for (int seed = 1; seed <= seeds; ++seed) {
-    const double budget = s.runs[0][static_cast<std::size_t>(seed - 1)].time_ms / s.cmaes_ms_per_evaluation;
-    s.runs[2].push_back(cmaes_run(scenario.problem, std::llround(budget), static_cast<std::uint64_t>(seed)));
+    const double target_ms = s.runs[0][static_cast<std::size_t>(seed - 1)].time_ms;
+    double budget = target_ms / s.cmaes_ms_per_evaluation;
+    Run r;
+    for (int attempt = 0; attempt < equal_time_attempts; ++attempt) {
+      r = cmaes_run(scenario.problem, std::llround(budget), static_cast<std::uint64_t>(seed));
+      const double ratio = r.time_ms / target_ms;
+      if ((ratio >= 0.8 && ratio <= 1.25) || (ratio > 1.0 && r.evaluations <= cmaes_min_budget)) break;
+      budget = static_cast<double>(r.evaluations) / ratio;
+    }
+    s.runs[2].push_back(r);
   }
   return s;
 }
@@ -391,23 +401,44 @@ std::string summary_table(const SuiteArgs& args, const std::vector<ScenarioRuns>
   for (int k = 0; k < solver_count; ++k)
     if (m[k].below_best) t += fmt::format("{}: {} runs below best known (refresh best_known.json)\n", solver_names[k], m[k].below_best);
 
-  std::vector<std::pair<double, const ScenarioRuns*>> worst;
+  // Worst first: by worst gap (infinite where a seed found no path), then by false-infeasible seeds,
+  // then by median gap.
+  struct Rank {
+    double worst_gap, median_gap;
+    int missed;
+    const ScenarioRuns* s;
+  };
+  std::vector<Rank> worst;
+  int with_missed = 0;
   for (const ScenarioRuns& s : all) {
     if (!s.feasible) continue;
-    double g = -inf;
-    for (const Run& r : s.runs[0]) g = std::max(g, run_gap(s, r));
-    worst.push_back({g, &s});
+    std::vector<double> gaps;
+    int missed = 0;
+    for (const Run& r : s.runs[0]) gaps.push_back(run_gap(s, r)), missed += !r.planned;
+    with_missed += missed > 0;
+    worst.push_back({percentile(gaps, 1.0), percentile(gaps, 0.5), missed, &s});
   }
-  std::stable_sort(worst.begin(), worst.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
+  std::stable_sort(worst.begin(), worst.end(), [](const Rank& a, const Rank& b) {
+    if (a.worst_gap != b.worst_gap) return a.worst_gap > b.worst_gap;
+    if (a.missed != b.missed) return a.missed > b.missed;
+    return a.median_gap > b.median_gap;
+  });
+  t += fmt::format("\nScenarios where the default planner missed a path on at least one seed: {} of {} feasible.\n",
+                   with_missed, worst.size());
+  std::vector<double> ratios;
+  for (const ScenarioRuns& s : all)
+    for (std::size_t j = 0; j < s.runs[2].size(); ++j) ratios.push_back(s.runs[2][j].time_ms / s.runs[0][j].time_ms);
+  t += fmt::format("CMA-ES at equal wall time took {} (p1 / median / p99) of the planner's time per run.\n",
+                   quantiles(ratios, {0.01, 0.5, 0.99}, false) + "x");
   t += fmt::format("\nWorst {} scenarios by the default planner's worst gap over seeds:\n\n", worst_listed);
   t += "| scenario | worst gap | median gap | false infeasible | time median / max, ms |\n|---|---|---|---|---|\n";
   for (std::size_t i = 0; i < worst.size() && i < worst_listed; ++i) {
-    const ScenarioRuns& s = *worst[i].second;
-    std::vector<double> gaps, times;
-    int missed = 0;
-    for (const Run& r : s.runs[0]) gaps.push_back(run_gap(s, r)), times.push_back(r.time_ms), missed += !r.planned;
-    t += fmt::format("| {} | {} | {} | {}/{} | {:.3g} / {:.3g} |\n", s.name, percent(worst[i].first),
-                     percent(percentile(gaps, 0.5)), missed, s.runs[0].size(), percentile(times, 0.5), percentile(times, 1.0));
+    const ScenarioRuns& s = *worst[i].s;
+    std::vector<double> times;
+    for (const Run& r : s.runs[0]) times.push_back(r.time_ms);
+    t += fmt::format("| {} | {} | {} | {}/{} | {:.3g} / {:.3g} |\n", s.name, percent(worst[i].worst_gap),
+                     percent(worst[i].median_gap), worst[i].missed, s.runs[0].size(), percentile(times, 0.5),
+                     percentile(times, 1.0));
   }
   return t;
 }
@@ -445,8 +476,9 @@ int bench_suite(const SuiteArgs& args) {
   const std::string table = summary_table(args, all, m);
   if (!args.out.empty()) {
     json result = {{"suite", args.dir}, {"seeds", args.seeds}, {"threads", std::max(1u, args.threads)},
-                   {"equal_wall_time", "CMA-ES budget = planner wall time of the run / CMA-ES ms per evaluation "
-                                       "(median of this scenario's equal-evaluation runs, setup included)"},
+                   {"equal_wall_time", "first CMA-ES budget = the planner run's wall time / CMA-ES ms per evaluation (median "
+                                       "of this scenario's equal-evaluation runs, setup included), rescaled by the "
+                                       "measured time up to 3 times until the run takes 0.8-1.25x the planner's"},
                    {"wall_time_s", ms_since(start) / 1000.0}};
     for (int k = 0; k < solver_count; ++k) result["summary"][solver_keys[k]] = summary_json(m[k]);
     for (const ScenarioRuns& s : all) result["scenarios"][s.name] = runs_json(s);
