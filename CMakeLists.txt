@@ -83,13 +83,13 @@ if(RISKPATH_WITH_COMPARE)
 endif()
 
 set(RISKPATH_CLI_DEFINITIONS RISKPATH_VERSION="${PROJECT_VERSION}" RISKPATH_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
-add_executable(riskpath tools/riskpath.cpp tools/cli.cpp tools/cmd_plan.cpp tools/cmd_plot.cpp tools/plot.cpp
+add_executable(riskpath tools/riskpath.cpp tools/cli.cpp tools/outputs.cpp tools/cmd_plan.cpp tools/cmd_plot.cpp tools/plot.cpp
   tools/cmd_simulate.cpp)
 target_link_libraries(riskpath PRIVATE riskpath::riskpath CLI11::CLI11 fmt::fmt)
 target_compile_definitions(riskpath PRIVATE ${RISKPATH_CLI_DEFINITIONS})
 target_compile_options(riskpath PRIVATE -Wall -Wextra -Wpedantic)
 if(RISKPATH_WITH_COMPARE)
-  add_executable(riskpath-compare tools/riskpath_compare.cpp tools/cli.cpp tools/cmd_compare.cpp tools/cmd_bench.cpp
+  add_executable(riskpath-compare tools/riskpath_compare.cpp tools/cli.cpp tools/outputs.cpp tools/cmd_compare.cpp tools/cmd_bench.cpp
     tools/plot.cpp)
   target_link_libraries(riskpath-compare PRIVATE riskpath_compare CLI11::CLI11 fmt::fmt)
   target_compile_definitions(riskpath-compare PRIVATE ${RISKPATH_CLI_DEFINITIONS})

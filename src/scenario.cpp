@@ -438,8 +438,13 @@ Scenario load_scenario(const std::filesystem::path& file) {
   if (std::filesystem::is_directory(file, ec)) fail("is a directory");
   std::ifstream in(file, std::ios::binary);
   if (!in) fail(std::strerror(errno));
-  const std::string text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  std::string text(max_scenario_bytes + 1, '\0');
+  in.read(text.data(), static_cast<std::streamsize>(text.size()));
   if (in.bad()) fail("read error");
+  text.resize(static_cast<std::size_t>(in.gcount()));
+  if (text.size() > max_scenario_bytes) {
+    fail(fmt::format("larger than {} MiB, the most riskpath reads", max_scenario_bytes >> 20));
+  }
   return parse_scenario(text, file.string());
 }
 

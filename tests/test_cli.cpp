@@ -1,10 +1,15 @@
 // The `riskpath` command line (tools/riskpath.cpp), run as a separate process.
 
+#include <sys/stat.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
+#include <csignal>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -42,18 +47,41 @@ struct CliRun {
   std::vector<std::string> err_lines() const { return lines_of(err); }
 };
 
-/// Runs `riskpath <args>`, capturing stdout and stderr through temporary files removed afterwards.
-CliRun run_cli(const std::string& args) {
+/// Runs `[env] riskpath <args>`, capturing stdout and stderr through temporary files removed afterwards.
+CliRun run_cli(const std::string& args, const std::string& env = {}) {
   static std::atomic<int> counter{0};
   const fs::path capture = fresh_temp_dir(fmt::format("cli-capture-{}", counter++));
   const fs::path out = capture / "stdout";
   const fs::path err = capture / "stderr";
-  const std::string command = fmt::format("{} {} >{} 2>{}", quoted(RISKPATH_CLI), args, quoted(out), quoted(err));
+  const std::string command = fmt::format("{}{} {} >{} 2>{}", env, quoted(RISKPATH_CLI), args, quoted(out), quoted(err));
   const int status = std::system(command.c_str());
   CliRun run{WIFEXITED(status) ? WEXITSTATUS(status) : -1, read_text(out), read_text(err)};
   fs::remove_all(capture);
   return run;
 }
+
+/// Runs a shell command line as is (its own redirections), stderr captured; `{cli}` stands for riskpath.
+CliRun run_shell(const std::string& line) {
+  static std::atomic<int> counter{0};
+  const fs::path capture = fresh_temp_dir(fmt::format("cli-shell-{}", counter++));
+  std::string command = line;
+  for (std::size_t at; (at = command.find("{cli}")) != std::string::npos;) command.replace(at, 5, quoted(RISKPATH_CLI));
+  command = fmt::format("{{ {} ; }} 2>{}", command, quoted(capture / "stderr"));
+  const int status = std::system(command.c_str());
+  CliRun run{WIFEXITED(status) ? WEXITSTATUS(status) : -1, "", read_text(capture / "stderr")};
+  fs::remove_all(capture);
+  return run;
+}
+
+/// The names of the files in `dir`, sorted (temporary files included).
+std::vector<std::string> files_in(const fs::path& dir) {
+  std::vector<std::string> names;
+  for (const fs::directory_entry& entry : fs::directory_iterator(dir)) names.push_back(entry.path().filename());
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
+void write_text(const fs::path& file, const std::string& text) { std::ofstream(file) << text; }
 
 /// Scenario 1 planned with --seed 7, once with progress and once quiet (each run once per test binary).
 const CliRun& seeded_plan(bool quiet) {
@@ -249,6 +277,164 @@ TEST_F(CliTest, SpacingMustBePositiveAndFinite) {
   const std::string evaluate = "evaluate " + source("examples/paper-scenario-1.yaml") + " --params " + published_1;
   expect_one_line_error(run_cli(evaluate + " --spacing 0"), "--spacing");
   expect_one_line_error(run_cli(evaluate + " --spacing nan"), "--spacing");
+}
+
+// Issue #13, files lost or replaced: every output is checked before any work, staged, and
+// committed only when all are ready; nothing but a regular file is ever replaced.
+
+TEST_F(CliTest, OutputNamingADeviceOrAFifoIsRefusedAndLeftAlone) {
+  const std::string evaluate = "evaluate " + source("examples/paper-scenario-1.yaml") + " -q --params " + published_1;
+  expect_one_line_error(run_cli(evaluate + " --out /dev/null"), "/dev/null: cannot write: a character device");
+  const fs::path fifo = dir_ / "fifo";
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  expect_one_line_error(run_cli(evaluate + " --csv " + quoted(fifo)), "a FIFO");
+  EXPECT_TRUE(fs::is_fifo(fifo));
+  const fs::path dangling = dir_ / "dangling.json";
+  fs::create_symlink(dir_ / "nowhere" / "x.json", dangling);
+  expect_one_line_error(run_cli(evaluate + " --out " + quoted(dangling)), "a symbolic link that leads nowhere");
+  EXPECT_EQ(files_in(dir_), (std::vector<std::string>{"dangling.json", "fifo"}));
+}
+
+TEST_F(CliTest, OutputThroughASymlinkReplacesItsTargetAndKeepsTheLinkAndTheMode) {
+  const fs::path target = dir_ / "target.json";
+  const fs::path link = dir_ / "link.json";
+  write_text(target, "old");
+  ASSERT_EQ(::chmod(target.c_str(), 0600), 0);
+  fs::create_symlink(target, link);
+  const CliRun run = run_cli("evaluate " + source("examples/paper-scenario-1.yaml") + " -q --params " + published_1 +
+                             " --out " + quoted(link));
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  EXPECT_TRUE(fs::is_symlink(link));
+  EXPECT_EQ(json::parse(read_text(target)).at("status"), "ok");
+  EXPECT_EQ(fs::status(target).permissions() & fs::perms::mask, fs::perms::owner_read | fs::perms::owner_write);
+  EXPECT_EQ(files_in(dir_), (std::vector<std::string>{"link.json", "target.json"}));
+}
+
+TEST_F(CliTest, TwoOutputsNamingOneFileAreRefused) {
+  const std::string evaluate = "evaluate " + source("examples/paper-scenario-1.yaml") + " -q --params " + published_1;
+  const fs::path f = dir_ / "f";
+  expect_one_line_error(run_cli(fmt::format("{} --out {} --csv {}", evaluate, quoted(f), quoted(f))),
+                        "--out names the same file");
+  expect_one_line_error(run_cli(fmt::format("{} --out {} --plot {}", evaluate, quoted(dir_ / "r.png"), quoted(dir_ / "r.png"))),
+                        "same file");
+  write_text(f, "f");
+  fs::create_symlink(f, dir_ / "alias");  // a link to where --out goes is the same file
+  expect_one_line_error(run_cli(fmt::format("{} --out {} --geojson {}", evaluate, quoted(f), quoted(dir_ / "alias"))),
+                        "same file");
+  expect_one_line_error(run_cli(fmt::format("{} --csv - --geojson -", evaluate)), "stdout already carries");
+  EXPECT_EQ(files_in(dir_), (std::vector<std::string>{"alias", "f"}));
+  EXPECT_EQ(read_text(f), "f");
+}
+
+TEST_F(CliTest, OutputNamingTheInputIsRefused) {
+  const fs::path scenario = dir_ / "s.yaml";
+  fs::copy_file(fs::path(RISKPATH_SOURCE_DIR) / "examples/paper-scenario-1.yaml", scenario);
+  const std::string text = read_text(scenario);
+  expect_one_line_error(run_cli(fmt::format("plan {} -q --out {}", quoted(scenario), quoted(scenario))), "is the input");
+  const fs::path x = dir_ / "x.png";  // a result JSON named .png: `plot x.png` would draw over it
+  write_text(x, "{}");
+  expect_one_line_error(run_cli("plot " + quoted(x)), "is the input");
+  EXPECT_EQ(read_text(scenario), text);
+  EXPECT_EQ(read_text(x), "{}");
+}
+
+TEST_F(CliTest, FailingRunChangesNothing) {
+  const fs::path old = dir_ / "old.json";
+  write_text(old, "old");
+  expect_one_line_error(run_cli(fmt::format("plan {} -q --out {} --csv {}", source("examples/paper-scenario-1.yaml"),
+                                            quoted(old), quoted(dir_ / "nodir" / "w.csv"))),
+                        "no such folder");
+  EXPECT_EQ(read_text(old), "old");
+  // The figure fails after the JSON and CSV are ready: neither is written.
+  const CliRun run = run_cli(fmt::format("evaluate {} -q --params {} --out {} --csv {} --plot {}",
+                                         source("examples/paper-scenario-1.yaml"), published_1, quoted(old),
+                                         quoted(dir_ / "w.csv"), quoted(dir_ / "f.png")),
+                             "RISKPATH_PYTHON=/bin/false ");
+  EXPECT_EQ(run.exit_code, 1) << run.err;
+  EXPECT_EQ(read_text(old), "old");
+  EXPECT_EQ(files_in(dir_), std::vector<std::string>{"old.json"});  // no CSV, no figure, no temporary file
+}
+
+TEST_F(CliTest, InfeasibleRerunRemovesTheStaleCsv) {
+  const fs::path csv = dir_ / "w.csv";
+  const fs::path out = dir_ / "r.json";
+  ASSERT_EQ(run_cli(fmt::format("evaluate {} -q --params {} --out {} --csv {}", source("examples/paper-scenario-1.yaml"),
+                                published_1, quoted(out), quoted(csv)))
+                .exit_code,
+            0);
+  ASSERT_TRUE(fs::exists(csv));
+  const CliRun run = run_cli(fmt::format("plan {} -q --out {} --csv {}", source("tests/data/cli-narrow-corridor.yaml"),
+                                         quoted(out), quoted(csv)));
+  EXPECT_EQ(run.exit_code, 2) << run.err;
+  EXPECT_EQ(json::parse(read_text(out)).at("status"), "infeasible");
+  EXPECT_FALSE(fs::exists(csv));  // no waypoints of the earlier path beside the new result
+}
+
+TEST_F(CliTest, BatchRefusesCollidingResultNamesBeforePlanning) {
+  const fs::path in = dir_ / "in";
+  fs::create_directories(in);
+  for (const char* name : {"dup.yaml", "dup.yml", "dup.json"})
+    fs::copy_file(fs::path(RISKPATH_SOURCE_DIR) / "examples/paper-scenario-1.yaml", in / name);
+  expect_one_line_error(run_cli(fmt::format("plan {} -q --out-dir {}", quoted(in), quoted(dir_ / "out"))),
+                        "would both write dup.json");
+  EXPECT_FALSE(fs::exists(dir_ / "out"));
+}
+
+TEST_F(CliTest, BatchRefusesTheInputFolderAsOutDir) {
+  const fs::path in = dir_ / "in";
+  fs::create_directories(in);
+  fs::copy_file(fs::path(RISKPATH_SOURCE_DIR) / "examples/paper-scenario-1.yaml", in / "a.json");
+  const std::string text = read_text(in / "a.json");
+  expect_one_line_error(run_cli(fmt::format("plan {} -q --out-dir {}", quoted(in), quoted(in))), "is the folder of the input");
+  EXPECT_EQ(read_text(in / "a.json"), text);
+}
+
+TEST_F(CliTest, BatchReportsSkippedEntries) {
+  const fs::path in = dir_ / "in";
+  fs::create_directories(in / "folder.yaml");
+  fs::copy_file(fs::path(RISKPATH_SOURCE_DIR) / "examples/paper-scenario-1.yaml", in / "a.yaml");
+  fs::create_symlink(in / "nowhere.yaml", in / "gone.yaml");
+  const CliRun run = run_cli(fmt::format("plan {} -q --out-dir {}", quoted(in), quoted(dir_ / "out")));
+  EXPECT_EQ(run.exit_code, 1);
+  EXPECT_EQ(run.err_lines(), (std::vector<std::string>{"folder.yaml: skipped: a folder",
+                                                       "gone.yaml: skipped: a link that leads nowhere"}));
+  EXPECT_EQ(files_in(dir_ / "out"), std::vector<std::string>{"a.json"});
+}
+
+TEST_F(CliTest, SingleScenarioWithOutDirIsAnError) {
+  expect_one_line_error(run_cli(fmt::format("plan {} -q --out-dir {}", source("examples/paper-scenario-1.yaml"),
+                                            quoted(dir_ / "out"))),
+                        "--out-dir is for a batch");
+  EXPECT_TRUE(files_in(dir_).empty());
+}
+
+TEST_F(CliTest, SigtermDuringAFigureLeavesNoTemporaryFiles) {
+  const fs::path slow = dir_ / "slow-python";
+  write_text(slow, "#!/bin/sh\nexec sleep 30\n");
+  fs::permissions(slow, fs::perms::owner_all);
+  const fs::path out = dir_ / "out";
+  const fs::path tmp = dir_ / "tmp";  // where the figure's JSON is staged
+  fs::create_directories(out);
+  fs::create_directories(tmp);
+  const CliRun run = run_shell(fmt::format(
+      "TMPDIR={} RISKPATH_PYTHON={} {{cli}} evaluate {} -q --params {} --out {} --plot {} & pid=$!; sleep 1; kill -TERM $pid; "
+      "wait $pid; exit $?",
+      quoted(tmp), quoted(slow), source("examples/paper-scenario-1.yaml"), published_1, quoted(out / "r.json"),
+      quoted(out / "f.png")));
+  EXPECT_EQ(run.exit_code, 128 + SIGTERM) << run.err;
+  EXPECT_TRUE(files_in(out).empty());  // neither the staged JSON nor the staged figure
+  EXPECT_TRUE(files_in(tmp).empty());  // nor the figure's input
+}
+
+TEST_F(CliTest, StdoutFullOrClosedIsAnError) {
+  const std::string plan = "{cli} plan " + source("examples/paper-scenario-1.yaml") + " -q";
+  for (const std::string& redirect : {std::string(" > /dev/full"), std::string(" >&-")}) {
+    const CliRun run = run_shell(plan + redirect);
+    EXPECT_EQ(run.exit_code, 1) << redirect;
+    const std::vector<std::string> lines = run.err_lines();
+    ASSERT_EQ(lines.size(), 1u) << run.err;
+    EXPECT_EQ(lines[0].rfind("riskpath: error: stdout: cannot write: ", 0), 0u) << lines[0];
+  }
 }
 
 }  // namespace

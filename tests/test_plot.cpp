@@ -171,14 +171,16 @@ TEST_F(PlotTest, InfeasiblePlanStillPlotsAndExitsTwo) {
   expect_figure(dir_ / "plan.png");
 }
 
-TEST_F(PlotTest, PlotFailureInPlanIsAnErrorButKeepsTheJson) {
+// Issue #13: a failing run changes nothing, so a figure that cannot be drawn takes the JSON with it
+// (the format is checked before any work).
+TEST_F(PlotTest, PlotFailureInPlanIsAnErrorAndWritesNothing) {
   const CliRun run = run_cli(fmt::format("evaluate {} --params {} --out {} --plot {}",
                                       source("examples/paper-scenario-1.yaml"), published_1,
                                       quoted(dir_ / "result.json"), quoted(dir_ / "figure.gif")));
   EXPECT_EQ(run.exit_code, 1);
   EXPECT_NE(run.err.find("riskpath: error: "), std::string::npos) << run.err;
   EXPECT_NE(run.err.find("unsupported figure format"), std::string::npos) << run.err;
-  EXPECT_EQ(files_in(dir_), std::vector<std::string>{"result.json"});
+  EXPECT_TRUE(files_in(dir_).empty());
 }
 
 TEST_F(PlotTest, PlotsTheComparisonSample) {

@@ -1,10 +1,9 @@
 #pragma once
-// Shared pieces of the riskpath command line: exit codes, subcommand registration, logging and
-// output writing. Each subcommand lives in its own cmd_*.cpp and registers itself in riskpath.cpp.
+// Shared pieces of the riskpath command line: exit codes, subcommand registration, logging,
+// option checks and the one-line error format (files and stdout: outputs.hpp). Each subcommand lives in its own cmd_*.cpp and registers itself in riskpath.cpp.
 
 #include <functional>
 #include <string>
-#include <utility>
 #include <vector>
 
 #include <CLI/CLI.hpp>
@@ -34,9 +33,16 @@ int run_commands(CLI::App& app, const std::vector<Command>& commands, int argc, 
 /// Progress and summaries on stderr, unless quiet.
 void log(bool quiet, const std::string& line);
 
-/// Files of one run, all computed before any is written: each is written whole (atomically).
-/// `stdout_text`, if not empty, goes to stdout after the files, so that a failed write leaves
-/// stdout empty.
-void write_outputs(const std::vector<std::pair<std::string, std::string>>& files, const std::string& stdout_text);
+/// Most worker threads `--threads` accepts (plan's batch, compare).
+constexpr unsigned max_threads = 256;
+
+/// CLI11 checks on an option's text: a finite number (no nan, inf); a whole number >= 0 written
+/// without a sign (so that "-1" is refused, not read as 2^64 - 1).
+const CLI::Validator& finite_number();
+const CLI::Validator& unsigned_integer();
+
+/// One error line: control characters become spaces, and a line longer than 400 characters is
+/// cut (a huge value echoed by a parser stays readable).
+std::string one_line(std::string message);
 
 }  // namespace riskpath::cli

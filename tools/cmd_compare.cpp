@@ -18,7 +18,7 @@
 #include <fmt/ranges.h>
 
 #include "cli.hpp"
-#include "plot.hpp"
+#include "outputs.hpp"
 #include "riskpath/compare.hpp"
 #include "riskpath/error.hpp"
 
@@ -63,6 +63,11 @@ class ProgressBar {
 };
 
 int run_compare(const CompareArgs& args) {
+  Outputs outputs({args.scenario}, args.quiet);
+  if (args.out.empty()) outputs.claim_stdout("--out");
+  else outputs.claim("--out", args.out);
+  outputs.claim("--markdown", args.markdown);
+  outputs.claim("--plot", args.plot, OutputKind::figure);
   Scenario scenario = load_scenario(args.scenario);
   CompareSettings settings;
   settings.algorithms = args.algorithms;
@@ -87,17 +92,10 @@ int run_compare(const CompareArgs& args) {
 
   const std::string json_text = comparison_to_json(scenario, comparison).dump(2) + "\n";
   const std::string table = comparison_markdown(comparison);
-  std::vector<std::pair<std::string, std::string>> files;
-  if (!args.out.empty()) files.emplace_back(args.out, json_text);
-  if (!args.markdown.empty()) files.emplace_back(args.markdown, table);
-  write_outputs(files, args.out.empty() ? json_text : std::string());
-  if (!args.plot.empty()) {
-    if (args.out.empty()) {
-      render_plot_text(json_text, args.plot, args.quiet);
-    } else {
-      render_plot(args.out, args.plot, args.quiet);
-    }
-  }
+  outputs.stage("--out", json_text);
+  if (outputs.has("--markdown")) outputs.stage("--markdown", table);
+  if (outputs.has("--plot")) outputs.stage_figure("--plot", json_text, name);
+  outputs.commit();
   log(args.quiet, "\n" + table);
   return exit_ok;
 }

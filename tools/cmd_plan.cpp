@@ -23,7 +23,7 @@
 #include <fmt/ranges.h>
 
 #include "cli.hpp"
-#include "plot.hpp"
+#include "outputs.hpp"
 #include "riskpath/error.hpp"
 #include "riskpath/result_io.hpp"
 
@@ -63,7 +63,7 @@ struct Run {
 
 Run load(const CommonArgs& args) {
   require_greater("--spacing", args.spacing_m, 0.0);
-  Run run{load_scenario(args.scenario), OutputOptions{args.spacing_m},
+  Run run{load_scenario(args.scenario), OutputOptions{args.spacing_m, "--spacing"},
           std::filesystem::path(args.scenario).filename().string()};
   if (!args.geojson.empty() && run.scenario.frame != Frame::geodetic) {
     throw Error(fmt::format("--geojson needs a geodetic scenario ({} has frame: {})", run.name,
@@ -119,31 +119,30 @@ std::string metrics_summary(const json& result) {
       number_or_nan(limits.at("max_heading_deg")), number_or_nan(m.at("min_distance_m")));
 }
 
-/// The files of one run, all computed before any is written.
-struct Output {
-  std::string json_text;
-  std::vector<std::pair<std::string, std::string>> files;  ///< (path, content) besides the JSON
-};
-
-/// The result JSON, plus the CSV and GeoJSON of the curve `params` where they were asked for.
-Output make_output(const CommonArgs& args, const Run& run, const json& result,
-                   const std::optional<AvoidanceParams>& params) {
-  Output output{result.dump(2) + "\n", {}};
-  if (!params) return output;
-  const AvoidancePath path(Fitness(run.scenario.problem).anchor(), *params);
-  if (!args.csv.empty()) output.files.emplace_back(args.csv, waypoints_csv(run.scenario, path, run.options));
-  if (!args.geojson.empty()) {
-    output.files.emplace_back(args.geojson, path_geojson(run.scenario, path, run.options).dump(2) + "\n");
-  }
-  return output;
+/// Claims the run's outputs before any work (outputs.hpp): the result JSON (--out, else stdout),
+/// --csv, --geojson and the figure.
+void claim_outputs(Outputs& outputs, const CommonArgs& args) {
+  if (args.out.empty()) outputs.claim_stdout("--out");
+  else outputs.claim("--out", args.out);
+  outputs.claim("--csv", args.csv);
+  outputs.claim("--geojson", args.geojson);
+  outputs.claim("--plot", args.plot, OutputKind::figure);
 }
 
-/// Writes the JSON (to --out, or stdout) and the other files, then the figure (--plot, titled `name`).
-void write_outputs(const CommonArgs& args, const Output& output, const std::string& name) {
-  std::vector<std::pair<std::string, std::string>> files = output.files;
-  if (!args.out.empty()) files.insert(files.begin(), {args.out, output.json_text});
-  cli::write_outputs(files, args.out.empty() ? output.json_text : std::string());
-  if (!args.plot.empty()) render_plot_text(output.json_text, args.plot, args.quiet, name);
+/// Stages the result JSON, the figure (--plot, titled with the scenario's name) and, for the
+/// curve `params`, the CSV and GeoJSON; without a curve (infeasible) those two are dropped.
+void stage_outputs(Outputs& outputs, const Run& run, const json& result, const std::optional<AvoidanceParams>& params) {
+  const std::string json_text = result.dump(2) + "\n";
+  outputs.stage("--out", json_text);
+  if (params) {
+    const AvoidancePath path(Fitness(run.scenario.problem).anchor(), *params);
+    if (outputs.has("--csv")) outputs.stage("--csv", waypoints_csv(run.scenario, path, run.options));
+    if (outputs.has("--geojson")) outputs.stage("--geojson", path_geojson(run.scenario, path, run.options).dump(2) + "\n");
+  } else {
+    for (const char* option : {"--csv", "--geojson"})
+      if (outputs.has(option)) outputs.drop(option);
+  }
+  if (outputs.has("--plot")) outputs.stage_figure("--plot", json_text, run.name);
 }
 
 void log(const CommonArgs& args, const std::string& line) { cli::log(args.quiet, line); }
@@ -176,6 +175,8 @@ std::string describe(const OptimizerSettings& s) {
 }
 
 int run_plan(const CommonArgs& args, const PlanOverrides& overrides) {
+  Outputs outputs({args.scenario}, args.quiet);
+  claim_outputs(outputs, args);
   Run run = load(args);
   OptimizerSettings& settings = run.scenario.optimizer;
   overrides.apply(settings);
@@ -184,15 +185,17 @@ int run_plan(const CommonArgs& args, const PlanOverrides& overrides) {
   const PlanResult result = plan(run.scenario.problem, settings);
   const json result_json = plan_to_json(run.scenario, result, run.options);
   if (result.status != PlanStatus::planned) {
-    write_outputs(args, make_output(args, run, result_json, std::nullopt), run.name);
+    stage_outputs(outputs, run, result_json, std::nullopt);
+    outputs.commit();
     std::string skipped;
     if (!args.csv.empty()) skipped += " --csv";
     if (!args.geojson.empty()) skipped += " --geojson";
     std::cerr << fmt::format("riskpath: no feasible path: {}{}\n", fmt::join(result.reasons, "; "),
-                             skipped.empty() ? "" : fmt::format(" (not written:{})", skipped));
+                             skipped.empty() ? "" : fmt::format(" (not written, an earlier file there removed:{})", skipped));
     return exit_infeasible;
   }
-  write_outputs(args, make_output(args, run, result_json, result.params), run.name);
+  stage_outputs(outputs, run, result_json, result.params);
+  outputs.commit();
   log(args, fmt::format("{}: planned, {}, {} evaluations, {:.1f} ms{}", run.name, metrics_summary(result_json),
                         result.optimizer.evaluations, result.runtime_ms,
                         result.converged ? "" : " (time budget reached before convergence)"));
@@ -201,15 +204,28 @@ int run_plan(const CommonArgs& args, const PlanOverrides& overrides) {
 
 /// The scenario files of a batch: the YAML/JSON files of a directory (sorted), or the lines of a
 /// list file (relative paths against the list's folder; blank lines and # comments skipped).
-std::vector<std::filesystem::path> batch_files(const std::filesystem::path& source) {
+/// `skipped` gets a line for each directory entry with a scenario's extension that is not a
+/// regular file (a dangling link, a folder), which is not planned.
+std::vector<std::filesystem::path> batch_files(const std::filesystem::path& source, std::vector<std::string>& skipped) {
   std::vector<std::filesystem::path> files;
   if (std::filesystem::is_directory(source)) {
     for (const auto& entry : std::filesystem::directory_iterator(source)) {
       const std::string ext = entry.path().extension().string();
-      if (entry.is_regular_file() && (ext == ".yaml" || ext == ".yml" || ext == ".json")) files.push_back(entry.path());
+      if (ext != ".yaml" && ext != ".yml" && ext != ".json") continue;
+      std::error_code ec;
+      if (entry.is_regular_file(ec)) {
+        files.push_back(entry.path());
+      } else {
+        const char* what = entry.is_symlink(ec) && !std::filesystem::exists(entry.path(), ec) ? "a link that leads nowhere"
+                           : entry.is_directory(ec)                                       ? "a folder"
+                                                                                          : "not a regular file";
+        skipped.push_back(fmt::format("{}: skipped: {}", entry.path().filename().string(), what));
+      }
     }
     std::sort(files.begin(), files.end());
+    std::sort(skipped.begin(), skipped.end());
   } else {
+    check_input_file(source, max_scenario_bytes);
     std::ifstream in(source);
     if (!in) throw Error(fmt::format("{}: cannot read the list of scenarios", source.string()));
     for (std::string line; std::getline(in, line);) {
@@ -224,13 +240,39 @@ std::vector<std::filesystem::path> batch_files(const std::filesystem::path& sour
   return files;
 }
 
+/// The result file of each scenario in `out_dir`, checked before any planning: no two scenarios
+/// (dup.yaml, dup.yml, dup.json) may share a result name, `out_dir` may not be a folder of an
+/// input, and no result may replace anything but a regular file.
+std::vector<std::filesystem::path> batch_results(const std::vector<std::filesystem::path>& files,
+                                                 const std::filesystem::path& out_dir) {
+  std::vector<std::filesystem::path> results;
+  for (std::size_t i = 0; i < files.size(); ++i) {
+    const std::filesystem::path folder = files[i].has_parent_path() ? files[i].parent_path() : ".";
+    if (std::filesystem::exists(out_dir) && same_file(folder, out_dir)) {
+      throw Error(fmt::format("--out-dir {}: is the folder of the input {}; give the results a folder of their own",
+                              out_dir.string(), files[i].string()));
+    }
+    results.push_back(out_dir / (files[i].stem().string() + ".json"));
+    for (std::size_t k = 0; k < i; ++k) {
+      if (results[k].filename() == results[i].filename()) {
+        throw Error(fmt::format("--out-dir: {} and {} would both write {}; rename one", files[k].string(),
+                                files[i].string(), results[i].filename().string()));
+      }
+    }
+    if (std::filesystem::exists(out_dir)) output_target(results[i]);
+  }
+  return results;
+}
+
 /// Plans many scenarios on `threads` threads, one result JSON per file in `out_dir`.
 int run_batch(const CommonArgs& args, const PlanOverrides& overrides, const std::string& out_dir, unsigned threads) {
   if (out_dir.empty()) throw Error("--out-dir: required when planning a directory or a list of scenarios");
   if (!args.out.empty() || !args.csv.empty() || !args.geojson.empty() || !args.plot.empty())
     throw Error("--out, --csv, --geojson and --plot plan one scenario; a batch writes to --out-dir");
   require_greater("--spacing", args.spacing_m, 0.0);
-  const std::vector<std::filesystem::path> files = batch_files(args.scenario);
+  std::vector<std::string> skipped;
+  const std::vector<std::filesystem::path> files = batch_files(args.scenario, skipped);
+  const std::vector<std::filesystem::path> results = batch_results(files, out_dir);
   std::filesystem::create_directories(out_dir);
   std::vector<int> codes(files.size(), exit_ok);
   std::vector<std::string> lines(files.size());
@@ -243,26 +285,29 @@ int run_batch(const CommonArgs& args, const PlanOverrides& overrides, const std:
         Scenario scenario = load_scenario(files[i]);
         overrides.apply(scenario.optimizer);
         const PlanResult result = plan(scenario.problem, scenario.optimizer);
-        const json j = plan_to_json(scenario, result, OutputOptions{args.spacing_m});
-        write_file_atomic(std::filesystem::path(out_dir) / (files[i].stem().string() + ".json"), j.dump(2) + "\n");
+        const json j = plan_to_json(scenario, result, OutputOptions{args.spacing_m, "--spacing"});
+        write_file_atomic(results[i], j.dump(2) + "\n");
         codes[i] = result.status == PlanStatus::planned ? exit_ok : exit_infeasible;
         lines[i] = result.status == PlanStatus::planned
                        ? fmt::format("{}: planned, risk {:.4f}, {:.2f} ms", name, result.evaluation.metrics.risk, result.runtime_ms)
                        : fmt::format("{}: no feasible path: {}", name, fmt::join(result.reasons, "; "));
       } catch (const std::exception& e) {
         codes[i] = exit_error;
-        lines[i] = fmt::format("{}: error: {}", name, e.what());
+        lines[i] = one_line(fmt::format("{}: error: {}", name, e.what()));
       }
     }
   };
   std::vector<std::thread> pool;
-  for (unsigned t = 0; t < std::max(1u, threads); ++t) pool.emplace_back(worker);
+  const unsigned workers = std::clamp<unsigned>(threads, 1u, static_cast<unsigned>(files.size()));
+  for (unsigned t = 0; t < workers; ++t) pool.emplace_back(worker);
   for (std::thread& t : pool) t.join();
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  for (const std::string& line : skipped) std::cerr << line << '\n';  // always: a scenario that was not planned
   for (std::size_t i = 0; i < files.size(); ++i)
     if (codes[i] != exit_ok || !args.quiet) std::cerr << lines[i] << '\n';
-  log(args, fmt::format("{} scenarios on {} threads in {:.3f} s: {:.0f} plans/s", files.size(), std::max(1u, threads),
-                        seconds, files.size() / seconds));
+  log(args, fmt::format("{} scenarios on {} threads in {:.3f} s: {:.0f} plans/s{}", files.size(), workers, seconds,
+                        files.size() / seconds, skipped.empty() ? "" : fmt::format("; {} skipped", skipped.size())));
+  if (!skipped.empty()) codes.push_back(exit_error);
   return *std::max_element(codes.begin(), codes.end(), [](int a, int b) {
     const auto rank = [](int c) { return c == exit_error ? 2 : c == exit_infeasible ? 1 : 0; };
     return rank(a) < rank(b);
@@ -270,10 +315,13 @@ int run_batch(const CommonArgs& args, const PlanOverrides& overrides, const std:
 }
 
 int run_evaluate(const CommonArgs& args, const std::string& params_text) {
+  Outputs outputs({args.scenario}, args.quiet);
+  claim_outputs(outputs, args);
   Run run = load(args);
   const AvoidanceParams params = parse_params(params_text);
   const json result_json = evaluation_to_json(run.scenario, params, run.options);
-  write_outputs(args, make_output(args, run, result_json, params), run.name);
+  stage_outputs(outputs, run, result_json, params);
+  outputs.commit();
 
   std::string verdict = "feasible";
   if (result_json.at("status") != "ok") {
@@ -300,14 +348,18 @@ Command add_plan(CLI::App& app) {
   CLI::App* command = app.add_subcommand(
       "plan", "Plan the lowest-risk feasible avoidance path (SCENARIO may be a directory or a .list file)");
   add_common_options(*command, o->common);
-  CLI::Option* seed = command->add_option("--seed", o->seed, "Random seed (overrides optimizer.seed)");
+  CLI::Option* seed =
+      command->add_option("--seed", o->seed, "Random seed (overrides optimizer.seed)")->check(unsigned_integer());
   CLI::Option* budget =
-      command->add_option("--time-budget-ms", o->time_budget_ms, "Anytime planning: best feasible path within this time");
+      command->add_option("--time-budget-ms", o->time_budget_ms, "Anytime planning: best feasible path within this time")
+          ->check(finite_number());
   CLI::Option* algorithm =
       command->add_option("--algorithm", o->algorithm, "fast (default planner) or iga (the paper's); overrides optimizer.algorithm")
           ->check(CLI::IsMember({"fast", "iga"}));
   command->add_option("--out-dir", o->out_dir, "Batch: write one result JSON per scenario here");
-  command->add_option("--threads", o->threads, "Batch: threads (default: all cores)")->capture_default_str();
+  command->add_option("--threads", o->threads, fmt::format("Batch: threads, [1, {}] (default: all cores)", max_threads))
+      ->capture_default_str()
+      ->check(CLI::Range(1u, max_threads));
   return {command, [o, seed, budget, algorithm] {
             PlanOverrides overrides;
             if (seed->count()) overrides.seed = o->seed;
@@ -315,6 +367,10 @@ Command add_plan(CLI::App& app) {
             if (algorithm->count()) overrides.algorithm = o->algorithm == "fast" ? Algorithm::fast : Algorithm::iga;
             const std::filesystem::path source = o->common.scenario;
             const bool batch = std::filesystem::is_directory(source) || source.extension() == ".list";
+            if (!batch && !o->out_dir.empty()) {
+              throw Error(fmt::format("--out-dir is for a batch (a directory or a .list file); {} is one scenario: use --out",
+                                      o->common.scenario));
+            }
             return batch ? run_batch(o->common, overrides, o->out_dir, o->threads) : run_plan(o->common, overrides);
           }};
 }

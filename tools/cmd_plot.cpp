@@ -5,7 +5,7 @@
 #include <string>
 
 #include "cli.hpp"
-#include "plot.hpp"
+#include "outputs.hpp"
 
 namespace riskpath::cli {
 namespace {
@@ -19,7 +19,11 @@ struct PlotArgs {
 int run_plot(const PlotArgs& args) {
   std::filesystem::path out = args.out;
   if (out.empty()) out = std::filesystem::path(args.json_file).replace_extension(".png");
-  render_plot(args.json_file, out, args.quiet);
+  Outputs outputs({args.json_file}, args.quiet);
+  outputs.claim(args.out.empty() ? "-o (default: the JSON's name with .png)" : "-o", out.string(), OutputKind::figure);
+  check_input_file(args.json_file, max_plot_input_bytes);
+  outputs.stage_figure_of_file(args.out.empty() ? "-o (default: the JSON's name with .png)" : "-o", args.json_file, {});
+  outputs.commit();
   return exit_ok;
 }
 

@@ -5,13 +5,11 @@
 #include <memory>
 #include <optional>
 #include <string>
-#include <utility>
-#include <vector>
 
 #include <fmt/format.h>
 
 #include "cli.hpp"
-#include "plot.hpp"
+#include "outputs.hpp"
 #include "riskpath/error.hpp"
 #include "riskpath/scenario.hpp"
 #include "riskpath/simulation_io.hpp"
@@ -46,6 +44,11 @@ std::string summary_line(const Scenario& scenario, const SimulationResult& resul
 }
 
 int run_simulate(const SimulateArgs& args) {
+  Outputs outputs({args.scenario}, args.quiet);
+  if (args.out.empty()) outputs.claim_stdout("--out");
+  else outputs.claim("--out", args.out);
+  outputs.claim("--csv", args.csv);
+  outputs.claim("--plot", args.plot, OutputKind::figure);
   Scenario scenario = load_scenario(args.scenario);
   const std::string name = std::filesystem::path(args.scenario).filename().string();
   if (!args.curvature_model.empty()) {
@@ -63,14 +66,10 @@ int run_simulate(const SimulateArgs& args) {
   const SimulationResult result = simulate(scenario);
   const std::string json_text = simulation_to_json(scenario, result).dump(1) + "\n";
 
-  std::vector<std::pair<std::string, std::string>> files;
-  if (!args.out.empty()) files.emplace_back(args.out, json_text);
-  if (!args.csv.empty()) files.emplace_back(args.csv, trace_csv(scenario, result));
-  write_outputs(files, args.out.empty() ? json_text : std::string());
-  if (!args.plot.empty()) {
-    if (args.out.empty()) render_plot_text(json_text, args.plot, args.quiet, name);
-    else render_plot(args.out, args.plot, args.quiet, name);
-  }
+  outputs.stage("--out", json_text);
+  if (outputs.has("--csv")) outputs.stage("--csv", trace_csv(scenario, result));
+  if (outputs.has("--plot")) outputs.stage_figure("--plot", json_text, name);
+  outputs.commit();
   log(args.quiet, fmt::format("{}: {}", name, summary_line(scenario, result)));
   const Outcome outcome = result.summary.outcome;
   return outcome == Outcome::rejoined || outcome == Outcome::stayed_on_global ? exit_ok : exit_infeasible;

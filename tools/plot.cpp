@@ -5,7 +5,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
-#include <atomic>
+#include <cctype>
 #include <cerrno>
 #include <cstdlib>
 #include <cstring>
@@ -14,8 +14,8 @@
 #include <fmt/format.h>
 
 #include "cli.hpp"
+#include "outputs.hpp"
 #include "riskpath/error.hpp"
-#include "riskpath/result_io.hpp"
 
 extern char** environ;
 
@@ -52,6 +52,7 @@ ChildOutput run_captured(const std::vector<std::string>& argv) {
   pid_t pid = 0;
   const int spawned = ::posix_spawn(&pid, args[0], &actions, nullptr, args.data(), environ);
   posix_spawn_file_actions_destroy(&actions);
+  if (spawned == 0) set_child_process(pid);
   ::close(fds[1]);
   if (spawned != 0) {
     ::close(fds[0]);
@@ -66,6 +67,7 @@ ChildOutput run_captured(const std::vector<std::string>& argv) {
   ::close(fds[0]);
   while (::waitpid(pid, &out.status, 0) < 0 && errno == EINTR) {
   }
+  set_child_process(0);
   return out;
 }
 
@@ -78,18 +80,18 @@ std::string last_line(const std::string& text) {
   return text.substr(begin, end + 1 - begin);
 }
 
-/// Removes a file when it goes out of scope.
-struct RemoveOnExit {
-  fs::path file;
-  ~RemoveOnExit() {
-    std::error_code ignored;
-    fs::remove(file, ignored);
-  }
-};
-
 }  // namespace
 
-void render_plot(const fs::path& json_file, const fs::path& out_file, bool quiet, const std::string& title) {
+void check_figure_format(const std::string& option, const fs::path& file) {
+  std::string ext = file.extension().string();
+  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  if (ext != ".png" && ext != ".svg" && ext != ".pdf") {
+    throw Error(fmt::format("{} {}: unsupported figure format '{}' (use .png, .svg or .pdf)", option, file.string(),
+                            file.extension().string()));
+  }
+}
+
+void draw_figure(const fs::path& json_file, const fs::path& out_file, const std::string& title) {
   const std::string python = env_or("RISKPATH_PYTHON", "/usr/bin/python3");
   const std::string script = env_or("RISKPATH_PLOT_SCRIPT", RISKPATH_SOURCE_DIR "/tools/plot_result.py");
   if (::access(python.c_str(), X_OK) != 0) {
@@ -98,7 +100,7 @@ void render_plot(const fs::path& json_file, const fs::path& out_file, bool quiet
   if (!fs::is_regular_file(script)) {
     throw Error(fmt::format("plot script {} not found (set RISKPATH_PLOT_SCRIPT)", script));
   }
-  std::vector<std::string> argv = {python, script, json_file.string(), "--out", out_file.string()};
+  std::vector<std::string> argv = {python, script, json_file.string(), "--out", out_file.string(), "--in-place"};
   if (!title.empty()) argv.insert(argv.end(), {"--title", title});
   const ChildOutput child = run_captured(argv);
   if (WIFSIGNALED(child.status)) throw Error(fmt::format("{}: killed by signal {}", script, WTERMSIG(child.status)));
@@ -107,14 +109,6 @@ void render_plot(const fs::path& json_file, const fs::path& out_file, bool quiet
     throw Error(message.empty() ? fmt::format("{}: exited with status {}", script, WEXITSTATUS(child.status))
                                 : message);
   }
-  log(quiet, fmt::format("wrote {}", out_file.string()));
-}
-
-void render_plot_text(const std::string& json_text, const fs::path& out_file, bool quiet, const std::string& title) {
-  static std::atomic<unsigned> counter{0};
-  const RemoveOnExit temp{fs::temp_directory_path() / fmt::format("riskpath-plot-{}-{}.json", ::getpid(), counter++)};
-  write_file_atomic(temp.file, json_text);
-  render_plot(temp.file, out_file, quiet, title);
 }
 
 }  // namespace riskpath::cli

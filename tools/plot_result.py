@@ -574,7 +574,16 @@ def save_atomic(fig, out, fmt):
         raise
 
 
-def render(json_file, out, title):
+def save_in_place(fig, out, fmt):
+    """Writes into `out` as it is (the riskpath CLI's staged temporary file, renamed by the CLI)."""
+    try:
+        with open(out, "wb") as f:
+            fig.savefig(f, format=fmt, dpi=DPI, metadata={"Software": "riskpath"} if fmt == "png" else None)
+    except OSError as e:
+        raise InputError(f"{out}: cannot write: {e.strerror}") from None
+
+
+def render(json_file, out, title, in_place=False):
     fmt = output_format(out)
     plt, np = load_plotting()
     data = load_json(json_file)
@@ -589,7 +598,7 @@ def render(json_file, out, title):
     else:
         raise InputError(f"{reader.source}: not a riskpath result (no 'status'), comparison (no 'algorithms') "
                          "or simulation (no 'trace')")
-    save_atomic(fig, out, fmt)
+    (save_in_place if in_place else save_atomic)(fig, out, fmt)
     plt.close(fig)
 
 
@@ -598,10 +607,12 @@ def main(argv=None):
     parser.add_argument("json_file", help="result JSON (plan/evaluate) or comparison JSON (compare)")
     parser.add_argument("-o", "--out", help="figure file, .png, .svg or .pdf (default: JSON_FILE with .png)")
     parser.add_argument("--title", default="", help="name shown in the title (default: the scenario or file name)")
+    parser.add_argument("--in-place", action="store_true",
+                        help="write into --out as it is (the caller stages and renames it)")
     args = parser.parse_args(argv)
     out = Path(args.out) if args.out else Path(args.json_file).with_suffix(".png")
     try:
-        render(args.json_file, out, args.title)
+        render(args.json_file, out, args.title, args.in_place)
     except InputError as e:
         print(e, file=sys.stderr)
         return 1

@@ -34,7 +34,12 @@ struct Scenario {
 
 /// Parses scenario text (YAML, or JSON which is YAML). Throws Error naming the key and the problem.
 Scenario parse_scenario(std::string_view text, std::string_view source = "<string>");
-/// Reads and parses a scenario file. Throws Error on a missing or unreadable file.
+/// Largest scenario file load_scenario reads, bytes (1 MiB; parsing takes up to ~250 times the
+/// file's size in memory).
+inline constexpr std::size_t max_scenario_bytes = std::size_t{1} << 20;
+
+/// Reads and parses a scenario file. Throws Error on a missing or unreadable file, or one larger
+/// than max_scenario_bytes (a device such as /dev/zero is read up to that cap).
 Scenario load_scenario(const std::filesystem::path& file);
 
 const char* to_string(Frame frame);
