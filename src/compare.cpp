@@ -242,10 +242,16 @@ RunRecord run_algorithm(const std::string& algorithm, const Scenario& scenario, 
   return r;
 }
 
-Comparison run_comparison(const Scenario& scenario, const CompareSettings& settings, const CompareProgress& progress) {
-  if (settings.runs < 1 || settings.runs > 100000) throw_field_error("--runs", settings.runs, "must be in [1, 100000]");
-  if (settings.threads < 1) throw_field_error("--threads", settings.threads, "must be >= 1");
-  if (settings.evaluations < 0) throw_field_error("--evaluations", static_cast<double>(settings.evaluations), "must be > 0");
+void validate(const CompareSettings& settings, const Scenario& scenario) {
+  if (settings.runs < 1 || settings.runs > max_compare_runs)
+    throw_field_error("--runs", settings.runs, fmt::format("must be in [1, {}]", max_compare_runs));
+  if (settings.threads < 1 || settings.threads > max_compare_threads)
+    throw_field_error("--threads", settings.threads, fmt::format("must be in [1, {}]", max_compare_threads));
+  if (settings.evaluations < 0 || settings.evaluations > max_compare_evaluations)
+    throw_field_error("--evaluations", static_cast<double>(settings.evaluations),
+                      fmt::format("must be in [1, {:.0e}]", static_cast<double>(max_compare_evaluations)));
+  if (settings.best_known_risk && !(std::isfinite(*settings.best_known_risk) && *settings.best_known_risk > 0.0))
+    throw_field_error("--best-known", *settings.best_known_risk, "must be a finite risk > 0");
   const std::vector<std::string> known = comparison_algorithms();
   const std::vector<std::string> names = settings.algorithms.empty() ? known : settings.algorithms;
   for (std::size_t i = 0; i < names.size(); ++i) {
@@ -257,6 +263,19 @@ Comparison run_comparison(const Scenario& scenario, const CompareSettings& setti
     }
   }
 
+  const std::int64_t budget = settings.evaluations > 0 ? settings.evaluations : default_budget(scenario.optimizer);
+  const double spend = static_cast<double>(budget) * settings.runs * static_cast<double>(names.size());
+  if (budget > max_compare_evaluations || spend > max_compare_total_evaluations) {
+    throw Error(fmt::format("compare would spend {} evaluations per run x {} runs x {} algorithms = {:.3g}; at most {:.0e} "
+                            "per run and {:.0e} in all (lower --evaluations, --runs or --algorithms)",
+                            budget, settings.runs, names.size(), spend, static_cast<double>(max_compare_evaluations),
+                            max_compare_total_evaluations));
+  }
+}
+
+Comparison run_comparison(const Scenario& scenario, const CompareSettings& settings, const CompareProgress& progress) {
+  validate(settings, scenario);
+  const std::vector<std::string> names = settings.algorithms.empty() ? comparison_algorithms() : settings.algorithms;
   Comparison c;
   c.scenario = std::filesystem::path(scenario.source).filename().string();
   c.budget = settings.evaluations > 0 ? settings.evaluations : default_budget(scenario.optimizer);

@@ -6,6 +6,12 @@
 
 namespace riskpath {
 
+std::string echo(std::string_view text) {
+  constexpr std::size_t max_chars = 60;
+  if (text.size() <= max_chars) return std::string(text);
+  return fmt::format("{}... ({} characters)", text.substr(0, max_chars), text.size());
+}
+
 void throw_field_error(std::string_view field, double value, std::string_view requirement) {
   throw Error(fmt::format("{} = {}: {}", field, value, requirement));
 }

@@ -112,15 +112,19 @@ double parse_angle_deg(std::string_view text, AngleAxis axis, std::string_view f
     try {
       value = DMS::Decode(dms_marks(text), ind);
     } catch (const GeographicLib::GeographicErr& e) {
-      throw Error(fmt::format("{}: cannot read the angle '{}': {}", field, text, e.what()));
+      throw Error(fmt::format("{}: cannot read the angle '{}': {}", field, echo(text), e.what()));
+    }
+    const std::size_t first = text.find_first_not_of(" \t");
+    if (ind != DMS::NONE && first != std::string_view::npos && (text[first] == '-' || text[first] == '+')) {
+      throw Error(fmt::format("{}: '{}' has both a sign and a hemisphere letter; give one of them", field, echo(text)));
     }
     const bool longitude = axis == AngleAxis::longitude;
     if (ind != DMS::NONE && ind != (longitude ? DMS::LONGITUDE : DMS::LATITUDE)) {
-      throw Error(fmt::format("{}: '{}' has a {} hemisphere letter; expected {}", field, text,
+      throw Error(fmt::format("{}: '{}' has a {} hemisphere letter; expected {}", field, echo(text),
                               longitude ? "latitude (N/S)" : "longitude (E/W)", longitude ? "E or W" : "N or S"));
     }
   }
-  if (!std::isfinite(value)) throw Error(fmt::format("{}: '{}' is not a finite angle", field, text));
+  if (!std::isfinite(value)) throw Error(fmt::format("{}: '{}' is not a finite angle", field, echo(text)));
   return value;
 }
 

@@ -87,10 +87,10 @@ std::errc parse_all(std::string_view text, T& value) {
 double read_number(const YAML::Node& node, const std::string& field) {
   if (!node.IsScalar()) throw Error(fmt::format("{}: expected a number, got {}", field, kind(node)));
   std::string_view text = node.Scalar();
-  if (quoted(node)) throw Error(fmt::format("{}: expected a number, got the string \"{}\"", field, text));
+  if (quoted(node)) throw Error(fmt::format("{}: expected a number, got the string \"{}\"", field, echo(text)));
   double value = 0.0;
   if (parse_all(text, value) != std::errc() || !std::isfinite(value)) {
-    throw Error(fmt::format("{}: expected a finite number, got '{}'", field, text));
+    throw Error(fmt::format("{}: expected a finite number, got '{}'", field, echo(text)));
   }
   return value;
 }
@@ -101,14 +101,14 @@ T read_integer(const YAML::Node& node, const std::string& field) {
   const char* what = std::is_signed_v<T> ? "a whole number" : "a non-negative whole number";
   if (!node.IsScalar()) throw Error(fmt::format("{}: expected {}, got {}", field, what, kind(node)));
   std::string_view text = node.Scalar();
-  if (quoted(node)) throw Error(fmt::format("{}: expected {}, got the string \"{}\"", field, what, text));
+  if (quoted(node)) throw Error(fmt::format("{}: expected {}, got the string \"{}\"", field, what, echo(text)));
   T value{};
   const std::errc ec = parse_all(text, value);
   if (ec == std::errc::result_out_of_range) {
-    throw Error(fmt::format("{} = {}: must be in [{}, {}]", field, text, std::numeric_limits<T>::min(),
+    throw Error(fmt::format("{} = {}: must be in [{}, {}]", field, echo(text), std::numeric_limits<T>::min(),
                             std::numeric_limits<T>::max()));
   }
-  if (ec != std::errc()) throw Error(fmt::format("{}: expected {}, got '{}'", field, what, text));
+  if (ec != std::errc()) throw Error(fmt::format("{}: expected {}, got '{}'", field, what, echo(text)));
   return value;
 }
 
@@ -122,7 +122,8 @@ E read_enum(const YAML::Node& node, const std::string& field, std::initializer_l
   for (E e : values) {
     if (text == to_string(e)) return e;
   }
-  throw Error(fmt::format("{}: '{}' is not one of {}{}", field, text, join(names), suggestion(text, names)));
+  throw Error(fmt::format("{}: '{}' is not one of {}{}", field, echo(text), join(names),
+                          text.size() > 100 ? std::string() : suggestion(text, names)));
 }
 
 /// A mapping whose keys are checked against an allowed list, addressed by its key path.
@@ -139,8 +140,8 @@ class MapReader {
       if (!entry.first.IsScalar()) throw Error(fmt::format("{}: keys must be plain names", path_));
       const std::string& key = entry.first.Scalar();
       if (std::find(allowed.begin(), allowed.end(), key) == allowed.end()) {
-        throw Error(
-            fmt::format("{}: unknown key{} (allowed keys: {})", field(key), suggestion(key, allowed), join(allowed)));
+        throw Error(fmt::format("{}: unknown key{} (allowed keys: {})", field(echo(key)),
+                                key.size() > 100 ? std::string() : suggestion(key, allowed), join(allowed)));
       }
       if (std::find(seen.begin(), seen.end(), key) != seen.end()) {
         throw Error(fmt::format("{}: duplicate key", field(key)));
@@ -330,6 +331,8 @@ Sensor read_sensor(const YAML::Node& node) {
 
 std::vector<RiskUpdate> read_risk_updates(const YAML::Node& node, const Scenario& scenario) {
   if (!node.IsSequence()) throw Error(fmt::format("risk_updates: expected a list of {{t_s, position}}, got {}", kind(node)));
+  if (node.size() > max_risk_updates)
+    throw Error(fmt::format("risk_updates: {} given, at most {} (each may replan)", node.size(), max_risk_updates));
   std::vector<RiskUpdate> updates;
   for (std::size_t i = 0; i < node.size(); ++i) {
     const MapReader map(node[i], fmt::format("risk_updates[{}]", i), {"t_s", "position"});
@@ -373,12 +376,44 @@ SimulationSettings read_simulation(const YAML::Node& node) {
   return s;
 }
 
+/// Throws Error naming the key path of the first node that carries a YAML tag (`!!str 4.0`,
+/// `!!python/object/apply:...`): tags would change what a value means, and riskpath reads none.
+void reject_tags(const YAML::Node& node, const std::string& path) {
+  const std::string& tag = node.Tag();
+  if (!tag.empty() && tag != "?" && tag != "!") {
+    throw Error(fmt::format("{}: YAML tags are not read (found '{}'); write the plain value",
+                            path.empty() ? "the top level" : path, echo(tag)));
+  }
+  if (node.IsMap()) {
+    for (const auto& entry : node) {
+      const std::string key = entry.first.IsScalar() ? entry.first.Scalar() : std::string("?");
+      const std::string field = path.empty() ? echo(key) : fmt::format("{}.{}", path, echo(key));
+      reject_tags(entry.first, field);
+      reject_tags(entry.second, field);
+    }
+  } else if (node.IsSequence()) {
+    for (std::size_t i = 0; i < node.size(); ++i) reject_tags(node[i], fmt::format("{}[{}]", path, i));
+  }
+}
+
+/// The one YAML document of `text`: a second one (after `---`, or anything after a JSON object)
+/// is an error, and so is any tag.
 YAML::Node load_yaml(std::string_view text) {
+  std::vector<YAML::Node> documents;
   try {
-    return YAML::Load(std::string(text));
+    documents = YAML::LoadAll(std::string(text));
   } catch (const YAML::Exception& e) {
     throw Error(fmt::format("YAML syntax error at line {}, column {}: {}", e.mark.line + 1, e.mark.column + 1, e.msg));
   }
+  if (documents.empty()) return YAML::Node();
+  if (documents.size() > 1) {
+    const YAML::Mark mark = documents[1].Mark();
+    throw Error(fmt::format("more than one document: text after the scenario{} (a scenario is one YAML document or one "
+                            "JSON object)",
+                            mark.is_null() ? std::string() : fmt::format(" at line {}", mark.line + 1)));
+  }
+  reject_tags(documents[0], "");
+  return documents[0];
 }
 
 Scenario read_scenario(std::string_view text) {

@@ -86,7 +86,10 @@ class Loop {
       }
       const PurePursuitTracker::Command command = route_.tracker.update(state_);
       record(t, command);
-      if (finished(t)) break;
+      if (finished(t)) {
+        cut_off_ = !(braking_ && state_.speed == 0.0) && !reached_end();
+        break;
+      }
       state_ = step(state_, limits_, command.steer, braking_ ? -settings_.brake_decel_mps2 : 0.0, settings_.dt_s);
     }
     summarise();
@@ -206,11 +209,16 @@ class Loop {
     result_.trace.push_back(sample);
   }
 
+  /// Past the risk (and the avoidance path's end) by run_out_m with no estimate pending.
+  bool reached_end() const {
+    const double x_end = std::max(truth_.x, route_.plan >= 0 ? route_.x_end : truth_.x) + settings_.run_out_m;
+    return pending_.empty() && state_.position.x >= x_end;
+  }
+
   bool finished(double t) const {
     if (braking_ && state_.speed == 0.0) return true;
     if (t + 0.5 * settings_.dt_s >= settings_.duration_s) return true;
-    const double x_end = std::max(truth_.x, route_.plan >= 0 ? route_.x_end : truth_.x) + settings_.run_out_m;
-    return pending_.empty() && state_.position.x >= x_end;
+    return reached_end();
   }
 
   void summarise() {
@@ -265,6 +273,8 @@ class Loop {
       s.outcome = Outcome::collision;
     } else if (braking_) {
       s.outcome = Outcome::stopped;
+    } else if (cut_off_) {
+      s.outcome = Outcome::cut_off;
     } else if (route_.plan >= 0) {
       s.outcome = s.rejoined ? Outcome::rejoined : Outcome::not_rejoined;
     } else {
@@ -287,6 +297,7 @@ class Loop {
   std::deque<Request> pending_;
   bool detected_ = false;
   bool braking_ = false;
+  bool cut_off_ = false;
   SimulationResult result_;
 };
 
@@ -301,8 +312,18 @@ void validate(const SimulationSettings& s) {
   require_greater("simulation.dt_s", s.dt_s, 0.0);
   if (s.dt_s > 1.0) throw_field_error("simulation.dt_s", s.dt_s, "must be <= 1");
   require_greater("simulation.duration_s", s.duration_s, 0.0);
+  if (!(s.duration_s / s.dt_s <= max_simulation_steps)) {
+    throw_field_error("simulation.duration_s", s.duration_s,
+                      fmt::format("with dt_s = {} s that is {:.3g} steps, more than {:.0f}", s.dt_s, s.duration_s / s.dt_s,
+                                  max_simulation_steps));
+  }
+  const auto require_distance = [](std::string_view field, double value) {
+    if (value > max_simulation_distance_m) throw_field_error(field, value, fmt::format("must be <= {:.0e} m", max_simulation_distance_m));
+  };
   require_at_least("simulation.start_before_m", s.start_before_m, 0.0);
+  require_distance("simulation.start_before_m", s.start_before_m);
   validate(s.pure_pursuit);
+  require_distance("simulation.lookahead_m", s.pure_pursuit.lookahead_m);
   require_greater("simulation.max_steer_rate_rad_s", s.max_steer_rate_rad_s, 0.0);
   require_at_least("simulation.planning_latency_s", s.planning_latency_s, 0.0);
   require_at_least("simulation.clearance_margin_m", s.clearance_margin_m, 0.0);
@@ -314,9 +335,17 @@ void validate(const SimulationSettings& s) {
   require_greater("simulation.rejoin_heading_rad", s.rejoin_heading_rad, 0.0);
   require_greater("simulation.brake_decel_mps2", s.brake_decel_mps2, 0.0);
   require_greater("simulation.run_out_m", s.run_out_m, 0.0);
+  require_distance("simulation.run_out_m", s.run_out_m);
+  require_distance("simulation.clearance_margin_m", s.clearance_margin_m);
+  require_distance("simulation.replan_offset_m", s.replan_offset_m);
+  require_distance("simulation.rejoin_tolerance_m", s.rejoin_tolerance_m);
+  if (s.planning_latency_s > s.duration_s)
+    throw_field_error("simulation.planning_latency_s", s.planning_latency_s, fmt::format("must be <= duration_s ({} s)", s.duration_s));
 }
 
 void validate(const std::vector<RiskUpdate>& updates) {
+  if (updates.size() > max_risk_updates)
+    throw Error(fmt::format("risk_updates: {} given, at most {} (each may replan)", updates.size(), max_risk_updates));
   for (std::size_t i = 0; i < updates.size(); ++i) {
     require_at_least(fmt::format("risk_updates[{}].t_s", i), updates[i].t_s, 0.0);
     require_finite(fmt::format("risk_updates[{}].position.x", i), updates[i].position.x);
@@ -356,6 +385,7 @@ const char* to_string(Outcome outcome) {
     case Outcome::not_rejoined: return "not_rejoined";
     case Outcome::stopped: return "stopped";
     case Outcome::collision: return "collision";
+    case Outcome::cut_off: return "cut_off";
   }
   return "unknown";
 }

@@ -437,4 +437,127 @@ TEST_F(CliTest, StdoutFullOrClosedIsAnError) {
   }
 }
 
+// Issue #13, unbounded work: inputs, simulate, compare, bench and the waypoints are capped.
+
+/// Scenario 1 with `extra` appended (simulation keys and the like), written to dir/name.
+fs::path scenario_with(const fs::path& dir, const std::string& extra, const std::string& name = "s.yaml") {
+  const fs::path file = dir / name;
+  write_text(file, read_text(fs::path(RISKPATH_SOURCE_DIR) / "examples/paper-scenario-1.yaml") + "\n" + extra + "\n");
+  return file;
+}
+
+/// riskpath-compare is built (not with -DRISKPATH_WITH_COMPARE=OFF).
+bool have_compare() { return fs::exists(fs::path(RISKPATH_CLI).parent_path() / "riskpath-compare"); }
+
+TEST_F(CliTest, ScenarioLargerThanTheCapIsRefused) {
+  expect_one_line_error(run_cli("plan /dev/zero"), "larger than 1 MiB");
+  const fs::path big = dir_ / "big.yaml";
+  write_text(big, read_text(fs::path(RISKPATH_SOURCE_DIR) / "examples/paper-scenario-1.yaml") + std::string(1 << 21, ' '));
+  expect_one_line_error(run_cli("plan " + quoted(big)), "larger than 1 MiB");
+}
+
+TEST_F(CliTest, SimulateIsBounded) {
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"simulation: {dt_s: 1e-9}", "simulation.duration_s"},
+      {"simulation: {duration_s: 1e9}", "simulation.duration_s"},
+      {"simulation: {run_out_m: 1e300}", "simulation.run_out_m"},
+      {"simulation: {start_before_m: 1e300}", "simulation.start_before_m"},
+      {"simulation: {lookahead_m: 1e300}", "simulation.lookahead_m"}};
+  for (const auto& [extra, field] : cases)
+    expect_one_line_error(run_cli("simulate -q " + quoted(scenario_with(dir_, extra))), field);
+  std::string updates = "risk_updates:\n";
+  for (int i = 0; i <= 1000; ++i) updates += fmt::format("  - {{t_s: {}, position: [10, 0]}}\n", i);
+  expect_one_line_error(run_cli("simulate -q " + quoted(scenario_with(dir_, updates))), "risk_updates: 1001 given, at most 1000");
+}
+
+TEST_F(CliTest, CompareAndBenchAreBounded) {
+  if (!have_compare()) GTEST_SKIP() << "built without riskpath-compare";
+  const std::string compare = "compare " + source("examples/paper-scenario-1.yaml") + " -q";
+  expect_one_line_error(run_cli(compare + " --evaluations 2e8"), "--evaluations");
+  expect_one_line_error(run_cli(compare + " --threads 4294967295"), "--threads");
+  expect_one_line_error(run_cli(compare + " --runs 1000"), "at most 1e+06 per run and 1e+08 in all");
+  expect_one_line_error(run_cli("bench " + source("examples/paper-scenario-1.yaml") + " --runs 1e6"), "--runs");
+  for (const char* best : {"nan", "inf", "-1"})
+    expect_one_line_error(run_cli(compare + " --best-known=" + best), "--best-known");
+  expect_one_line_error(run_cli("plan " + source("examples") + " -q --out-dir " + quoted(dir_ / "o") + " --threads 4294967295"),
+                        "--threads");
+}
+
+TEST_F(CliTest, WaypointsAreCapped) {
+  expect_one_line_error(run_cli("evaluate " + source("examples/paper-scenario-1.yaml") + " -q --params " + published_1 +
+                                " --spacing 1e-5"),
+                        "--spacing = 1e-05 m: a 23.3");
+}
+
+TEST_F(CliTest, HugeValueIsCutInTheErrorLine) {
+  const fs::path file = scenario_with(dir_, "");
+  std::string text = read_text(file);
+  text.replace(text.find("peak: 1.0"), 9, "peak: \"" + std::string(900'000, '7')  /* under the 1 MiB cap */ + "\"");
+  write_text(file, text);
+  CliRun run = run_cli("plan " + quoted(file));
+  expect_one_line_error(run, "risks[0].peak: expected a number, got the string \"7777");
+  EXPECT_LT(run.err.size(), 500u);
+  run = run_cli("plan " + source("examples/paper-scenario-1.yaml") + " --seed " + std::string(100'000, 'x'));
+  expect_one_line_error(run, "--seed");
+  EXPECT_LT(run.err.size(), 500u);
+}
+
+// Issue #13, exit codes and messages.
+
+TEST_F(CliTest, UsageErrorsExitOneWithOneLineAndAHint) {
+  const std::string scenario = source("examples/paper-scenario-1.yaml");
+  for (const std::string& args : std::vector<std::string>{"plan " + scenario + " --no-such-option", "evaluate " + scenario, "plan " + scenario + " --seed abc",
+                                  "plan " + scenario + " --algorithm best", "foo", std::string()}) {
+    const CliRun run = run_cli(args);
+    expect_one_line_error(run, "--help");
+  }
+  expect_one_line_error(run_cli("foo"), "unknown command 'foo'");
+}
+
+TEST_F(CliTest, SecondDocumentOrTrailingGarbageIsRefused) {
+  expect_one_line_error(run_cli("plan " + quoted(scenario_with(dir_, "---\ngarbage"))), "more than one document");
+  const fs::path json = dir_ / "s.json";
+  write_text(json, read_text(fs::path(RISKPATH_SOURCE_DIR) / "fuzz/corpus/scenario/paper-scenario-1.json") + " garbage");
+  expect_one_line_error(run_cli("plan " + quoted(json)), "more than one document");
+}
+
+TEST_F(CliTest, YamlTagsAreRefused) {
+  const fs::path file = scenario_with(dir_, "");
+  std::string text = read_text(file);
+  text.replace(text.find("speed_mps: 4.0"), 14, "speed_mps: !!str 4.0");
+  write_text(file, text);
+  expect_one_line_error(run_cli("plan " + quoted(file)), "vehicle.speed_mps: YAML tags are not read");
+  expect_one_line_error(run_cli("plan " + quoted(scenario_with(dir_, "sensor: !!python/object/apply:os.system [ls]"))),
+                        "sensor: YAML tags are not read");
+}
+
+TEST_F(CliTest, NegativeSeedAndNonFiniteNumbersAreRefused) {
+  const std::string plan = "plan " + source("examples/paper-scenario-1.yaml") + " -q";
+  expect_one_line_error(run_cli(plan + " --seed -1"), "--seed: expected a whole number >= 0, got '-1'");
+  expect_one_line_error(run_cli(plan + " --time-budget-ms nan"), "--time-budget-ms");
+  expect_one_line_error(run_cli(plan + " --spacing inf"), "--spacing");
+}
+
+TEST_F(CliTest, HugeParamsNameTheField) {
+  expect_one_line_error(run_cli("evaluate " + source("examples/paper-scenario-1.yaml") + " --params 1e308,1,1,1,1"),
+                        "--params x1 = 1e+308: must be within");
+}
+
+TEST_F(CliTest, SimulateCutOffByDurationExitsTwo) {
+  const fs::path out = dir_ / "trace.json";
+  const CliRun run = run_cli(fmt::format("simulate {} --out {}", quoted(scenario_with(dir_, "simulation: {duration_s: 2}")),
+                                         quoted(out)));
+  EXPECT_EQ(run.exit_code, 2) << run.err;
+  EXPECT_EQ(json::parse(read_text(out)).at("summary").at("outcome"), "cut_off");
+  EXPECT_NE(run.err.find("cut off: simulation.duration_s = 2 s"), std::string::npos) << run.err;
+}
+
+TEST_F(CliTest, ContradictoryDmsIsRefused) {
+  const fs::path file = dir_ / "west.yaml";
+  std::string text = read_text(fs::path(RISKPATH_SOURCE_DIR) / "examples/test-vehicle.yaml");
+  text.replace(text.find("108°16'08.02\\\"E\""), 17, "-108d16m08.02sW\"");
+  write_text(file, text);
+  expect_one_line_error(run_cli("plan " + quoted(file)), "both a sign and a hemisphere letter");
+}
+
 }  // namespace

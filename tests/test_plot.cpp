@@ -245,4 +245,18 @@ TEST_F(PlotTest, MissingScriptIsOneLineError) {
   expect_one_line_error(run, "RISKPATH_PLOT_SCRIPT");
 }
 
+// Issue #13: a damaged trace named a Python KeyError, a non-JSON file Python's "Expecting value".
+TEST_F(PlotTest, DamagedTraceOrNonJsonNamesWhatIsWrong) {
+  const fs::path trace = dir_ / "trace.json";
+  ASSERT_EQ(run_cli(fmt::format("simulate {} -q --out {}", source("examples/paper-scenario-1.yaml"), quoted(trace))).exit_code, 0);
+  json data = json::parse(read_text(trace));
+  data["trace"][3].erase("t_s");
+  std::ofstream(dir_ / "damaged.json") << data.dump();
+  expect_one_line_error(run_cli("plot " + quoted(dir_ / "damaged.json")), "damaged.json: not a complete riskpath result, comparison or trace (missing key 't_s')");
+  std::ofstream(dir_ / "scenario.json") << "frame: local\n";
+  expect_one_line_error(run_cli("plot " + quoted(dir_ / "scenario.json")),
+                        "scenario.json: not valid JSON (Expecting value at line 1, column 1); riskpath plot reads");
+  EXPECT_EQ(files_in(dir_), (std::vector<std::string>{"damaged.json", "scenario.json", "trace.json"}));
+}
+
 }  // namespace

@@ -56,6 +56,18 @@ const CLI::Validator& finite_number() {
   return check;
 }
 
+const CLI::Validator& positive_number() {
+  static const CLI::Validator check(
+      [](std::string& text) {
+        double value = 0.0;
+        const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
+        if (ec == std::errc() && end == text.data() + text.size() && std::isfinite(value) && value > 0.0) return std::string();
+        return fmt::format("expected a finite number > 0, got '{}'", text);
+      },
+      "NUMBER > 0", "positive");
+  return check;
+}
+
 const CLI::Validator& unsigned_integer() {
   static const CLI::Validator check(
       [](std::string& text) {

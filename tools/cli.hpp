@@ -39,6 +39,7 @@ constexpr unsigned max_threads = 256;
 /// CLI11 checks on an option's text: a finite number (no nan, inf); a whole number >= 0 written
 /// without a sign (so that "-1" is refused, not read as 2^64 - 1).
 const CLI::Validator& finite_number();
+const CLI::Validator& positive_number();  ///< finite and > 0
 const CLI::Validator& unsigned_integer();
 
 /// One error line: control characters become spaces, and a line longer than 400 characters is

@@ -155,8 +155,10 @@ Command add_bench(CLI::App& app) {
   auto args = std::make_shared<BenchArgs>();
   CLI::App* command = app.add_subcommand("bench", "Time the planners and compare with pagmo at the same gap");
   command->add_option("scenario", args->scenario, "Scenario file (YAML or JSON)")->required();
-  command->add_option("--runs", args->runs, "Seeds per planner")->capture_default_str();
-  command->add_option("--pagmo-runs", args->pagmo_runs, "Seeds per pagmo optimiser and budget")->capture_default_str();
+  command->add_option("--runs", args->runs, "Seeds per planner, <= 1000")->capture_default_str()->check(CLI::Range(1, 1000));
+  command->add_option("--pagmo-runs", args->pagmo_runs, "Seeds per pagmo optimiser and budget, <= 100")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 100));
   command->add_option("--out", args->out, "Write the figures as JSON to this file");
   command->add_flag("-q,--quiet", args->quiet, "No progress on stderr");
   return {command, [args] { return run_bench(*args); }};

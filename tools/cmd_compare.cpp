@@ -73,12 +73,12 @@ int run_compare(const CompareArgs& args) {
   settings.algorithms = args.algorithms;
   settings.runs = args.runs;
   if (args.evaluations) {
-    if (*args.evaluations <= 0) throw_field_error("--evaluations", static_cast<double>(*args.evaluations), "must be > 0");
     settings.evaluations = *args.evaluations;
   }
   settings.threads = args.threads;
   settings.best_known_risk = args.best_known;
   const std::string name = std::filesystem::path(args.scenario).filename().string();
+  validate(settings, scenario);  // the caps, before the first line of progress
   log(args.quiet, fmt::format("{}: comparing {} algorithms, {} runs each, {} threads", name,
                               settings.algorithms.empty() ? comparison_algorithms().size() : settings.algorithms.size(),
                               settings.runs, settings.threads));
@@ -109,16 +109,21 @@ Command add_compare(CLI::App& app) {
   command->add_option("--algorithms", args->algorithms,
                       fmt::format("Comma-separated list (default all: {})", fmt::join(comparison_algorithms(), ",")))
       ->delimiter(',');
-  command->add_option("--runs", args->runs, "Runs per algorithm, seeds 1..N")->capture_default_str();
+  command->add_option("--runs", args->runs, fmt::format("Runs per algorithm, seeds 1..N, N <= {}", max_compare_runs))
+      ->capture_default_str()
+      ->check(CLI::Range(1, max_compare_runs));
   command->add_option("--evaluations", args->evaluations,
-                      "Fitness evaluations per run (default: what the scenario's optimizer settings spend)");
+                      "Fitness evaluations per run (default: what the scenario's optimizer settings spend)")
+      ->check(CLI::Range(std::int64_t{1}, max_compare_evaluations));
   command->add_option("--threads", args->threads, "Worker threads (results do not depend on it)")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(CLI::Range(1u, max_threads));
   command->add_option("--out", args->out, "Write the comparison JSON to this file instead of stdout");
   command->add_option("--markdown", args->markdown, "Write the Markdown table to this file");
   command->add_option("--plot", args->plot, "Draw the comparison figure into this file (.png, .svg, .pdf)");
   command->add_option("--best-known", args->best_known,
-                      "Best-known risk to measure gaps against (skips the long runs that compute it)");
+                      "Best-known risk to measure gaps against (skips the long runs that compute it)")
+      ->check(positive_number());
   command->add_flag("-q,--quiet", args->quiet, "No progress or table on stderr (errors still go there)");
   return {command, [args] { return run_compare(*args); }};
 }

@@ -72,7 +72,10 @@ Run load(const CommonArgs& args) {
   return run;
 }
 
-/// Parses "x1,x2,x3,x4,h": exactly five finite numbers.
+/// Largest |x1..x4, h| `evaluate` takes, m: the scenario's coordinates are capped alike (fitness.hpp).
+constexpr double max_params_m = 1e6;
+
+/// Parses "x1,x2,x3,x4,h": exactly five finite numbers within +-max_params_m.
 AvoidanceParams parse_params(const std::string& text) {
   static constexpr std::array<const char*, 5> names = {"x1", "x2", "x3", "x4", "h"};
   std::vector<std::string> parts;
@@ -83,7 +86,7 @@ AvoidanceParams parse_params(const std::string& text) {
     begin = comma + 1;
   }
   if (parts.size() != names.size()) {
-    throw Error(fmt::format("--params = \"{}\": needs 5 comma-separated numbers x1,x2,x3,x4,h, got {}", text,
+    throw Error(fmt::format("--params = \"{}\": needs 5 comma-separated numbers x1,x2,x3,x4,h, got {}", echo(text),
                             parts.size()));
   }
   std::array<double, 5> values{};
@@ -95,9 +98,13 @@ AvoidanceParams parse_params(const std::string& text) {
     while (last > first && last[-1] == ' ') --last;
     const auto [end, ec] = std::from_chars(first, last, values[i]);
     if (ec != std::errc() || end != last || first == last) {
-      throw Error(fmt::format("--params {} = \"{}\": not a number", names[i], part));
+      throw Error(fmt::format("--params {} = \"{}\": not a number", names[i], echo(part)));
     }
     require_finite(fmt::format("--params {}", names[i]), values[i]);
+    if (!(std::abs(values[i]) <= max_params_m)) {
+      throw_field_error(fmt::format("--params {}", names[i]), values[i],
+                        fmt::format("must be within +-{:.0e} m (the extent of the path frame)", max_params_m));
+    }
   }
   return {values[0], values[1], values[2], values[3], values[4]};
 }

@@ -40,6 +40,10 @@ std::string summary_line(const Scenario& scenario, const SimulationResult& resul
   if (s.settled_after_m) line += fmt::format("; back on the global path {:.2f} m after the path's end", *s.settled_after_m);
   for (const ReplanRecord& r : result.plans)
     if (r.action == ReplanAction::stop) line += fmt::format("; emergency stop at t = {:.2f} s: {}", r.t_s, r.reason);
+  if (s.outcome == Outcome::cut_off) {
+    line += fmt::format("; cut off: simulation.duration_s = {} s ran out before the run's end (past the risk by run_out_m)",
+                        scenario.simulation.duration_s);
+  }
   return line;
 }
 

@@ -59,8 +59,8 @@ class Outputs {
   bool quiet_;
 };
 
-/// Largest JSON `riskpath plot` reads, bytes (32 MiB: a simulate trace at its step cap is ~25 MB).
-constexpr std::uintmax_t max_plot_input_bytes = std::uintmax_t{32} << 20;
+/// Largest JSON `riskpath plot` reads, bytes (64 MiB: a simulate trace at its step cap is ~35 MB).
+constexpr std::uintmax_t max_plot_input_bytes = std::uintmax_t{64} << 20;
 
 /// Throws Error naming `file` unless it is a regular file of at most `max_bytes` bytes.
 void check_input_file(const std::filesystem::path& file, std::uintmax_t max_bytes);

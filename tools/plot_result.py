@@ -100,7 +100,10 @@ def load_json(file):
     except OSError as e:
         raise InputError(f"{file}: cannot read: {e.strerror}") from None
     except (json.JSONDecodeError, UnicodeDecodeError) as e:
-        raise InputError(f"{file}: not valid JSON: {e}") from None
+        where = f" at line {e.lineno}, column {e.colno}" if isinstance(e, json.JSONDecodeError) else ""
+        reason = e.msg if isinstance(e, json.JSONDecodeError) else "not UTF-8 text"
+        raise InputError(f"{file}: not valid JSON ({reason}{where}); riskpath plot reads the JSON of plan, evaluate, "
+                         "compare or simulate") from None
     if not isinstance(data, dict):
         raise InputError(f"{file}: not a riskpath result or comparison (the JSON is not an object)")
     return data
@@ -588,18 +591,27 @@ def render(json_file, out, title, in_place=False):
     plt, np = load_plotting()
     data = load_json(json_file)
     reader = Reader(data, Path(json_file).name)
+    try:
+        fig = build_figure(plt, np, data, reader, json_file, title)
+    except (KeyError, IndexError, TypeError, ValueError, AttributeError) as e:
+        # a damaged file the readers did not catch: name what is wrong, never a traceback
+        what = f"missing key {e}" if isinstance(e, KeyError) else f"{type(e).__name__}: {e}"
+        raise InputError(f"{reader.source}: not a complete riskpath result, comparison or trace ({what})") from None
+    (save_in_place if in_place else save_atomic)(fig, out, fmt)
+    plt.close(fig)
+
+
+def build_figure(plt, np, data, reader, json_file, title):
     if "algorithms" in data:
-        fig = comparison_figure(plt, read_comparison(reader, title), np)
+        return comparison_figure(plt, read_comparison(reader, title), np)
     elif "status" in data:
-        fig = result_figure(plt, read_result(reader, title or Path(json_file).name), np)
+        return result_figure(plt, read_result(reader, title or Path(json_file).name), np)
     elif "trace" in data:
         import plot_simulation  # the `riskpath simulate` sheet, beside this script
-        fig = plot_simulation.simulation_figure(plt, np, data, title or Path(json_file).name, InputError, reader.source)
+        return plot_simulation.simulation_figure(plt, np, data, title or Path(json_file).name, InputError, reader.source)
     else:
         raise InputError(f"{reader.source}: not a riskpath result (no 'status'), comparison (no 'algorithms') "
                          "or simulation (no 'trace')")
-    (save_in_place if in_place else save_atomic)(fig, out, fmt)
-    plt.close(fig)
 
 
 def main(argv=None):

@@ -74,12 +74,21 @@ struct AlgorithmComparison {
   AlgorithmSummary summary;
 };
 
+/// Caps on what one comparison may spend (issue #13): runs per algorithm, evaluations per run (the
+/// best-known value spends ~100 times that), evaluations in all, threads.
+inline constexpr int max_compare_runs = 1000;
+inline constexpr std::int64_t max_compare_evaluations = 1'000'000;
+inline constexpr double max_compare_total_evaluations = 1e8;
+inline constexpr unsigned max_compare_threads = 256;
+
 struct CompareSettings {
   std::vector<std::string> algorithms;  ///< empty = comparison_algorithms()
-  int runs = 30;                        ///< seeds 1..runs, [1, 100000]
-  std::int64_t evaluations = 0;         ///< budget per run; 0 = default_budget(scenario settings)
-  unsigned threads = 1;                 ///< worker threads, >= 1; results do not depend on it
-  std::optional<double> best_known_risk;  ///< given: skip the long runs of best_known()
+  int runs = 30;                        ///< seeds 1..runs, [1, max_compare_runs]
+  /// Budget per run, [1, max_compare_evaluations]; 0 = default_budget(scenario settings). Budget x
+  /// runs x algorithms <= max_compare_total_evaluations.
+  std::int64_t evaluations = 0;
+  unsigned threads = 1;                 ///< worker threads, [1, max_compare_threads]; results do not depend on it
+  std::optional<double> best_known_risk;  ///< given (finite, > 0): skip the long runs of best_known()
 };
 
 struct Comparison {
@@ -97,7 +106,11 @@ using CompareProgress = std::function<void(std::size_t done, std::size_t total)>
 RunRecord run_algorithm(const std::string& algorithm, const Scenario& scenario, std::int64_t budget,
                         std::uint64_t seed, std::string* settings = nullptr);
 
-/// Runs the whole comparison. Throws Error on unknown algorithms or bad settings.
+/// Throws Error naming the option (--runs, --evaluations, --threads, --best-known, --algorithms)
+/// on bad settings or settings beyond the caps above, with the scenario's default budget.
+void validate(const CompareSettings& settings, const Scenario& scenario);
+
+/// Runs the whole comparison. Throws Error on unknown algorithms or bad settings (validate()).
 Comparison run_comparison(const Scenario& scenario, const CompareSettings& settings,
                           const CompareProgress& progress = {});
 

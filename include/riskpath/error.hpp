@@ -13,6 +13,10 @@ class Error : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+/// `text` as a message echoes it: at most 60 characters, a longer text cut and its length given
+/// ("aaaa... (10485760 characters)"), so that a huge value cannot flood the error line.
+std::string echo(std::string_view text);
+
 /// Throws Error("<field> = <value>: <requirement>"), e.g. "vehicle.speed_mps = -1: must be > 0".
 [[noreturn]] void throw_field_error(std::string_view field, double value, std::string_view requirement);
 

@@ -5,6 +5,7 @@
 // changes, and the vehicle returns to the global path. Everything is in the scenario's path frame
 // (origin at the scenario's start, +X along the global path, which is the line y = 0).
 
+#include <cstddef>
 #include <cstdint>
 #include <numbers>
 #include <optional>
@@ -44,7 +45,7 @@ enum class TrackerKind {
 /// How the loop is simulated. The risk's true centre is the scenario's risk position.
 struct SimulationSettings {
   double dt_s = 0.01;          ///< fixed integration step, s, in (0, 1]; default 0.01
-  double duration_s = 120.0;   ///< longest run, s, > 0; default 120
+  double duration_s = 120.0;   ///< longest run, s, > 0, at most max_simulation_steps steps of dt_s; default 120
   /// The vehicle starts on the global path this far before the scenario's start, heading along
   /// it at the scenario's speed, m, >= 0; default 5.
   double start_before_m = 5.0;
@@ -67,6 +68,12 @@ struct SimulationSettings {
   double brake_decel_mps2 = 5.0;  ///< emergency-stop deceleration, m/s^2, > 0; default 5 (about 0.5 g)
   double run_out_m = 10.0;        ///< the run ends this far past the avoidance path's end (or the risk), m, > 0; default 10
 };
+
+/// Caps on what one simulation may spend (issue #13): trace rows (duration_s / dt_s), risk
+/// updates (each may replan), and the distances that size the route, m.
+inline constexpr double max_simulation_steps = 1e5;
+inline constexpr std::size_t max_risk_updates = 1000;
+inline constexpr double max_simulation_distance_m = 1e6;
 
 /// Throw Error naming the first field out of range.
 void validate(const Sensor& sensor);
@@ -114,6 +121,7 @@ enum class Outcome {
   not_rejoined,      ///< the circle stayed clear but the run ended off the global path
   stopped,           ///< emergency stop (no path cleared the estimate); the circle stayed clear
   collision,         ///< the risk centre came within the vehicle circle, whatever else happened
+  cut_off,           ///< duration_s ran out before the run's end (past the risk and the path by run_out_m)
 };
 
 struct SimulationSummary {
