@@ -42,7 +42,8 @@ inline void expect_position(const nlohmann::json& position) {
 }
 
 /// A FeatureCollection with no "crs" member: the avoidance path and the global path as LineStrings
-/// of at least two positions, and one Point per risk.
+/// of at least two positions (MultiLineStrings, cut where they cross the antimeridian), and one
+/// Point per risk.
 inline void expect_valid_geojson(const nlohmann::json& geojson) {
   ASSERT_TRUE(geojson.is_object());
   EXPECT_EQ(geojson.at("type"), "FeatureCollection");
@@ -60,6 +61,15 @@ inline void expect_valid_geojson(const nlohmann::json& geojson) {
     if (type == "LineString") {
       ASSERT_GE(geometry.at("coordinates").size(), 2u);
       for (const nlohmann::json& position : geometry.at("coordinates")) expect_position(position);
+      paths += name == "avoidance_path" || name == "global_path";
+    } else if (type == "MultiLineString") {  // a line cut at the antimeridian (RFC 7946 §3.1.9)
+      ASSERT_GE(geometry.at("coordinates").size(), 2u);
+      for (const nlohmann::json& part : geometry.at("coordinates")) {
+        ASSERT_GE(part.size(), 2u);
+        for (const nlohmann::json& position : part) expect_position(position);
+        for (std::size_t i = 1; i < part.size(); ++i)
+          EXPECT_LE(std::abs(part[i][0].get<double>() - part[i - 1][0].get<double>()), 180.0);
+      }
       paths += name == "avoidance_path" || name == "global_path";
     } else {
       EXPECT_EQ(type, "Point");

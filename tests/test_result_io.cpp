@@ -235,6 +235,43 @@ TEST(ResultIoTest, GeoJsonIsAFeatureCollectionInLonLat) {
   EXPECT_EQ(g["features"][2]["properties"]["radius_m"].get<double>(), 2.7);
 }
 
+/// Every number of `coordinates` (nested arrays) has at most 6 decimals.
+void expect_six_decimals(const json& coordinates) {
+  if (coordinates.is_array()) {
+    for (const json& c : coordinates) expect_six_decimals(c);
+    return;
+  }
+  const std::string text = coordinates.dump();
+  const std::size_t dot = text.find('.');
+  EXPECT_TRUE(dot == std::string::npos || text.size() - dot - 1 <= 6) << text;
+}
+
+// Issue #13: coordinates carried 14 decimals, and a route across ±180° was one LineString that
+// ran the wrong way round the globe.
+TEST(ResultIoTest, GeoJsonHasSixDecimalsAndIsCutAtTheAntimeridian) {
+  Scenario scenario = scenario_1();
+  scenario.frame = Frame::geodetic;
+  scenario.geo.emplace(GeoPoint{179.99995, -16.5}, 90.0);  // Fiji, heading east across 180°
+  const json g = path_geojson(scenario, path_of(scenario, published_1), {});
+  testing::expect_valid_geojson(g);
+  for (const json& feature : g.at("features")) expect_six_decimals(feature.at("geometry").at("coordinates"));
+  for (int i : {0, 1}) {  // the avoidance path and the global path
+    const json& geometry = g.at("features")[i].at("geometry");
+    ASSERT_EQ(geometry.at("type"), "MultiLineString") << i;
+    const json& parts = geometry.at("coordinates");
+    ASSERT_EQ(parts.size(), 2u);
+    EXPECT_EQ(parts[0].back()[0].get<double>(), 180.0);
+    EXPECT_EQ(parts[1].front()[0].get<double>(), -180.0);
+    EXPECT_EQ(parts[0].back()[1], parts[1].front()[1]);  // the same latitude on both sides
+    for (const json& p : parts[0]) EXPECT_GT(p[0].get<double>(), 179.9);
+    for (const json& p : parts[1]) EXPECT_LT(p[0].get<double>(), -179.9);
+  }
+  // Away from the antimeridian the lines stay LineStrings.
+  EXPECT_EQ(path_geojson(geodetic_scenario_1(), path_of(geodetic_scenario_1(), published_1), {})
+                .at("features")[0].at("geometry").at("type"),
+            "LineString");
+}
+
 TEST(ResultIoTest, GeoJsonNeedsAGeodeticScenario) {
   const Scenario scenario = scenario_1();
   EXPECT_THROW(path_geojson(scenario, path_of(scenario, published_1), {}), Error);
