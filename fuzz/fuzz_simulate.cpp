@@ -1,0 +1,65 @@
+// libFuzzer target: the closed loop (`riskpath simulate`, issue #13) on arbitrary scenario bytes,
+// its simulation, sensor and risk_updates sections included. parse_scenario and simulate must
+// return or throw riskpath::Error; any other exception, a crash, a sanitizer report or a hang is
+// a bug. The caps must hold: at most max_simulation_steps trace rows (plus the first) and
+// max_risk_updates updates; the summary holds finite numbers; the trace JSON and CSV are built.
+// The planner's own settings are shrunk (population 8, 4 generations, 20 COBYLA evaluations),
+// so that time goes to the loop, not to planning (fuzz_evaluate covers the planner's numbers).
+
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <string_view>
+
+#include "riskpath/error.hpp"
+#include "riskpath/scenario.hpp"
+#include "riskpath/simulation.hpp"
+#include "riskpath/simulation_io.hpp"
+
+namespace {
+
+void require(bool ok, const char* what) {
+  if (!ok) {
+    std::fprintf(stderr, "fuzz_simulate: %s\n", what);
+    std::abort();
+  }
+}
+
+}  // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  const std::string_view text(reinterpret_cast<const char*>(data), size);
+  riskpath::Scenario s;
+  try {
+    s = riskpath::parse_scenario(text, "<fuzz>");
+  } catch (const riskpath::Error&) {
+    return 0;  // the one documented failure
+  }
+  require(s.risk_updates.size() <= riskpath::max_risk_updates, "more risk updates than the cap");
+  require(s.simulation.duration_s / s.simulation.dt_s <= riskpath::max_simulation_steps, "more steps than the cap");
+  riskpath::OptimizerSettings& o = s.optimizer;
+  o.fast.population = o.iga.population = 8;
+  o.fast.generations = o.iga.generations = 4;
+  o.fast.local.max_evaluations = 20;
+  o.time_budget_ms = 0.0;
+  riskpath::SimulationResult result;
+  try {
+    result = riskpath::simulate(s);
+  } catch (const riskpath::Error&) {
+    return 0;
+  }
+  require(!result.trace.empty(), "an empty trace");
+  require(static_cast<double>(result.trace.size()) <= riskpath::max_simulation_steps + 2.0, "a trace longer than the cap");
+  const riskpath::SimulationSummary& m = result.summary;
+  for (double v : {m.min_distance_m, m.max_cross_track_m, m.max_steer_rad, m.max_lateral_accel_mps2, m.end_t_s})
+    require(std::isfinite(v), "a non-finite summary number");
+  require(m.end_t_s <= s.simulation.duration_s + s.simulation.dt_s, "the run outlasted duration_s");
+  try {
+    (void)riskpath::simulation_to_json(s, result).dump();
+    (void)riskpath::trace_csv(s, result);
+  } catch (const riskpath::Error&) {
+    require(false, "the trace of a finished run cannot be written");
+  }
+  return 0;
+}
