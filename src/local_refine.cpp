@@ -1,9 +1,12 @@
 #include "riskpath/local_refine.hpp"
 
+#include <algorithm>
 #include <array>
+#include <cmath>
+#include <memory>
 #include <tuple>
 
-#include <nlopt.hpp>
+#include <nlopt.h>
 
 #include "riskpath/error.hpp"
 
@@ -28,34 +31,30 @@ struct Search {
   Score last;
 };
 
-// COBYLA asks for the objective, then the constraint, at the same point: score it once.
-const Score& score_at(Search& search, const std::vector<double>& x) {
-  if (x != search.last_x) {
-    search.last_x = x;
-    search.last = (*search.score)(x);
+// COBYLA asks for the objective, then the constraints, at the same point: score it once.
+const Score& score_at(Search& search, unsigned n, const double* x) {
+  if (!std::equal(x, x + n, search.last_x.begin())) {
+    search.last_x.assign(x, x + n);
+    search.last = (*search.score)(search.last_x);
     ++search.result->evaluations;
   }
   return search.last;
 }
 
-double objective(const std::vector<double>& x, std::vector<double>&, void* data) {
+double objective(unsigned n, const double* x, double*, void* data) {
   auto& search = *static_cast<Search*>(data);
-  const Score s = score_at(search, x);
+  const Score& s = score_at(search, n, x);
   if (better(s, search.result->best_score)) {
-    search.result->best = x;
+    search.result->best = search.last_x;
     search.result->best_score = s;
   }
   return s.violation >= 1.0 ? search.worst_objective : s.objective;
 }
 
-struct Constraint {
-  Search* search;
-  std::size_t index;  // into Score::margins
-};
-
-double constraint(const std::vector<double>& x, std::vector<double>&, void* data) {
-  const auto& c = *static_cast<Constraint*>(data);
-  return score_at(*c.search, x).margins[c.index];
+// One constraint per margin: each margin is smooth where the maximum of them is not.
+void constraints(unsigned m, double* c, unsigned n, const double* x, double*, void* data) {
+  const Score& s = score_at(*static_cast<Search*>(data), n, x);
+  std::copy(s.margins.begin(), s.margins.begin() + m, c);
 }
 
 }  // namespace
@@ -68,29 +67,25 @@ OptimizerResult refine_locally(const ScoreFunction& score, const Bounds& bounds,
   result.best_score = score(start);
   result.evaluations = 1;
   Search search{&score, &result, 10.0 * std::abs(result.best_score.objective) + 1.0, start, result.best_score};
-  nlopt::opt opt(nlopt::LN_COBYLA, static_cast<unsigned>(bounds.dimension()));
-  opt.set_lower_bounds(bounds.lower);
-  opt.set_upper_bounds(bounds.upper);
-  opt.set_min_objective(objective, &search);
-  // One constraint per limit: each margin is smooth where the maximum of them is not.
-  std::array<Constraint, std::tuple_size_v<decltype(Score::margins)>> constraints;
-  for (std::size_t i = 0; i < constraints.size(); ++i) {
-    constraints[i] = {&search, i};
-    opt.add_inequality_constraint(constraint, &constraints[i], 0.0);
-  }
-  opt.set_maxeval(params.max_evaluations);
-  opt.set_xtol_rel(params.xtol_rel);
-  opt.set_initial_step(std::vector<double>(bounds.dimension(), params.initial_step));
-  if (params.max_time_ms > 0.0) opt.set_maxtime(params.max_time_ms / 1000.0);
+  const auto n = static_cast<unsigned>(bounds.dimension());
+  // NLopt's C interface: one callback for all the margins, no vector copies per call.
+  const std::unique_ptr<nlopt_opt_s, decltype(&nlopt_destroy)> opt(nlopt_create(NLOPT_LN_COBYLA, n), nlopt_destroy);
+  nlopt_set_lower_bounds(opt.get(), bounds.lower.data());
+  nlopt_set_upper_bounds(opt.get(), bounds.upper.data());
+  nlopt_set_min_objective(opt.get(), objective, &search);
+  constexpr unsigned m = std::tuple_size_v<Margins>;
+  const std::array<double, m> tolerance{};
+  nlopt_add_inequality_mconstraint(opt.get(), m, constraints, &search, tolerance.data());
+  nlopt_set_maxeval(opt.get(), params.max_evaluations);
+  nlopt_set_xtol_rel(opt.get(), params.xtol_rel);
+  const std::vector<double> step(n, params.initial_step);
+  nlopt_set_initial_step(opt.get(), step.data());
+  if (params.max_time_ms > 0.0) nlopt_set_maxtime(opt.get(), params.max_time_ms / 1000.0);
   std::vector<double> x = start;
   double value = 0.0;
-  nlopt::result status = nlopt::FAILURE;
-  try {
-    status = opt.optimize(x, value);
-  } catch (const std::exception&) {
-    // NLopt throws on roundoff-limited or forced stops; the best point seen is kept.
-  }
-  result.converged = status == nlopt::XTOL_REACHED || status == nlopt::FTOL_REACHED || status == nlopt::SUCCESS;
+  // Roundoff-limited or forced stops keep the best point seen.
+  const nlopt_result status = nlopt_optimize(opt.get(), x.data(), &value);
+  result.converged = status == NLOPT_XTOL_REACHED || status == NLOPT_FTOL_REACHED || status == NLOPT_SUCCESS;
   return result;
 }
 

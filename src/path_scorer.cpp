@@ -41,6 +41,11 @@ constexpr double speed_dip_share = 0.05;
 constexpr int backtrack_samples = 64;  // at most 65: refine() takes up to 64 nodes
 constexpr int local_samples = 48;
 
+/// Fit4's order as a margin: the least gap it needs minus the smallest gap, as a share of x5 - x0.
+double order_margin(const double (&gaps)[4], double span) {
+  return min_gap_share - std::min({gaps[0], gaps[1], gaps[2], gaps[3]}) / span;
+}
+
 /// C(n, i) (exact for the small n here).
 double binomial(int n, int i) {
   double c = 1.0;
@@ -356,10 +361,7 @@ Score PathScorer::score(const AvoidanceParams& p) const {
   const double gaps[] = {p.x1 - x0, p.x2 - p.x1, p.x4 - p.x3, x5 - p.x4};
   const double ordering = ordering_violation(gaps, x5 - x0);
   if (ordering > 0.0) {  // behind every ordered candidate
-    const double per_span = 1.0 / (x5 - x0);
-    const auto gap_margin = [&](double gap) { return min_gap_share - gap * per_span; };
-    return {0.0, 1.0 + ordering, 1.0 + ordering,
-            {0.0, 0.0, 0.0, 0.0, gap_margin(gaps[0]), gap_margin(gaps[1]), gap_margin(gaps[2]), gap_margin(gaps[3])}};
+    return {0.0, 1.0 + ordering, 1.0 + ordering, {0.0, 0.0, 0.0, 0.0, order_margin(gaps, x5 - x0)}};
   }
   double violation = 0.0;
   if (p.h > s_.h_upper || p.h < s_.h_lower) {
@@ -565,11 +567,9 @@ Score PathScorer::score(const AvoidanceParams& p) const {
 
   // Q2 mirrors Q1 about the line through the risk: twice Q1's integral.
   const double risk = 2.0 * s_.risk_scale * integral * scale;
-  const double per_span = 1.0 / (x5 - x0), per_k_max = 1.0 / s_.max_curvature;
-  const auto gap_margin = [&](double gap) { return min_gap_share - gap * per_span; };
-  const Margins margins = {k_left * per_k_max - 1.0, k_right * per_k_max - 1.0,
-                           heading / s_.max_heading_rad - 1.0, 1.0 - distance / s_.radius_m,
-                           gap_margin(gaps[0]), gap_margin(gaps[1]), gap_margin(gaps[2]), gap_margin(gaps[3])};
+  const double per_k_max = 1.0 / s_.max_curvature;
+  const Margins margins = {k_left * per_k_max - 1.0, k_right * per_k_max - 1.0, heading / s_.max_heading_rad - 1.0,
+                           1.0 - distance / s_.radius_m, order_margin(gaps, x5 - x0)};
   if (violation > 0.0) return {risk, violation, violation, margins};
   return {risk, 0.0, *std::max_element(margins.begin(), margins.end()), margins};
 }

@@ -171,14 +171,16 @@ TEST_F(PlotTest, InfeasiblePlanStillPlotsAndExitsTwo) {
   expect_figure(dir_ / "plan.png");
 }
 
-TEST_F(PlotTest, PlotFailureInPlanIsAnErrorButKeepsTheJson) {
+// Issue #13: a failing run changes nothing, so a figure that cannot be drawn takes the JSON with it
+// (the format is checked before any work).
+TEST_F(PlotTest, PlotFailureInPlanIsAnErrorAndWritesNothing) {
   const CliRun run = run_cli(fmt::format("evaluate {} --params {} --out {} --plot {}",
                                       source("examples/paper-scenario-1.yaml"), published_1,
                                       quoted(dir_ / "result.json"), quoted(dir_ / "figure.gif")));
   EXPECT_EQ(run.exit_code, 1);
   EXPECT_NE(run.err.find("riskpath: error: "), std::string::npos) << run.err;
   EXPECT_NE(run.err.find("unsupported figure format"), std::string::npos) << run.err;
-  EXPECT_EQ(files_in(dir_), std::vector<std::string>{"result.json"});
+  EXPECT_TRUE(files_in(dir_).empty());
 }
 
 TEST_F(PlotTest, PlotsTheComparisonSample) {
@@ -241,6 +243,20 @@ TEST_F(PlotTest, MissingScriptIsOneLineError) {
   const fs::path result = evaluated("examples/paper-scenario-1.yaml", published_1, "scenario-1.json");
   const CliRun run = run_cli("plot " + quoted(result), "env RISKPATH_PLOT_SCRIPT=" + quoted(dir_ / "absent.py"));
   expect_one_line_error(run, "RISKPATH_PLOT_SCRIPT");
+}
+
+// Issue #13: a damaged trace named a Python KeyError, a non-JSON file Python's "Expecting value".
+TEST_F(PlotTest, DamagedTraceOrNonJsonNamesWhatIsWrong) {
+  const fs::path trace = dir_ / "trace.json";
+  ASSERT_EQ(run_cli(fmt::format("simulate {} -q --out {}", source("examples/paper-scenario-1.yaml"), quoted(trace))).exit_code, 0);
+  json data = json::parse(read_text(trace));
+  data["trace"][3].erase("t_s");
+  std::ofstream(dir_ / "damaged.json") << data.dump();
+  expect_one_line_error(run_cli("plot " + quoted(dir_ / "damaged.json")), "damaged.json: not a complete riskpath result, comparison or trace (missing key 't_s')");
+  std::ofstream(dir_ / "scenario.json") << "frame: local\n";
+  expect_one_line_error(run_cli("plot " + quoted(dir_ / "scenario.json")),
+                        "scenario.json: not valid JSON (Expecting value at line 1, column 1); riskpath plot reads");
+  EXPECT_EQ(files_in(dir_), (std::vector<std::string>{"damaged.json", "scenario.json", "trace.json"}));
 }
 
 }  // namespace

@@ -96,6 +96,18 @@ double ms_since(std::chrono::steady_clock::time_point start) {
 /// One scenario's best-known entry: the least risk over best_known(), the default planner over
 /// many seeds with a large budget (its best refined by COBYLA), and the previous entry if its
 /// curve still passes the exact report.
+/// The default planner with a large budget, for best-known values: 32x the samples, 4x the starts,
+/// 5x the first round's evaluations and 20x the polish.
+FastParams large_planner() {
+  FastParams p;
+  p.samples = 4096;
+  p.starts = 32;
+  p.local.first_evaluations = 200;
+  p.local.polish_evaluations = 2000;
+  return p;
+}
+constexpr const char* large_planner_text = "4096 samples, 32 starts of 200 evaluations, polish 2000";
+
 json refresh_one(const fs::path& file, const SuiteArgs& args, const json& previous, double& seconds) {
   const auto start = std::chrono::steady_clock::now();
   const Scenario scenario = load_scenario(file);
@@ -111,20 +123,21 @@ json refresh_one(const fs::path& file, const SuiteArgs& args, const json& previo
     if (risk < best) best = risk, best_params = p, method = how;
   };
 
-  const BestKnown long_runs = best_known(problem, best_known_budget, 1);
-  evaluations += long_runs.evaluations;
-  if (long_runs.evaluation.feasible() && std::isfinite(long_runs.risk)) {
-    const auto at = long_runs.method.rfind("best: ");
-    offer(long_runs.risk, long_runs.params,
-          "best_known(): " + (at == std::string::npos ? long_runs.method : long_runs.method.substr(at + 6)));
+  const bool have_entry = previous.is_object() && previous.contains("feasible");
+  if (args.long_runs || !have_entry) {
+    const BestKnown long_runs = best_known(problem, best_known_budget, 1);
+    evaluations += long_runs.evaluations;
+    if (long_runs.evaluation.feasible() && std::isfinite(long_runs.risk)) {
+      const auto at = long_runs.method.rfind("best: ");
+      offer(long_runs.risk, long_runs.params,
+            "best_known(): " + (at == std::string::npos ? long_runs.method : long_runs.method.substr(at + 6)));
+    }
   }
 
   OptimizerSettings settings = scenario.optimizer;
   settings.algorithm = Algorithm::fast;
   settings.time_budget_ms = 0.0;
-  settings.fast.population = 100;
-  settings.fast.generations = 200;
-  settings.fast.local.max_evaluations = 2000;
+  settings.fast = large_planner();
   double planner_best = inf;
   AvoidanceParams planner_params;
   int planner_seed = 0;
@@ -138,8 +151,8 @@ json refresh_one(const fs::path& file, const SuiteArgs& args, const json& previo
   if (planner_seed > 0) {
     const AvoidanceParams refined = refine_cobyla(fitness, planner_params, refine_evaluations, evaluations);
     const Evaluation e = fitness.evaluate(refined);
-    offer(planner_best, planner_params, fmt::format("fast seed {} (population 100, 200 generations, 2000 COBYLA)", planner_seed));
-    if (e.feasible()) offer(e.metrics.risk, refined, fmt::format("fast seed {} (population 100, 200 generations, 2000 COBYLA) + COBYLA", planner_seed));
+    offer(planner_best, planner_params, fmt::format("fast seed {} ({})", planner_seed, large_planner_text));
+    if (e.feasible()) offer(e.metrics.risk, refined, fmt::format("fast seed {} ({}) + COBYLA", planner_seed, large_planner_text));
   }
   if (previous.is_object() && previous.value("feasible", false) && previous.contains("params")) {
     const AvoidanceParams p = params_of(previous["params"]);
@@ -189,11 +202,13 @@ int refresh_best_known(const SuiteArgs& args) {
       {"generated_by", fmt::format("riskpath bench --suite {} --refresh-best-known --refresh-seeds {}", args.dir, args.refresh_seeds)},
       {"method",
        fmt::format("per scenario the least risk that passes Fitness::evaluate over: best_known() with budget {} (4 long runs "
-                   "of {} evaluations: iga seeds 1 and 2, pagmo sade and cmaes seed 1, each refined by COBYLA); the "
-                   "default planner with population 100, 200 generations and 2000 COBYLA evaluations over seeds 1..{}, "
-                   "its best refined by COBYLA ({} evaluations); and the previous entry of this file if its curve "
-                   "still passes. Infeasible: no run found a feasible curve; `argument` is a proof where one exists.",
-                   best_known_budget, 25 * best_known_budget, args.refresh_seeds, refine_evaluations)},
+                   "of {} evaluations: iga seeds 1 and 2, pagmo sade and cmaes seed 1, each refined by COBYLA; run where "
+                   "the file had no entry, or with --long-runs); the default planner with {} over seeds 1..{}, its "
+                   "best refined by COBYLA ({} evaluations); and the previous entry of this file if its curve still "
+                   "passes (so the file only improves). Infeasible: no run found a feasible curve; `argument` is a "
+                   "proof where one exists.",
+                   best_known_budget, 25 * best_known_budget, large_planner_text, args.refresh_seeds,
+                   refine_evaluations)},
       {"scenarios", scenarios}};
   write_file_atomic(out, result.dump(1) + "\n");
   int feasible = 0, proven = 0;

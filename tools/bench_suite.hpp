@@ -18,6 +18,8 @@ struct SuiteArgs {
   unsigned threads = 1;      ///< scenarios run side by side (bench default 1: clean times)
   std::string out;           ///< bench: JSON of every run
   bool refresh = false;      ///< compute and write the best-known file instead of benchmarking
+  /// refresh: also the long runs of best_known() where an entry exists (always where none does)
+  bool long_runs = false;
   bool quiet = false;
 };
 

@@ -152,14 +152,24 @@ Command add_bench(CLI::App& app) {
   CLI::Option* scenario = command->add_option("scenario", args->scenario, "Scenario file (YAML or JSON)");
   CLI::Option* dir = command->add_option("--suite", suite->dir, "Benchmark every *.yaml of this suite directory instead");
   scenario->excludes(dir);
-  command->add_option("--runs", args->runs, "Seeds per planner")->capture_default_str();
-  command->add_option("--pagmo-runs", args->pagmo_runs, "Seeds per pagmo optimiser and budget")->capture_default_str();
-  command->add_option("--seeds", suite->seeds, "--suite: seeds 1..N per scenario and solver")->capture_default_str();
-  command->add_option("--threads", suite->threads, "--suite: scenarios side by side (1 keeps times clean)")->capture_default_str();
+  command->add_option("--runs", args->runs, "Seeds per planner, <= 1000")->capture_default_str()->check(CLI::Range(1, 1000));
+  command->add_option("--pagmo-runs", args->pagmo_runs, "Seeds per pagmo optimiser and budget, <= 100")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 100));
+  command->add_option("--seeds", suite->seeds, "--suite: seeds 1..N per scenario and solver, <= 100")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 100));
+  command->add_option("--threads", suite->threads, "--suite: scenarios side by side (1 keeps times clean), <= 256")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 256));
   command->add_option("--best-known", suite->best_known, "--suite: best-known file (default DIR/best_known.json)");
   command->add_flag("--refresh-best-known", suite->refresh, "--suite: compute the best-known file instead");
-  command->add_option("--refresh-seeds", suite->refresh_seeds, "--refresh-best-known: default-planner seeds with a large budget")
-      ->capture_default_str();
+  command->add_flag("--long-runs", suite->long_runs,
+                    "--refresh-best-known: also best_known()'s long runs where an entry exists (always where none does)");
+  command->add_option("--refresh-seeds", suite->refresh_seeds,
+                      "--refresh-best-known: default-planner seeds with a large budget, <= 1000")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 1000));
   command->add_option("--out", args->out, "Write the figures as JSON to this file");
   command->add_flag("-q,--quiet", args->quiet, "No progress on stderr");
   return {command, [args, suite, dir] {
@@ -169,7 +179,6 @@ Command add_bench(CLI::App& app) {
             }
             suite->out = args->out;
             suite->quiet = args->quiet;
-            require_greater("--refresh-seeds", suite->refresh_seeds, 0.0);
             return run_bench_suite(*suite);
           }};
 }

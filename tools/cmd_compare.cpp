@@ -18,7 +18,7 @@
 #include <fmt/ranges.h>
 
 #include "cli.hpp"
-#include "plot.hpp"
+#include "outputs.hpp"
 #include "riskpath/compare.hpp"
 #include "riskpath/error.hpp"
 
@@ -63,17 +63,22 @@ class ProgressBar {
 };
 
 int run_compare(const CompareArgs& args) {
+  Outputs outputs({args.scenario}, args.quiet);
+  if (args.out.empty()) outputs.claim_stdout("--out");
+  else outputs.claim("--out", args.out);
+  outputs.claim("--markdown", args.markdown);
+  outputs.claim("--plot", args.plot, OutputKind::figure);
   Scenario scenario = load_scenario(args.scenario);
   CompareSettings settings;
   settings.algorithms = args.algorithms;
   settings.runs = args.runs;
   if (args.evaluations) {
-    if (*args.evaluations <= 0) throw_field_error("--evaluations", static_cast<double>(*args.evaluations), "must be > 0");
     settings.evaluations = *args.evaluations;
   }
   settings.threads = args.threads;
   settings.best_known_risk = args.best_known;
   const std::string name = std::filesystem::path(args.scenario).filename().string();
+  validate(settings, scenario);  // the caps, before the first line of progress
   log(args.quiet, fmt::format("{}: comparing {} algorithms, {} runs each, {} threads", name,
                               settings.algorithms.empty() ? comparison_algorithms().size() : settings.algorithms.size(),
                               settings.runs, settings.threads));
@@ -87,17 +92,10 @@ int run_compare(const CompareArgs& args) {
 
   const std::string json_text = comparison_to_json(scenario, comparison).dump(2) + "\n";
   const std::string table = comparison_markdown(comparison);
-  std::vector<std::pair<std::string, std::string>> files;
-  if (!args.out.empty()) files.emplace_back(args.out, json_text);
-  if (!args.markdown.empty()) files.emplace_back(args.markdown, table);
-  write_outputs(files, args.out.empty() ? json_text : std::string());
-  if (!args.plot.empty()) {
-    if (args.out.empty()) {
-      render_plot_text(json_text, args.plot, args.quiet);
-    } else {
-      render_plot(args.out, args.plot, args.quiet);
-    }
-  }
+  outputs.stage("--out", json_text);
+  if (outputs.has("--markdown")) outputs.stage("--markdown", table);
+  if (outputs.has("--plot")) outputs.stage_figure("--plot", json_text, name);
+  outputs.commit();
   log(args.quiet, "\n" + table);
   return exit_ok;
 }
@@ -111,16 +109,21 @@ Command add_compare(CLI::App& app) {
   command->add_option("--algorithms", args->algorithms,
                       fmt::format("Comma-separated list (default all: {})", fmt::join(comparison_algorithms(), ",")))
       ->delimiter(',');
-  command->add_option("--runs", args->runs, "Runs per algorithm, seeds 1..N")->capture_default_str();
+  command->add_option("--runs", args->runs, fmt::format("Runs per algorithm, seeds 1..N, N <= {}", max_compare_runs))
+      ->capture_default_str()
+      ->check(CLI::Range(1, max_compare_runs));
   command->add_option("--evaluations", args->evaluations,
-                      "Fitness evaluations per run (default: what the scenario's optimizer settings spend)");
+                      "Fitness evaluations per run (default: what the scenario's optimizer settings spend)")
+      ->check(CLI::Range(std::int64_t{1}, max_compare_evaluations));
   command->add_option("--threads", args->threads, "Worker threads (results do not depend on it)")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(CLI::Range(1u, max_threads));
   command->add_option("--out", args->out, "Write the comparison JSON to this file instead of stdout");
   command->add_option("--markdown", args->markdown, "Write the Markdown table to this file");
   command->add_option("--plot", args->plot, "Draw the comparison figure into this file (.png, .svg, .pdf)");
   command->add_option("--best-known", args->best_known,
-                      "Best-known risk to measure gaps against (skips the long runs that compute it)");
+                      "Best-known risk to measure gaps against (skips the long runs that compute it)")
+      ->check(positive_number());
   command->add_flag("-q,--quiet", args->quiet, "No progress or table on stderr (errors still go there)");
   return {command, [args] { return run_compare(*args); }};
 }

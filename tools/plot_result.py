@@ -100,7 +100,10 @@ def load_json(file):
     except OSError as e:
         raise InputError(f"{file}: cannot read: {e.strerror}") from None
     except (json.JSONDecodeError, UnicodeDecodeError) as e:
-        raise InputError(f"{file}: not valid JSON: {e}") from None
+        where = f" at line {e.lineno}, column {e.colno}" if isinstance(e, json.JSONDecodeError) else ""
+        reason = e.msg if isinstance(e, json.JSONDecodeError) else "not UTF-8 text"
+        raise InputError(f"{file}: not valid JSON ({reason}{where}); riskpath plot reads the JSON of plan, evaluate, "
+                         "compare or simulate") from None
     if not isinstance(data, dict):
         raise InputError(f"{file}: not a riskpath result or comparison (the JSON is not an object)")
     return data
@@ -574,23 +577,41 @@ def save_atomic(fig, out, fmt):
         raise
 
 
-def render(json_file, out, title):
+def save_in_place(fig, out, fmt):
+    """Writes into `out` as it is (the riskpath CLI's staged temporary file, renamed by the CLI)."""
+    try:
+        with open(out, "wb") as f:
+            fig.savefig(f, format=fmt, dpi=DPI, metadata={"Software": "riskpath"} if fmt == "png" else None)
+    except OSError as e:
+        raise InputError(f"{out}: cannot write: {e.strerror}") from None
+
+
+def render(json_file, out, title, in_place=False):
     fmt = output_format(out)
     plt, np = load_plotting()
     data = load_json(json_file)
     reader = Reader(data, Path(json_file).name)
+    try:
+        fig = build_figure(plt, np, data, reader, json_file, title)
+    except (KeyError, IndexError, TypeError, ValueError, AttributeError) as e:
+        # a damaged file the readers did not catch: name what is wrong, never a traceback
+        what = f"missing key {e}" if isinstance(e, KeyError) else f"{type(e).__name__}: {e}"
+        raise InputError(f"{reader.source}: not a complete riskpath result, comparison or trace ({what})") from None
+    (save_in_place if in_place else save_atomic)(fig, out, fmt)
+    plt.close(fig)
+
+
+def build_figure(plt, np, data, reader, json_file, title):
     if "algorithms" in data:
-        fig = comparison_figure(plt, read_comparison(reader, title), np)
+        return comparison_figure(plt, read_comparison(reader, title), np)
     elif "status" in data:
-        fig = result_figure(plt, read_result(reader, title or Path(json_file).name), np)
+        return result_figure(plt, read_result(reader, title or Path(json_file).name), np)
     elif "trace" in data:
         import plot_simulation  # the `riskpath simulate` sheet, beside this script
-        fig = plot_simulation.simulation_figure(plt, np, data, title or Path(json_file).name, InputError, reader.source)
+        return plot_simulation.simulation_figure(plt, np, data, title or Path(json_file).name, InputError, reader.source)
     else:
         raise InputError(f"{reader.source}: not a riskpath result (no 'status'), comparison (no 'algorithms') "
                          "or simulation (no 'trace')")
-    save_atomic(fig, out, fmt)
-    plt.close(fig)
 
 
 def main(argv=None):
@@ -598,10 +619,12 @@ def main(argv=None):
     parser.add_argument("json_file", help="result JSON (plan/evaluate) or comparison JSON (compare)")
     parser.add_argument("-o", "--out", help="figure file, .png, .svg or .pdf (default: JSON_FILE with .png)")
     parser.add_argument("--title", default="", help="name shown in the title (default: the scenario or file name)")
+    parser.add_argument("--in-place", action="store_true",
+                        help="write into --out as it is (the caller stages and renames it)")
     args = parser.parse_args(argv)
     out = Path(args.out) if args.out else Path(args.json_file).with_suffix(".png")
     try:
-        render(args.json_file, out, args.title)
+        render(args.json_file, out, args.title, args.in_place)
     except InputError as e:
         print(e, file=sys.stderr)
         return 1

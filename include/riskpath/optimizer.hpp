@@ -9,7 +9,7 @@
 namespace riskpath {
 
 /// Signed constraint margins of a candidate, each <= 0 where its limit holds.
-using Margins = std::array<double, 8>;
+using Margins = std::array<double, 5>;
 
 /// A candidate's objective and graded constraint violation (0 iff feasible).
 struct Score {
@@ -22,7 +22,7 @@ struct Score {
   /// Per-limit signed margins, each <= 0 inside its limit, for optimisers that follow several
   /// constraints (all 0 where a score function gives none). For the avoidance path: the curvature
   /// where the path turns left and where it turns right, heading and clearance, as shares of their
-  /// limits, and the four control-point gaps of Fit4 (min gap minus gap, as a share of x5 - x0).
+  /// limits, and Fit4's order (the least gap it needs minus the smallest gap, as a share of x5 - x0).
   Margins margins{};
   bool feasible() const { return violation == 0.0; }
 };
