@@ -248,8 +248,8 @@ static_assert(node_count % 2 == 0);
 /// the smoothstep's derivatives; b5, the smoothstep s and the weights at the risk nodes only;
 /// full_u, u at the risk nodes and the ends, ascending.
 struct Nodes {
-  std::array<double, node_count> u, s1, s2, share;
-  std::array<double, node_count> b4[5], b3[4];
+  std::array<double, node_count> u, s1, s2, s3, share;
+  std::array<double, node_count> b4[5], b3[4], b2[3];
   std::array<double, risk_nodes> b5[6], s, weight;
   std::array<double, risk_nodes + 2> full_u;
 };
@@ -274,8 +274,10 @@ const Nodes& nodes() {
       const double at = n.u[k], v = 1.0 - at;
       for (int i = 0; i <= 4; ++i) n.b4[i][k] = basis(4, i, at);
       for (int i = 0; i <= 3; ++i) n.b3[i][k] = basis(3, i, at);
+      for (int i = 0; i <= 2; ++i) n.b2[i][k] = basis(2, i, at);
       n.s1[k] = 30 * at * at * v * v;
       n.s2[k] = 60 * at * v * (1 - 2 * at);
+      n.s3[k] = 60 * (1 + at * (-6 + 6 * at));
       // The ladders' share on them and next to them: the first risk node is 8x farther from the end
       // than the last ladder node, and a spike between them may exceed both samples by over 1/0.8.
       const bool by_ladder = k <= first_risk || k + 1 >= first_risk + risk_nodes;
@@ -298,6 +300,7 @@ struct NodeInput {
   const double (&b)[6];
   const double (&d1)[5];
   const double (&d2)[4];
+  const double (&d3)[3];
   double h, h_m, scale, rx, ry, decay;
 };
 
@@ -307,6 +310,7 @@ struct NodeInput {
 struct Samples {
   double kappa[node_count], xd[node_count], speed[node_count];
   double signed_kappa[node_count];  // kappa with the sign of the curvature (> 0 turning left)
+  double rising[node_count];        // > 0 where |k| grows with u, < 0 where it falls
   double ratio[risk_nodes], dist2[risk_nodes], decayed[risk_nodes];
 };
 
@@ -319,6 +323,7 @@ struct Samples {
 void sample_nodes(const Nodes& n, const NodeInput& in, Samples& __restrict out) {
   const double a0 = in.d1[0], a1 = in.d1[1], a2 = in.d1[2], a3 = in.d1[3], a4 = in.d1[4];
   const double c0 = in.d2[0], c1 = in.d2[1], c2 = in.d2[2], c3 = in.d2[3];
+  const double e0 = in.d3[0], e1 = in.d3[1], e2 = in.d3[2];
   const double b0 = in.b[0], b1 = in.b[1], b2 = in.b[2], b3 = in.b[3], b4 = in.b[4], b5 = in.b[5];
   const double h = in.h, h_m = in.h_m, scale = in.scale, rx = in.rx, ry = in.ry, decay = in.decay;
   // |N| / D^(3/2), not N^2 / D^3: squaring a small N would underflow (fuzz_evaluate, issue #7).
@@ -332,6 +337,10 @@ void sample_nodes(const Nodes& n, const NodeInput& in, Samples& __restrict out) 
     const double q = std::abs(cross) / (speed2 * v);
     out.kappa[k] = speed2 > 0.0 ? q : (cross == 0.0 ? 0.0 : INFINITY);
     out.signed_kappa[k] = std::copysign(out.kappa[k], cross);
+    // |k|' has the sign of sign(N) (N' D - 3/2 N D'), N' = x' y''' - y' x''', D' = 2 (x' x'' + y' y'').
+    const double x3 = e0 * n.b2[0][k] + e1 * n.b2[1][k] + e2 * n.b2[2][k], y3 = h * n.s3[k];
+    const double slope = (x1 * y3 - y1 * x3) * speed2 - 3.0 * cross * (x1 * x2 + y1 * y2);
+    out.rising[k] = cross < 0.0 ? -slope : slope;
     out.xd[k] = x1, yd[k] = y1, out.speed[k] = v;
   }
   double exponent[risk_nodes];
@@ -373,11 +382,12 @@ Score PathScorer::score(const AvoidanceParams& p) const {
   const double b[6] = {x0 * to_unit, p.x1 * to_unit, p.x2 * to_unit, p.x3 * to_unit, p.x4 * to_unit, x5 * to_unit};
   const double d1[5] = {5 * (b[1] - b[0]), 5 * (b[2] - b[1]), 5 * (b[3] - b[2]), 5 * (b[4] - b[3]), 5 * (b[5] - b[4])};
   const double d2[4] = {4 * (d1[1] - d1[0]), 4 * (d1[2] - d1[1]), 4 * (d1[3] - d1[2]), 4 * (d1[4] - d1[3])};
+  const double d3[3] = {3 * (d2[1] - d2[0]), 3 * (d2[2] - d2[1]), 3 * (d2[3] - d2[2])};
   const double h = p.h * to_unit, rx = s_.risk.x, ry = s_.risk.y, k_max = unit_max_curvature_;
 
   const Nodes& n = nodes();
   Samples at;
-  sample_nodes(n, {b, d1, d2, h, p.h, scale, rx, ry, s_.decay}, at);
+  sample_nodes(n, {b, d1, d2, d3, h, p.h, scale, rx, ry, s_.decay}, at);
   const double *kappa = at.kappa, *xd = at.xd, *speed = at.speed;
   const double *ratio = at.ratio, *dist2 = at.dist2, *decayed = at.decayed;
   // The risk integral, the largest heading ratio and the smallest squared distance, on four
@@ -517,11 +527,18 @@ Score PathScorer::score(const AvoidanceParams& p) const {
       }
       k = std::max(k_left, k_right);
     };
+    // The sampled local maxima, and the nodes beside a maximum between two samples that neither
+    // shows as one (|k| rising at one node and falling at the next: a flat-topped curvature, as
+    // optimal paths have, hid a peak 0.45% past the limit), the larger sample of the two.
+    const double* rising = at.rising;
     std::size_t peaks[node_count], count = 0;
     for (std::size_t c = 0; c < candidates; ++c) {
       const std::size_t i = over[c];
+      const bool local_max = (i == 0 || kappa[i] >= kappa[i - 1]) && (i + 1 == node_count || kappa[i] >= kappa[i + 1]);
+      const bool peak_after = i + 1 < node_count && rising[i] > 0.0 && rising[i + 1] < 0.0 && kappa[i] >= kappa[i + 1];
+      const bool peak_before = i > 0 && rising[i - 1] > 0.0 && rising[i] < 0.0 && kappa[i] > kappa[i - 1];
       peaks[count] = i;
-      count += (i == 0 || kappa[i] >= kappa[i - 1]) && (i + 1 == node_count || kappa[i] >= kappa[i + 1]);  // local max
+      count += local_max || peak_after || peak_before;
     }
     refine_lobes(n.u, peaks, count, kappa, [signed_kappa](std::size_t i) { return signed_kappa[i] > 0.0; });
     // A backwards leg makes the curvature vary faster than the nodes resolve, and slows the curve

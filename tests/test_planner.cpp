@@ -131,5 +131,59 @@ TEST(PlannerTest, ANarrowCorridorIsInfeasibleWithReasons) {
   EXPECT_NE(r.reasons.front().find("min distance"), std::string::npos) << r.reasons.front();
 }
 
+/// The README's vehicle: wheelbase 3 m, 0.4 g, the default lateral_accel model, R_V 2.7 m, risk
+/// 10 m ahead on the global path, no corridor.
+PlanningProblem readme_vehicle(double speed_mps) {
+  PlanningProblem p;
+  p.risk = {{10, 0}, 1.0, 0.02};
+  p.vehicle.speed_mps = speed_mps;
+  return p;
+}
+
+TEST(PlannerTest, ReadmeVehiclePlansOnEverySeedUpTo575MetresPerSecond) {
+  // Regression (issue #12): the GA + COBYLA default planner said "no feasible path" on 5 of 40
+  // seeds at 4 m/s, 10 of 20 at 4.5, 16 of 20 at 5 and 20 of 20 at 5.5 m/s.
+  for (double speed = 3.5; speed <= 5.76; speed += 0.25) {
+    const PlanningProblem problem = readme_vehicle(speed);
+    const double k_max = max_curvature(problem.vehicle);
+    for (std::uint64_t seed = 1; seed <= 100; ++seed) {
+      OptimizerSettings s;
+      s.iga.seed = seed;
+      const PlanResult r = plan(problem, s);
+      ASSERT_EQ(r.status, PlanStatus::planned) << speed << " m/s, seed " << seed;
+      if (seed == 1) expect_within_limits(r, problem, k_max);
+    }
+  }
+}
+
+TEST(PlannerTest, Scenario1InA15MetreCorridorPlansOnEverySeed) {
+  // Regression (issue #12): seeds 8 and 22 said "no feasible path".
+  PlanningProblem problem = paper_problem({10, 0});
+  problem.corridor = Corridor{15.0, 15.0};
+  for (std::uint64_t seed = 1; seed <= 100; ++seed) {
+    OptimizerSettings s;
+    s.iga.seed = seed;
+    EXPECT_EQ(plan(problem, s).status, PlanStatus::planned) << "seed " << seed;
+  }
+}
+
+TEST(PlannerTest, InfeasibleResultIsTheClosestCandidateFound) {
+  // The README vehicle at 6 m/s: no optimiser here finds a path. The result is the candidate that
+  // misses the limits least, with its exact report: within 1% of the curvature limit and 2 cm of
+  // the clearance (0.45% and 1.3 cm measured), the near miss a user needs to see.
+  const PlanningProblem problem = readme_vehicle(6.0);
+  OptimizerSettings s;
+  const PlanResult r = plan(problem, s);
+  ASSERT_EQ(r.status, PlanStatus::infeasible);
+  ASSERT_FALSE(r.evaluation.violations.empty());
+  EXPECT_EQ(r.reasons.size(), r.evaluation.violations.size());
+  const PathMetrics& m = r.evaluation.metrics;
+  EXPECT_LT(m.max_curvature, 1.01 * max_curvature(problem.vehicle));
+  EXPECT_GT(m.min_distance_m, problem.vehicle.radius_m - 0.02);
+  EXPECT_LE(m.max_heading_rad, problem.vehicle.max_heading_rad);
+  for (const Violation& v : r.evaluation.violations)
+    EXPECT_TRUE(v.limit == "max_curvature" || v.limit == "min_distance") << v.describe();
+}
+
 }  // namespace
 }  // namespace riskpath

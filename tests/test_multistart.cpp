@@ -1,0 +1,76 @@
+// The generic multistart optimiser (successive-halving COBYLA): converges on a constrained problem
+// with a known optimum, is deterministic, and validates its parameters.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "riskpath/error.hpp"
+#include "riskpath/multistart.hpp"
+
+namespace riskpath {
+namespace {
+
+// Minimise |x - (3, 3, 3)|^2 subject to |x| <= 1 on [-2, 2]^3: the optimum is (3, 3, 3)/|(3,3,3)|
+// scaled to the unit sphere, x* = (1, 1, 1)/sqrt(3), with objective (3 - 1/sqrt(3))^2 * 3.
+Score sphere_problem(const std::vector<double>& x) {
+  double f = 0.0, r2 = 0.0;
+  for (double v : x) f += (v - 3.0) * (v - 3.0), r2 += v * v;
+  Score s;
+  s.objective = f;
+  s.margins[0] = std::sqrt(r2) - 1.0;
+  s.violation = std::max(0.0, s.margins[0]);
+  s.margin = s.margins[0];
+  return s;
+}
+
+const Bounds box{{-2, -2, -2}, {2, 2, 2}};
+const std::vector<std::vector<double>> starts = {{-1.5, 1.0, 0.5}, {1.9, -1.9, 0.0}, {0.0, 0.0, -1.0}, {0.3, 0.3, 0.3}};
+
+TEST(MultistartTest, ConvergesToTheConstrainedOptimum) {
+  MultistartParams p;
+  p.first_step = 0.5;
+  p.polish_step = 0.05;
+  const OptimizerResult r = run_multistart(sphere_problem, box, starts, p);
+  ASSERT_TRUE(r.best_score.feasible());
+  const double expected = 3.0 * std::pow(3.0 - 1.0 / std::sqrt(3.0), 2);
+  EXPECT_NEAR(r.best_score.objective, expected, 1e-6);
+  for (double v : r.best) EXPECT_NEAR(v, 1.0 / std::sqrt(3.0), 1e-4);
+  // Rounds: 4 starts, then 2, then 1, then the polish.
+  EXPECT_EQ(r.history.size(), 4u);
+  EXPECT_EQ(r.generations, 3);
+}
+
+TEST(MultistartTest, SameStartsSameResult) {
+  MultistartParams p;
+  p.first_step = 0.5;
+  const OptimizerResult a = run_multistart(sphere_problem, box, starts, p);
+  const OptimizerResult b = run_multistart(sphere_problem, box, starts, p);
+  EXPECT_EQ(a.best, b.best);
+  EXPECT_EQ(a.evaluations, b.evaluations);
+}
+
+TEST(MultistartTest, BadParametersNameTheField) {
+  const auto expect_error = [](MultistartParams p, const std::string& field) {
+    try {
+      run_multistart(sphere_problem, box, starts, p);
+      FAIL() << "no error for " << field;
+    } catch (const Error& e) {
+      EXPECT_NE(std::string(e.what()).find(field), std::string::npos) << e.what();
+    }
+  };
+  MultistartParams p;
+  p.first_evaluations = 5;
+  expect_error(p, "optimizer.local_evaluations");
+  p = {};
+  p.growth = 0.5;
+  expect_error(p, "optimizer.local_growth");
+  p = {};
+  p.polish_restarts = 0;
+  expect_error(p, "optimizer.polish_restarts");
+  EXPECT_THROW(run_multistart(sphere_problem, box, {}, MultistartParams{}), Error);
+}
+
+}  // namespace
+}  // namespace riskpath
