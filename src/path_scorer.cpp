@@ -527,18 +527,26 @@ Score PathScorer::score(const AvoidanceParams& p) const {
       }
       k = std::max(k_left, k_right);
     };
-    // The sampled local maxima, and the nodes beside a maximum between two samples that neither
-    // shows as one (|k| rising at one node and falling at the next: a flat-topped curvature, as
-    // optimal paths have, hid a peak 0.45% past the limit), the larger sample of the two.
+    // The sampled local maxima above their share of the limit, and beside each maximum between two
+    // samples that neither shows as one (|k| rising at one node and falling at the next, either
+    // sample above half the limit) the node with the larger sample: a flat-topped curvature, as
+    // optimal paths have, hid a peak 0.15% past the limit, and the 8x gap between the first
+    // ladder node and the first risk node one 30% above both samples.
     const double* rising = at.rising;
     std::size_t peaks[node_count], count = 0;
+    bool is_peak[node_count] = {};
     for (std::size_t c = 0; c < candidates; ++c) {
       const std::size_t i = over[c];
-      const bool local_max = (i == 0 || kappa[i] >= kappa[i - 1]) && (i + 1 == node_count || kappa[i] >= kappa[i + 1]);
-      const bool peak_after = i + 1 < node_count && rising[i] > 0.0 && rising[i + 1] < 0.0 && kappa[i] >= kappa[i + 1];
-      const bool peak_before = i > 0 && rising[i - 1] > 0.0 && rising[i] < 0.0 && kappa[i] > kappa[i - 1];
+      is_peak[i] = (i == 0 || kappa[i] >= kappa[i - 1]) && (i + 1 == node_count || kappa[i] >= kappa[i + 1]);
       peaks[count] = i;
-      count += local_max || peak_after || peak_before;
+      count += is_peak[i];
+    }
+    for (std::size_t i = 0; i + 1 < node_count; ++i) {
+      if (!(rising[i] > 0.0 && rising[i + 1] < 0.0) || is_peak[i] || is_peak[i + 1]) continue;
+      const std::size_t larger = kappa[i] >= kappa[i + 1] ? i : i + 1;
+      if (!(kappa[larger] > ladder_refine_share * k_max)) continue;
+      is_peak[larger] = true;
+      peaks[count++] = larger;
     }
     refine_lobes(n.u, peaks, count, kappa, [signed_kappa](std::size_t i) { return signed_kappa[i] > 0.0; });
     // A backwards leg makes the curvature vary faster than the nodes resolve, and slows the curve
