@@ -16,6 +16,7 @@ import math
 import os
 import sys
 import tempfile
+import textwrap
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -27,6 +28,13 @@ LIMIT_STYLE = {"color": "tab:red", "linestyle": "--", "linewidth": 1.2}
 BROKEN_STYLE = {"color": "red", "s": 40, "linewidths": 1.5, "zorder": 6}
 BROKEN_MARKERS = {"curvature": "x", "heading": "+", "distance": "1"}
 PATH_COLOR = "tab:blue"
+# Comparison: one colour per optimiser (13 in all; tab10 without its grey, which the global path
+# uses, then black, navy, magenta, ochre), and line styles so that overlapping paths stay apart;
+# the look-alikes (blue/navy, pink/magenta, brown/olive/ochre) differ in line style too.
+ALGORITHM_COLORS = ["tab:blue", "tab:orange", "tab:green", "tab:red", "tab:purple", "tab:brown", "tab:pink",
+                    "tab:olive", "tab:cyan", "black", "navy", "#e7298a", "#a6761d"]
+ALGORITHM_LINESTYLES = ["-", "--", "-."]
+NOTE_WIDTH_CHARS = 52  # notes under the comparison's key, wrapped to the panel
 
 
 class InputError(Exception):
@@ -243,6 +251,7 @@ class Algorithm:
     risks: list  # feasible runs only
     runs: int
     feasible_share: float
+    within_limits_share: object  # ref32 only (its "feasible" means collision-free); None for the others
     median: object  # number or None
     median_path: object  # list of [x, y] or None
 
@@ -265,7 +274,9 @@ def read_comparison(r, title):
         runs = entry.get("runs", "list")
         risks = [entry.child(run, f"runs[{j}]").get("risk", optional=True) for j, run in enumerate(runs)]
         algorithms.append(Algorithm(entry.get("name", "string"), [x for x in risks if x is not None], len(runs),
-                                    entry.get("summary.feasible_share"), entry.get("summary.median", optional=True),
+                                    entry.get("summary.feasible_share"),
+                                    entry.get("summary.within_limits_share", optional=True),
+                                    entry.get("summary.median", optional=True),
                                     entry.points("median_path", optional=True)))
     if not algorithms:
         raise InputError(f"{r.source}: 'algorithms' is empty")
@@ -321,7 +332,8 @@ def draw_global_path(ax, view, x_start, x_end, np):
     ax.plot(gx, gy, color="dimgray", linestyle="-.", linewidth=1.3, zorder=2, label="global path")
 
 
-def finish_plan_axes(ax, view, extent, title, legend_below=False):
+def finish_plan_axes(ax, view, extent, title, legend="best"):
+    """Limits, labels, title; `legend` "best" (inside), "below" (under the axes) or None (drawn elsewhere)."""
     ax.set_xlim(extent[0], extent[1])
     ax.set_ylim(extent[2], extent[3])
     ax.set_aspect("equal", adjustable="datalim")
@@ -329,9 +341,9 @@ def finish_plan_axes(ax, view, extent, title, legend_below=False):
     ax.set_ylabel(view.ylabel)
     ax.set_title(f"{title}\n{view.note}", fontsize=10)
     ax.grid(True, alpha=0.3)
-    if legend_below:
+    if legend == "below":
         ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.07), ncol=2, fontsize=8)
-    else:
+    elif legend == "best":
         ax.legend(loc="best", fontsize=8, framealpha=0.85)
 
 
@@ -358,7 +370,7 @@ def draw_result_plan(ax, fig, result, legend_below, np):
                 va="center", fontsize=12, color="darkred", bbox={"facecolor": "white", "alpha": 0.85})
     else:
         draw_path(ax, path, f, view, centre, np)
-    finish_plan_axes(ax, view, extent, "Plan view, to scale", legend_below)
+    finish_plan_axes(ax, view, extent, "Plan view, to scale", "below" if legend_below else "best")
 
 
 def draw_path(ax, path, f, view, centre, np):
@@ -481,12 +493,21 @@ def result_figure(plt, result, np):
     return fig
 
 
+def algorithm_styles(count):
+    """A (colour, line style) per optimiser: 13 distinct colours, line styles cycling so that
+    neighbours differ where paths overlap (and pairs stay distinct past 13)."""
+    return [(ALGORITHM_COLORS[i % len(ALGORITHM_COLORS)], ALGORITHM_LINESTYLES[i % len(ALGORITHM_LINESTYLES)])
+            for i in range(count)]
+
+
 def comparison_figure(plt, comparison, np):
-    """Top: every optimiser's median-run path on one plan view; bottom: risk of every feasible run."""
+    """Left: every optimiser's median-run path on one plan view (top) and the risk of every feasible
+    run (bottom); right: the key to both, and notes (how the best known was found)."""
     c, f, view = comparison, comparison.field, comparison.view
     fig = plt.figure(figsize=FIGURE_SIZE_IN, dpi=DPI, layout="constrained")
-    grid = fig.add_gridspec(2, 1, height_ratios=[1.2, 1.0])
-    plan, box = fig.add_subplot(grid[0]), fig.add_subplot(grid[1])
+    grid = fig.add_gridspec(2, 2, width_ratios=[2.3, 1.0], height_ratios=[1.0, 1.15])
+    plan, box, key = fig.add_subplot(grid[0, 0]), fig.add_subplot(grid[1, 0]), fig.add_subplot(grid[:, 1])
+    styles = algorithm_styles(len(c.algorithms))
     x_end = 2.0 * f.x
     points = list(zip(*view.apply([0.0, x_end], [0.0, 0.0], np)))
     for a in c.algorithms:
@@ -495,42 +516,121 @@ def comparison_figure(plt, comparison, np):
     extent = plan_extent(points, (*view.apply(f.x, f.y, np), f.radius), pad=0.1 * x_end + 1.0)
     draw_field(plan, fig, f, view, extent, np)
     draw_global_path(plan, view, 0.0, x_end, np)
-    colors = plt.rcParams["axes.prop_cycle"].by_key()["color"]
-    for i, a in enumerate(c.algorithms):
+    for a, (color, linestyle) in zip(c.algorithms, styles):
+        label = f"{a.name}  {a.median:.4f}" if a.median is not None else f"{a.name}  no feasible run"
         if a.median_path:
             px, py = view.apply([p[0] for p in a.median_path], [p[1] for p in a.median_path], np)
-            plan.plot(px, py, color=colors[i % len(colors)], linewidth=2.0, zorder=4,
-                      label=f"{a.name}: median run, risk {a.median:.4f}" if a.median is not None else a.name)
-    finish_plan_axes(plan, view, extent, "Median-run path of each optimiser")
-    draw_risk_boxes(box, c, colors, np)
+            plan.plot(px, py, color=color, linestyle=linestyle, linewidth=1.6, zorder=4, label=label)
+        else:  # still in the key, so that colours match the box plot
+            plan.plot([], [], color=color, linestyle=linestyle, linewidth=1.6, label=label)
+    finish_plan_axes(plan, view, extent, "Median-run path of each optimiser (to scale)", legend=None)
+    draw_risk_boxes(box, c, styles, np)
+    draw_comparison_key(key, plan, box, c)
     fig.suptitle(f"{c.title}: {len(c.algorithms)} optimisers, {c.runs:g} runs each, "
                  f"{c.budget:g} evaluations per run", fontsize=11)
     return fig
 
 
-def draw_risk_boxes(ax, c, colors, np):
-    """Box plot of each optimiser's feasible-run risks with the runs as jittered points."""
+def draw_risk_boxes(ax, c, styles, np):
+    """Horizontal box plot of each optimiser's feasible-run risks, the runs as jittered points, first
+    optimiser on top; names (feasible runs / runs) on the y axis; the best known dashed, with the gap
+    to it on the top axis."""
     rng = np.random.default_rng(0)
-    for i, a in enumerate(c.algorithms, start=1):
-        color = colors[(i - 1) % len(colors)]
+    rows = range(len(c.algorithms), 0, -1)
+    for row, a, (color, _) in zip(rows, c.algorithms, styles):
         if not a.risks:
-            ax.text(i, 0.5, "no feasible run", transform=ax.get_xaxis_transform(), ha="center", color="darkred")
+            ax.text(0.5, row, "no feasible run", transform=ax.get_yaxis_transform(), va="center", ha="center",
+                    fontsize=8, color="darkred")
             continue
-        ax.boxplot([a.risks], positions=[i], widths=0.5, showfliers=False,
-                   medianprops={"color": color, "linewidth": 2})
-        ax.scatter(i + rng.uniform(-0.15, 0.15, len(a.risks)), a.risks, s=14, color=color, alpha=0.7, zorder=3)
-    ax.set_xticks(range(1, len(c.algorithms) + 1))
-    ax.set_xticklabels([f"{a.name}\n{a.feasible_share * 100:.0f}% feasible ({len(a.risks)} of {a.runs})"
-                        for a in c.algorithms])
-    ax.set_xlim(0.4, len(c.algorithms) + 0.6)
+        line = {"color": color, "linewidth": 1.2}
+        ax.boxplot([a.risks], positions=[row], vert=False, widths=0.6, showfliers=False, boxprops=line,
+                   whiskerprops=line, capprops=line, medianprops={"color": color, "linewidth": 2.4})
+        ax.scatter(a.risks, row + rng.uniform(-0.18, 0.18, len(a.risks)), s=12, color=color, alpha=0.75, zorder=3)
+    ax.set_yticks(list(rows))
+    ax.set_yticklabels([f"{a.name}{'*' if a.within_limits_share is not None else ''} ({len(a.risks)}/{a.runs})"
+                        for a in c.algorithms], fontsize=9)
+    ax.set_ylim(0.4, len(c.algorithms) + 0.6)
     if c.best_known is not None:
-        risk, method = c.best_known
-        ax.axhline(risk, color="black", linestyle="--", linewidth=1.0,
-                   label=f"best known {risk:.4f}" + (f" ({method})" if method else ""))
-        ax.legend(loc="best", fontsize=8)
-    ax.set_ylabel("risk of a feasible run (lower is better)")
-    ax.set_title("Risk per optimiser (infeasible runs excluded)", fontsize=10)
-    ax.grid(True, axis="y", alpha=0.3)
+        best = c.best_known[0]
+        ax.axvline(best, color="black", linestyle="--", linewidth=1.0, zorder=2, label=f"best known {best:.4f}")
+        gap = ax.secondary_xaxis("top", functions=(lambda r: (r / best - 1.0) * 100.0,
+                                                    lambda g: best * (1.0 + g / 100.0)))
+        gap.set_xlabel("gap to the best known (%)", fontsize=9)
+    ax.set_xlabel("risk of a feasible run (lower is better)")
+    ax.set_title("Risk per optimiser (feasible runs / runs; infeasible runs excluded)", fontsize=10)
+    ax.grid(True, axis="x", alpha=0.3)
+
+
+def draw_comparison_key(ax, plan, box, c):
+    """The legend of the plan view and the box plot on its own panel (the optimisers first, as in the
+    box plot), then the notes below it."""
+    ax.axis("off")
+    handles, labels = plan.get_legend_handles_labels()
+    best_handles, best_labels = box.get_legend_handles_labels()
+    optimisers = len(c.algorithms)
+    ax.legend(handles[-optimisers:] + best_handles + handles[:-optimisers],
+              labels[-optimisers:] + best_labels + labels[:-optimisers], loc="upper left", bbox_to_anchor=(0.0, 1.0),
+              borderaxespad=0.0, fontsize=8.5, handlelength=2.6, frameon=False, alignment="left",
+              title="optimiser, risk of its median run", title_fontsize=9)
+    notes = [f"{a.name}*: feasible means collision-free, its own criterion; {a.within_limits_share * 100:.0f}% "
+             "of its runs also keep the curvature and heading limits" for a in c.algorithms
+             if a.within_limits_share is not None]
+    if c.best_known is not None and c.best_known[1]:
+        notes.append(f"best known: {c.best_known[1]}")
+    ax.text(0.0, 0.0, "\n\n".join(textwrap.fill(note, NOTE_WIDTH_CHARS) for note in notes), transform=ax.transAxes,
+            ha="left", va="bottom", fontsize=7, color="dimgray", linespacing=1.3)
+
+
+# ------------------------------------------------------------------------------------- report
+
+
+def layout_report(fig):
+    """What the figure shows where, for tests: its size, and per axes (child axes such as the gap
+    axis included) its box, whether its frame is drawn, the tick labels drawn and the legend entries
+    with their colours. Boxes are [x0, y0, x1, y1] in pixels of the figure, origin bottom left."""
+    from matplotlib.colors import to_hex
+    fig.canvas.draw()
+    renderer = fig.canvas.get_renderer()
+
+    def box(artist):
+        extent = artist.get_window_extent(renderer)
+        return [round(v, 1) for v in (extent.x0, extent.y0, extent.x1, extent.y1)]
+
+    def drawn_tick_labels(axis):
+        low, high = sorted(axis.get_view_interval())
+        tolerance = 1e-9 * max(1.0, abs(high - low))
+        return [label for tick in axis.get_major_ticks() if low - tolerance <= tick.get_loc() <= high + tolerance
+                for label in (tick.label1, tick.label2) if label.get_visible() and label.get_text()]
+
+    def colour(handle):  # a line's colour, else a patch's edge (the keep-out circle has no face)
+        return to_hex(handle.get_color() if hasattr(handle, "get_color") else handle.get_edgecolor())
+
+    def legend(ax):
+        found = ax.get_legend()
+        if found is None:
+            return None
+        return {"box": box(found), "entries": [
+            {"label": text.get_text(), "color": colour(handle),
+             "linestyle": handle.get_linestyle() if hasattr(handle, "get_linestyle") else None}
+            for text, handle in zip(found.get_texts(), found.legendHandles)]}
+
+    def describe(ax):
+        return {"title": ax.get_title() if hasattr(ax, "get_title") else "", "box": box(ax), "frame": ax.axison,
+                "tick_labels": [{"text": label.get_text(), "box": box(label)}
+                                for axis in (ax.xaxis, ax.yaxis) for label in drawn_tick_labels(axis)],
+                "legend": legend(ax)}
+
+    every_axes = [child for ax in fig.axes for child in [ax, *ax.child_axes]]
+    width, height = fig.canvas.get_width_height()
+    return {"size_px": [width, height], "axes": [describe(ax) for ax in every_axes]}
+
+
+def write_report(fig, file):
+    try:
+        with open(file, "w", encoding="utf-8") as f:
+            json.dump(layout_report(fig), f, indent=1, ensure_ascii=False)
+    except OSError as e:
+        raise InputError(f"{file}: cannot write: {e.strerror}") from None
 
 
 # ----------------------------------------------------------------------------------------- main
@@ -586,7 +686,7 @@ def save_in_place(fig, out, fmt):
         raise InputError(f"{out}: cannot write: {e.strerror}") from None
 
 
-def render(json_file, out, title, in_place=False):
+def render(json_file, out, title, in_place=False, report=None):
     fmt = output_format(out)
     plt, np = load_plotting()
     data = load_json(json_file)
@@ -598,6 +698,8 @@ def render(json_file, out, title, in_place=False):
         what = f"missing key {e}" if isinstance(e, KeyError) else f"{type(e).__name__}: {e}"
         raise InputError(f"{reader.source}: not a complete riskpath result, comparison or trace ({what})") from None
     (save_in_place if in_place else save_atomic)(fig, out, fmt)
+    if report:
+        write_report(fig, report)
     plt.close(fig)
 
 
@@ -621,10 +723,13 @@ def main(argv=None):
     parser.add_argument("--title", default="", help="name shown in the title (default: the scenario or file name)")
     parser.add_argument("--in-place", action="store_true",
                         help="write into --out as it is (the caller stages and renames it)")
+    parser.add_argument("--report", metavar="FILE",
+                        help="also write the figure's layout (axes, tick labels, legend entries and colours, in "
+                             "pixels) as JSON to FILE, for tests")
     args = parser.parse_args(argv)
     out = Path(args.out) if args.out else Path(args.json_file).with_suffix(".png")
     try:
-        render(args.json_file, out, args.title, args.in_place)
+        render(args.json_file, out, args.title, args.in_place, args.report)
     except InputError as e:
         print(e, file=sys.stderr)
         return 1
