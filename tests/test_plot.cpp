@@ -10,6 +10,9 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
+#include <ostream>
+#include <set>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -188,6 +191,91 @@ TEST_F(PlotTest, PlotsTheComparisonSample) {
                                       quoted(dir_ / "compare.png")));
   EXPECT_EQ(run.exit_code, 0) << run.err;
   expect_figure(dir_ / "compare.png");
+}
+
+/// A box [x0, y0, x1, y1] (pixels) of a --report layout.
+struct Box {
+  double x0, y0, x1, y1;
+  explicit Box(const json& b) : x0(b.at(0)), y0(b.at(1)), x1(b.at(2)), y1(b.at(3)) {}
+  /// They share more than half a pixel each way (touching is not overlapping).
+  bool overlaps(const Box& o) const {
+    return std::min(x1, o.x1) - std::max(x0, o.x0) > 0.5 && std::min(y1, o.y1) - std::max(y0, o.y0) > 0.5;
+  }
+  bool inside(const Box& o) const { return x0 >= o.x0 - 0.5 && y0 >= o.y0 - 0.5 && x1 <= o.x1 + 0.5 && y1 <= o.y1 + 0.5; }
+};
+std::ostream& operator<<(std::ostream& out, const Box& b) {
+  return out << fmt::format("[{}, {}, {}, {}]", b.x0, b.y0, b.x1, b.y1);
+}
+
+// Issue #13: with every algorithm the comparison figure was unreadable (a 300-character best-known
+// text as a legend entry, the legend over the plan view, 13 optimisers on a 10-colour cycle, the box
+// plot's names overlapping); the 3-optimiser sample did not show it. The fixture is real output:
+// `riskpath compare examples/paper-scenario-1.yaml --runs 5 --evaluations 2000 --out FILE`.
+// plot_result.py --report gives the layout as drawn, checked here.
+TEST_F(PlotTest, ComparisonOfEveryAlgorithmIsReadable) {
+  const std::string fixture = "tests/data/plot-compare-all-algorithms.json";
+  const json comparison = json::parse(read_text(fs::path(RISKPATH_SOURCE_DIR) / fixture));
+  std::vector<std::string> names;
+  for (const json& a : comparison.at("algorithms")) names.push_back(a.at("name"));
+  ASSERT_EQ(names.size(), 13u);
+  const std::string command = fmt::format("/usr/bin/python3 {} {} -o {} --report {} 2>{}", source("tools/plot_result.py"),
+                                          source(fixture), quoted(dir_ / "compare.png"), quoted(dir_ / "layout.json"),
+                                          quoted(dir_ / "err"));
+  ASSERT_EQ(std::system(command.c_str()), 0) << read_text(dir_ / "err");
+  expect_figure(dir_ / "compare.png");
+  const json layout = json::parse(read_text(dir_ / "layout.json"));
+  ASSERT_EQ(layout.at("size_px"), json::array({1200, 900}));
+  const Box figure(json::array({0, 0, 1200, 900}));
+
+  std::vector<json> entries;  // every legend entry of the figure
+  std::vector<Box> framed;    // the boxes of the axes drawn with a frame: plots, colour bar
+  for (const json& ax : layout.at("axes")) {
+    if (ax.at("frame")) framed.emplace_back(ax.at("box"));
+  }
+  for (const json& ax : layout.at("axes")) {
+    const Box panel(ax.at("box"));
+    const json& ticks = ax.at("tick_labels");
+    for (std::size_t i = 0; i < ticks.size(); ++i) {
+      const Box tick(ticks[i].at("box"));
+      EXPECT_TRUE(tick.inside(figure)) << ticks[i];
+      for (std::size_t j = i + 1; j < ticks.size(); ++j) {
+        EXPECT_FALSE(tick.overlaps(Box(ticks[j].at("box")))) << ticks[i] << " and " << ticks[j];
+      }
+    }
+    if (ax.at("legend").is_null()) continue;
+    const Box legend(ax.at("legend").at("box"));
+    EXPECT_TRUE(legend.inside(figure)) << legend;
+    EXPECT_FALSE(ax.at("frame")) << "a legend inside a plot: " << ax.at("title");
+    EXPECT_TRUE(legend.inside(panel)) << "the legend " << legend << " runs out of its panel " << panel;
+    for (const Box& plot : framed) EXPECT_FALSE(legend.overlaps(plot)) << legend << " covers " << plot;
+    for (const json& entry : ax.at("legend").at("entries")) entries.push_back(entry);
+  }
+
+  std::set<std::string> colours;
+  for (const std::string& name : names) {
+    std::vector<json> own;
+    std::copy_if(entries.begin(), entries.end(), std::back_inserter(own), [&](const json& e) {
+      return e.at("label").get<std::string>().rfind(name + " ", 0) == 0;
+    });
+    ASSERT_EQ(own.size(), 1u) << name;
+    colours.insert(own[0].at("color").get<std::string>());
+  }
+  EXPECT_EQ(colours.size(), names.size()) << "two optimisers share a colour";
+  for (const json& entry : entries) EXPECT_LE(entry.at("label").get<std::string>().size(), 40u) << entry;
+  EXPECT_TRUE(std::any_of(entries.begin(), entries.end(), [](const json& e) {
+    return e.at("label").get<std::string>().rfind("best known 19.6598", 0) == 0;
+  }));
+
+  // the box plot names every optimiser on its axis
+  std::vector<std::string> ticks;
+  for (const json& ax : layout.at("axes")) {
+    for (const json& tick : ax.at("tick_labels")) ticks.push_back(tick.at("text"));
+  }
+  for (const std::string& name : names) {
+    EXPECT_TRUE(std::any_of(ticks.begin(), ticks.end(), [&](const std::string& t) {
+      return t.rfind(name + " (", 0) == 0 || t.rfind(name + "* (", 0) == 0;
+    })) << name;
+  }
 }
 
 TEST_F(PlotTest, MissingKeyIsOneLineErrorAndWritesNothing) {
