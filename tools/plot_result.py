@@ -250,7 +250,6 @@ class Algorithm:
     name: str
     risks: list  # feasible runs only
     runs: int
-    feasible_share: float
     within_limits_share: object  # ref32 only (its "feasible" means collision-free); None for the others
     median: object  # number or None
     median_path: object  # list of [x, y] or None
@@ -274,7 +273,6 @@ def read_comparison(r, title):
         runs = entry.get("runs", "list")
         risks = [entry.child(run, f"runs[{j}]").get("risk", optional=True) for j, run in enumerate(runs)]
         algorithms.append(Algorithm(entry.get("name", "string"), [x for x in risks if x is not None], len(runs),
-                                    entry.get("summary.feasible_share"),
                                     entry.get("summary.within_limits_share", optional=True),
                                     entry.get("summary.median", optional=True),
                                     entry.points("median_path", optional=True)))
@@ -609,10 +607,11 @@ def layout_report(fig):
         found = ax.get_legend()
         if found is None:
             return None
+        handles = getattr(found, "legend_handles", None) or found.legendHandles  # the name since matplotlib 3.7
         return {"box": box(found), "entries": [
             {"label": text.get_text(), "color": colour(handle),
              "linestyle": handle.get_linestyle() if hasattr(handle, "get_linestyle") else None}
-            for text, handle in zip(found.get_texts(), found.legendHandles)]}
+            for text, handle in zip(found.get_texts(), handles)]}
 
     def describe(ax):
         return {"title": ax.get_title() if hasattr(ax, "get_title") else "", "box": box(ax), "frame": ax.axison,
