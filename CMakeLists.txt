@@ -50,6 +50,7 @@ add_library(riskpath_lib
   src/iga.cpp
   src/local_refine.cpp
   src/multistart.cpp
+  src/cpu_limit.cpp
   src/planner.cpp
   src/geo.cpp
   src/scenario.cpp

@@ -8,6 +8,7 @@
 
 #include <nlopt.h>
 
+#include "detail/cpu_limit.hpp"
 #include "riskpath/error.hpp"
 
 namespace riskpath {
@@ -29,7 +30,12 @@ struct Search {
   double worst_objective;  // stands in for the objective where the score has none (out of order)
   std::vector<double> last_x;
   Score last;
+  nlopt_opt opt = nullptr;
 };
+
+// A COBYLA run may spin inside its step without evaluating (detail/cpu_limit.hpp): it gets this
+// much CPU time, far beyond what its evaluations need (~1.5 us each here).
+double cpu_limit_ms(int max_evaluations) { return 20.0 + 0.1 * max_evaluations; }
 
 // COBYLA asks for the objective, then the constraints, at the same point: score it once.
 const Score& score_at(Search& search, unsigned n, const double* x) {
@@ -42,7 +48,9 @@ const Score& score_at(Search& search, unsigned n, const double* x) {
 }
 
 double objective(unsigned n, const double* x, double*, void* data) {
+  const detail::CallbackScope scope;
   auto& search = *static_cast<Search*>(data);
+  if (detail::CallbackScope::expired()) nlopt_force_stop(search.opt);
   const Score& s = score_at(search, n, x);
   if (better(s, search.result->best_score)) {
     search.result->best = search.last_x;
@@ -53,8 +61,21 @@ double objective(unsigned n, const double* x, double*, void* data) {
 
 // One constraint per margin: each margin is smooth where the maximum of them is not.
 void constraints(unsigned m, double* c, unsigned n, const double* x, double*, void* data) {
+  const detail::CallbackScope scope;
   const Score& s = score_at(*static_cast<Search*>(data), n, x);
   std::copy(s.margins.begin(), s.margins.begin() + m, c);
+}
+
+struct Run {
+  nlopt_opt opt;
+  double* x;
+  double value;
+  nlopt_result status;
+};
+
+void optimize(void* data) {  // no destructors here: run_with_cpu_limit may jump out of it
+  auto& run = *static_cast<Run*>(data);
+  run.status = nlopt_optimize(run.opt, run.x, &run.value);
 }
 
 }  // namespace
@@ -70,6 +91,7 @@ OptimizerResult refine_locally(const ScoreFunction& score, const Bounds& bounds,
   const auto n = static_cast<unsigned>(bounds.dimension());
   // NLopt's C interface: one callback for all the margins, no vector copies per call.
   const std::unique_ptr<nlopt_opt_s, decltype(&nlopt_destroy)> opt(nlopt_create(NLOPT_LN_COBYLA, n), nlopt_destroy);
+  search.opt = opt.get();
   nlopt_set_lower_bounds(opt.get(), bounds.lower.data());
   nlopt_set_upper_bounds(opt.get(), bounds.upper.data());
   nlopt_set_min_objective(opt.get(), objective, &search);
@@ -82,10 +104,11 @@ OptimizerResult refine_locally(const ScoreFunction& score, const Bounds& bounds,
   nlopt_set_initial_step(opt.get(), step.data());
   if (params.max_time_ms > 0.0) nlopt_set_maxtime(opt.get(), params.max_time_ms / 1000.0);
   std::vector<double> x = start;
-  double value = 0.0;
-  // Roundoff-limited or forced stops keep the best point seen.
-  const nlopt_result status = nlopt_optimize(opt.get(), x.data(), &value);
-  result.converged = status == NLOPT_XTOL_REACHED || status == NLOPT_FTOL_REACHED || status == NLOPT_SUCCESS;
+  // Roundoff-limited, forced or abandoned runs keep the best point seen.
+  Run run{opt.get(), x.data(), 0.0, NLOPT_FAILURE};
+  const bool finished = detail::run_with_cpu_limit(cpu_limit_ms(params.max_evaluations), optimize, &run);
+  const nlopt_result status = run.status;
+  result.converged = finished && (status == NLOPT_XTOL_REACHED || status == NLOPT_FTOL_REACHED || status == NLOPT_SUCCESS);
   return result;
 }
 

@@ -1,7 +1,7 @@
 #pragma once
 // Local searches from several starts with successive halving: every start gets a short COBYLA run,
 // the better half of them goes on with more evaluations and a smaller first step, until one is
-// left, which is polished by a few restarted runs. A generic optimiser over a box of genes; where
+// left, which is polished by a few restarted runs if it is feasible. A generic optimiser over a box of genes; where
 // the starts come from is the caller's choice.
 
 #include <vector>
