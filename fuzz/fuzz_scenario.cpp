@@ -9,29 +9,21 @@
 #include <cstdio>
 #include <string_view>
 
+#include "fuzz_support.hpp"
 #include "riskpath/error.hpp"
 #include "riskpath/planner.hpp"
 #include "riskpath/scenario.hpp"
 
 namespace {
 
-void require(bool ok, const char* what) {
-  if (!ok) {
-    std::fprintf(stderr, "fuzz_scenario: %s\n", what);
-    std::abort();
-  }
-}
+void require(bool ok, const char* what) { fuzz::require(ok, "fuzz_scenario", what); }
 
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  const std::string_view text(reinterpret_cast<const char*>(data), size);
-  riskpath::Scenario s;
-  try {
-    s = riskpath::parse_scenario(text, "<fuzz>");
-  } catch (const riskpath::Error&) {
-    return 0;  // the one documented failure
-  }
+  const std::optional<riskpath::Scenario> parsed = fuzz::parse(data, size);
+  if (!parsed) return 0;  // the one documented failure
+  const riskpath::Scenario& s = *parsed;
   const riskpath::PlanningProblem& p = s.problem;
   for (double v : {p.risk.position.x, p.risk.position.y, p.risk.peak, p.risk.decay, p.vehicle.wheelbase_m,
                    p.vehicle.speed_mps, p.vehicle.radius_m, p.vehicle.max_heading_rad, p.vehicle.max_lateral_accel_mps2})

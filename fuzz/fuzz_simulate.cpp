@@ -12,6 +12,7 @@
 #include <cstdlib>
 #include <string_view>
 
+#include "fuzz_support.hpp"
 #include "riskpath/error.hpp"
 #include "riskpath/scenario.hpp"
 #include "riskpath/simulation.hpp"
@@ -19,29 +20,25 @@
 
 namespace {
 
-void require(bool ok, const char* what) {
-  if (!ok) {
-    std::fprintf(stderr, "fuzz_simulate: %s\n", what);
-    std::abort();
-  }
-}
+void require(bool ok, const char* what) { fuzz::require(ok, "fuzz_simulate", what); }
 
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  const std::string_view text(reinterpret_cast<const char*>(data), size);
-  riskpath::Scenario s;
-  try {
-    s = riskpath::parse_scenario(text, "<fuzz>");
-  } catch (const riskpath::Error&) {
-    return 0;  // the one documented failure
-  }
+  std::optional<riskpath::Scenario> parsed = fuzz::parse(data, size);
+  if (!parsed) return 0;  // the one documented failure
+  riskpath::Scenario& s = *parsed;
   require(s.risk_updates.size() <= riskpath::max_risk_updates, "more risk updates than the cap");
   require(s.simulation.duration_s / s.simulation.dt_s <= riskpath::max_simulation_steps, "more steps than the cap");
   riskpath::OptimizerSettings& o = s.optimizer;
-  o.fast.population = o.iga.population = 8;
-  o.fast.generations = o.iga.generations = 4;
-  o.fast.local.max_evaluations = 20;
+  // Small budgets: the loop is under test, not the optimiser.
+  o.iga.population = 8;
+  o.iga.generations = 4;
+  o.fast.samples = 16;
+  o.fast.starts = 2;
+  o.fast.local.first_evaluations = 10;
+  o.fast.local.polish_evaluations = 10;
+  o.fast.escalation_evaluations = 0;
   o.time_budget_ms = 0.0;
   riskpath::SimulationResult result;
   try {

@@ -14,10 +14,10 @@
 namespace riskpath {
 
 void validate(const LocalRefineParams& p) {
-  require_greater("optimizer.local_evaluations", p.max_evaluations, 0.0);
-  if (p.max_evaluations > 1000000) throw_field_error("optimizer.local_evaluations", p.max_evaluations, "must be <= 1000000");
-  require_greater("optimizer.local_step_m", p.initial_step, 0.0);
-  require_greater("optimizer.local_xtol_rel", p.xtol_rel, 0.0);
+  require_greater("local_refine.max_evaluations", p.max_evaluations, 0.0);
+  if (p.max_evaluations > 1000000) throw_field_error("local_refine.max_evaluations", p.max_evaluations, "must be <= 1000000");
+  require_greater("local_refine.initial_step", p.initial_step, 0.0);
+  require_greater("local_refine.xtol_rel", p.xtol_rel, 0.0);
   require_at_least("optimizer.time_budget_ms", p.max_time_ms, 0.0);
   if (p.max_time_ms > 1e9) throw_field_error("optimizer.time_budget_ms", p.max_time_ms, "must be <= 1e9");
 }

@@ -13,4 +13,4 @@ vehicle:
   speed_mps: 4.0
   radius_m: 2.7
   curvature_model: paper
-optimizer: {population: 100, local_radius_m: 0.2, seed: 1}
+optimizer: {algorithm: iga, population: 100, local_radius_m: 0.2, seed: 1}

@@ -14,4 +14,4 @@ vehicle:
   radius_m: 2.41
   curvature_model: paper
   max_steer_deg: 50
-optimizer: {local_radius_m: 0.1}
+optimizer: {algorithm: iga, local_radius_m: 0.1}
