@@ -106,11 +106,13 @@ struct Sample {
 /// Halton points of the unit cube, shifted by a seeded random offset (mod 1), mapped onto genes
 /// that keep Fit4's order: x2 = x0 + t1 (x5 - x0), x1 = x0 + t0 (x2 - x0), x3 = x0 + t2 (x5 - x0),
 /// x4 = x3 + t3 (x5 - x3), h across the corridor, or across its left half where the problem is its
-/// own mirror image (a path and its mirror have the same risk and limits).
+/// own mirror image (a path and its mirror have the same risk and limits). In a given corridor,
+/// every 8th point has h on the corridor's edge nearer to it: where the corridor is tight the best
+/// paths run along it, in a sliver that points inside it seldom hit.
 class Sampler {
  public:
-  Sampler(const Bounds& bounds, bool mirror_symmetric, std::uint64_t seed)
-      : bounds_(bounds), h_lower_(mirror_symmetric ? 0.0 : bounds.lower[4]) {
+  Sampler(const Bounds& bounds, bool mirror_symmetric, bool corridor, std::uint64_t seed)
+      : bounds_(bounds), h_lower_(mirror_symmetric ? 0.0 : bounds.lower[4]), corridor_(corridor) {
     detail::Random random(seed);
     for (double& s : shift_) s = random.uniform();
   }
@@ -124,33 +126,36 @@ class Sampler {
     }
     const double x0 = bounds_.lower[0], x5 = bounds_.upper[0];
     const double x2 = x0 + s.unit[1] * (x5 - x0), x3 = x0 + s.unit[2] * (x5 - x0);
-    s.genes = {x0 + s.unit[0] * (x2 - x0), x2, x3, x3 + s.unit[3] * (x5 - x3),
-               h_lower_ + s.unit[4] * (bounds_.upper[4] - h_lower_)};
+    double h = h_lower_ + s.unit[4] * (bounds_.upper[4] - h_lower_);
+    if (corridor_ && index % 8 == 7) h = s.unit[4] >= 0.5 || h_lower_ == 0.0 ? bounds_.upper[4] : h_lower_;
+    s.genes = {x0 + s.unit[0] * (x2 - x0), x2, x3, x3 + s.unit[3] * (x5 - x3), h};
     return s;
   }
 
  private:
   const Bounds& bounds_;
   double h_lower_;
+  bool corridor_;
   std::array<double, 5> shift_{};
 };
 
 /// The best `count` samples (Deb's rule), at least `spacing` apart in the unit cube from each
-/// other and from `taken`, half of them from each side of the risk (h >= 0 and h < 0) where both
-/// sides are sampled; `samples` comes back sorted.
-std::vector<std::vector<double>> distinct_best(std::vector<Sample>& samples, std::size_t count,
-                                               std::vector<std::array<double, 5>>& taken) {
+/// other and from `taken`, half of them from each side of the risk (h > 0 and h < 0) where the
+/// corridor has room on both (a path with h = 0 counts to the side that has room); `samples`
+/// comes back sorted.
+std::vector<std::vector<double>> distinct_best(std::vector<Sample>& samples, std::size_t count, bool left_room,
+                                               bool right_room, std::vector<std::array<double, 5>>& taken) {
   constexpr double spacing = 0.15;
   std::stable_sort(samples.begin(), samples.end(), [](const Sample& a, const Sample& b) { return better(a.score, b.score); });
-  const bool both_sides = std::any_of(samples.begin(), samples.end(), [](const Sample& s) { return s.genes[4] < 0.0; });
+  const bool both_sides = left_room && right_room;
   std::vector<std::vector<double>> starts;
   for (const bool left : {true, false}) {
-    if (!left && !both_sides) break;
+    if ((left && !left_room) || (!left && !right_room)) continue;
     const std::size_t quota = both_sides ? (left ? (count + 1) / 2 : count / 2) : count;
     std::size_t chosen = 0;
     for (const Sample& s : samples) {
       if (chosen == quota) break;
-      if ((s.genes[4] >= 0.0) != left) continue;
+      if (both_sides && (s.genes[4] >= 0.0) != left) continue;
       const bool apart = std::all_of(taken.begin(), taken.end(), [&](const std::array<double, 5>& t) {
         double d2 = 0.0;
         for (std::size_t k = 0; k < 5; ++k) d2 += (s.unit[k] - t[k]) * (s.unit[k] - t[k]);
@@ -184,22 +189,25 @@ OptimizerResult run_fast(const PlanningProblem& problem, const ScoreFunction& sc
   MultistartParams local = fast.local;
   local.first_step = fast.local_step_share * span;
   local.polish_step = fast.polish_step_share * span;
-  const Sampler sampler(bounds, mirror_symmetric(problem), settings.iga.seed);
+  const bool symmetric = mirror_symmetric(problem);
+  const Sampler sampler(bounds, symmetric, problem.corridor.has_value(), settings.iga.seed);
+  const bool left_room = bounds.upper[4] > 0.0, right_room = !symmetric && bounds.lower[4] < 0.0;
 
   OptimizerResult result;
   std::vector<Sample> samples;
   std::vector<std::array<double, 5>> taken;
   std::uint64_t sampled = 0;
-  std::size_t want_samples = static_cast<std::size_t>(fast.samples), want_starts = static_cast<std::size_t>(fast.starts);
-  const double normal = fast_evaluation_count(fast);
+  FastParams round = fast;  // this round's samples (in all), starts and first-round evaluations
   while (true) {
-    for (; sampled < want_samples; ++sampled) {
+    for (; sampled < static_cast<std::uint64_t>(round.samples); ++sampled) {
       Sample s = sampler(sampled);
       s.score = counted(s.genes);
       samples.push_back(std::move(s));
     }
-    const std::vector<std::vector<double>> starts = distinct_best(samples, want_starts, taken);
+    const std::vector<std::vector<double>> starts =
+        distinct_best(samples, static_cast<std::size_t>(round.starts), left_room, right_room, taken);
     if (!starts.empty()) {
+      local.first_evaluations = round.local.first_evaluations;
       local.max_time_ms = remaining_ms(settings, start);
       const OptimizerResult run = run_multistart(counted, bounds, starts, local);
       result.history.insert(result.history.end(), run.history.begin(), run.history.end());
@@ -211,10 +219,12 @@ OptimizerResult run_fast(const PlanningProblem& problem, const ScoreFunction& sc
       }
     }
     if (result.best_score.feasible() || !result.converged) break;
-    // The next round would spend about 8x the samples and 2x the searches of this one.
-    want_samples *= 8, want_starts *= 2;
-    const double next = static_cast<double>(want_samples - want_samples / 8) + 2.0 * want_starts / fast.starts * (normal - fast.samples);
-    if (static_cast<double>(used) - normal + next > fast.escalation_evaluations) break;
+    // Escalation: 8x the samples, 2x the starts, each with 2x the evaluations (a thin feasible
+    // sliver needs more steps to reach), within what is left of the escalation budget.
+    const int sampled_before = round.samples;
+    round.samples *= 8, round.starts *= 2, round.local.first_evaluations *= 2;
+    const double next = fast_evaluation_count(round) - sampled_before;
+    if (static_cast<double>(used) - fast_evaluation_count(fast) + next > fast.escalation_evaluations) break;
   }
   result.evaluations = used;
   if (result.best.empty()) {  // every sample taken, none left to start from: the best sample
