@@ -1,6 +1,7 @@
 #include "riskpath/scenario.hpp"
 
 #include <fmt/format.h>
+#include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
@@ -13,6 +14,7 @@
 #include <iterator>
 #include <limits>
 #include <span>
+#include <sstream>
 #include <numbers>
 #include <string>
 #include <system_error>
@@ -413,24 +415,47 @@ void reject_tags(const YAML::Node& node, const std::string& path) {
   }
 }
 
+/// Counts the documents a parse meets, and where the second one starts.
+class DocumentCounter : public YAML::EventHandler {
+ public:
+  int documents = 0;
+  YAML::Mark second;
+  void OnDocumentStart(const YAML::Mark& mark) override {
+    if (++documents == 2) second = mark;
+  }
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnAlias(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t, const std::string&) override {}
+  void OnSequenceStart(const YAML::Mark&, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {}
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark&, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {}
+  void OnMapEnd() override {}
+};
+
 /// The one YAML document of `text`: a second one (after `---`, or anything after a JSON object)
-/// is an error, and so is any tag.
+/// is an error, and so is any tag. The second document is looked for by two steps of yaml-cpp's
+/// parser, not by YAML::LoadAll, which loops for ever on some inputs (fuzz_scenario found one).
 YAML::Node load_yaml(std::string_view text) {
-  std::vector<YAML::Node> documents;
+  const std::string source(text);
+  YAML::Node root;
+  DocumentCounter counter;
   try {
-    documents = YAML::LoadAll(std::string(text));
+    root = YAML::Load(source);
+    std::istringstream in(source);
+    YAML::Parser parser(in);
+    if (parser.HandleNextDocument(counter)) parser.HandleNextDocument(counter);
   } catch (const YAML::Exception& e) {
     throw Error(fmt::format("YAML syntax error at line {}, column {}: {}", e.mark.line + 1, e.mark.column + 1, e.msg));
   }
-  if (documents.empty()) return YAML::Node();
-  if (documents.size() > 1) {
-    const YAML::Mark mark = documents[1].Mark();
+  if (counter.documents > 1) {
     throw Error(fmt::format("more than one document: text after the scenario{} (a scenario is one YAML document or one "
                             "JSON object)",
-                            mark.is_null() ? std::string() : fmt::format(" at line {}", mark.line + 1)));
+                            counter.second.is_null() ? std::string() : fmt::format(" at line {}", counter.second.line + 1)));
   }
-  reject_tags(documents[0], "");
-  return documents[0];
+  if (!root.IsDefined() || root.IsNull()) return YAML::Node();
+  reject_tags(root, "");
+  return root;
 }
 
 Scenario read_scenario(std::string_view text) {

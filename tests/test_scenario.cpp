@@ -410,6 +410,12 @@ TEST(ScenarioTest, NotAScenario) {
   expect_error("\"a\\nb\": 1\n", {"unknown key"});  // a key with a newline still gives one line
 }
 
+TEST(ScenarioTest, TextOnWhichYamlLoadAllLoopsIsRefused) {
+  // Regression (fuzz_scenario, fuzz/corpus/scenario/regression-loadall-loops.yaml): yaml-cpp 0.7's
+  // LoadAll never returned on this text, a byte-order mark, a directive and a second document.
+  expect_error("\xef\xbb\xbf%.2\n---\n [!0, 0]\n,..\n-um\n", {"more than one document"});
+}
+
 TEST(ScenarioTest, RiskBehindTheStartIsRejected) {
   expect_error(edit(minimal, "position: [10, 0]", "position: [-5, 0]"), {"risk"});
   expect_error(edit(minimal, "position: [10, 0]", "position: [0, 8]"), {"risk"});  // abreast
