@@ -482,10 +482,11 @@ Score PathScorer::score(const AvoidanceParams& p) const {
   // refine share of the limit.
   const double* signed_kappa = at.signed_kappa;
   double k_left = 0.0, k_right = 0.0;
-  std::size_t over[node_count], candidates = 0;
+  std::size_t over[node_count], candidates = 0, half[node_count], halves = 0;
   for (std::size_t i = 0; i < node_count; ++i) {
     k_left = std::max(k_left, signed_kappa[i]), k_right = std::max(k_right, -signed_kappa[i]);
     over[candidates] = i, candidates += kappa[i] > n.share[i] * k_max;
+    half[halves] = i, halves += kappa[i] > ladder_refine_share * k_max;
   }
   double k = std::max(k_left, k_right);
   // An interior local minimum of x' far below its largest value: the curve slows inside. (Small
@@ -541,12 +542,16 @@ Score PathScorer::score(const AvoidanceParams& p) const {
       peaks[count] = i;
       count += is_peak[i];
     }
-    for (std::size_t i = 0; i + 1 < node_count; ++i) {
-      if (!(rising[i] > 0.0 && rising[i + 1] < 0.0) || is_peak[i] || is_peak[i + 1]) continue;
+    const auto between = [&](std::size_t i) {  // the interval from node i to node i + 1
+      if (!(rising[i] > 0.0 && rising[i + 1] < 0.0) || is_peak[i] || is_peak[i + 1]) return;
       const std::size_t larger = kappa[i] >= kappa[i + 1] ? i : i + 1;
-      if (!(kappa[larger] > ladder_refine_share * k_max)) continue;
       is_peak[larger] = true;
       peaks[count++] = larger;
+    };
+    for (std::size_t h = 0; h < halves; ++h) {  // each interval with a sample above half the limit, once
+      const std::size_t i = half[h];
+      if (i > 0 && !(kappa[i - 1] > ladder_refine_share * k_max)) between(i - 1);
+      if (i + 1 < node_count) between(i);
     }
     refine_lobes(n.u, peaks, count, kappa, [signed_kappa](std::size_t i) { return signed_kappa[i] > 0.0; });
     // A backwards leg makes the curvature vary faster than the nodes resolve, and slows the curve
