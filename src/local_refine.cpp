@@ -34,8 +34,8 @@ struct Search {
 };
 
 // A COBYLA run may spin inside its step without evaluating (detail/cpu_limit.hpp): it gets this
-// much CPU time, far beyond what its evaluations need (~1.5 us each here).
-double cpu_limit_ms(int max_evaluations) { return 20.0 + 0.1 * max_evaluations; }
+// much CPU time, 13x what its evaluations need (~1.5 us each here, with the scorer).
+double cpu_limit_ms(int max_evaluations) { return 2.0 + 0.02 * max_evaluations; }
 
 // COBYLA asks for the objective, then the constraints, at the same point: score it once.
 const Score& score_at(Search& search, unsigned n, const double* x) {

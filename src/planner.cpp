@@ -219,10 +219,11 @@ OptimizerResult run_fast(const PlanningProblem& problem, const ScoreFunction& sc
       }
     }
     if (result.best_score.feasible() || !result.converged) break;
-    // Escalation: 8x the samples, 2x the starts, each with 2x the evaluations (a thin feasible
-    // sliver needs more steps to reach), within what is left of the escalation budget.
+    // Escalation: 4x the samples and 2x the starts a round, each start with twice the normal
+    // evaluations (a thin feasible sliver takes more steps to reach), within what is left of the
+    // escalation budget.
     const int sampled_before = round.samples;
-    round.samples *= 8, round.starts *= 2, round.local.first_evaluations *= 2;
+    round.samples *= 4, round.starts *= 2, round.local.first_evaluations = 2 * fast.local.first_evaluations;
     const double next = fast_evaluation_count(round) - sampled_before;
     if (static_cast<double>(used) - fast_evaluation_count(fast) + next > fast.escalation_evaluations) break;
   }

@@ -31,8 +31,9 @@ struct FastParams {
   /// Rounds, growth, polish (its steps in gene units are set from the shares above).
   MultistartParams local;
   /// Further evaluations spent looking for any feasible path before "no feasible path", in rounds
-  /// of 8x more samples and 2x more starts, [0, 1e7]; default 12000 (one such round).
-  int escalation_evaluations = 12000;
+  /// of 4x the samples and 2x the starts, each start with twice the evaluations, [0, 1e7];
+  /// default 15000 (two such rounds).
+  int escalation_evaluations = 15000;
 };
 
 /// Evaluations the default planner spends without escalation or back-off: the samples, the
