@@ -395,9 +395,21 @@ SimulationSettings read_simulation(const YAML::Node& node) {
   return s;
 }
 
+/// How far reject_tags walks: a scenario nests a few levels and holds a few hundred nodes, while
+/// aliases can make a document cyclic (`&a [*a]`: fuzz_scenario overflowed the stack) or
+/// exponentially large (a "billion laughs").
+constexpr int max_yaml_depth = 64;
+constexpr long max_yaml_nodes = 100000;
+
 /// Throws Error naming the key path of the first node that carries a YAML tag (`!!str 4.0`,
 /// `!!python/object/apply:...`): tags would change what a value means, and riskpath reads none.
-void reject_tags(const YAML::Node& node, const std::string& path) {
+/// Also throws where the document nests deeper than max_yaml_depth or, aliases expanded, holds
+/// more than max_yaml_nodes nodes.
+void reject_tags(const YAML::Node& node, const std::string& path, int depth, long& nodes) {
+  if (depth > max_yaml_depth || ++nodes > max_yaml_nodes) {
+    throw Error(fmt::format("{}: the document nests deeper than {} levels or holds more than {} nodes (aliases "
+                            "expanded)", path.empty() ? "the top level" : path, max_yaml_depth, max_yaml_nodes));
+  }
   const std::string& tag = node.Tag();
   if (!tag.empty() && tag != "?" && tag != "!") {
     throw Error(fmt::format("{}: YAML tags are not read (found '{}'); write the plain value",
@@ -407,11 +419,11 @@ void reject_tags(const YAML::Node& node, const std::string& path) {
     for (const auto& entry : node) {
       const std::string key = entry.first.IsScalar() ? entry.first.Scalar() : std::string("?");
       const std::string field = path.empty() ? echo(key) : fmt::format("{}.{}", path, echo(key));
-      reject_tags(entry.first, field);
-      reject_tags(entry.second, field);
+      reject_tags(entry.first, field, depth + 1, nodes);
+      reject_tags(entry.second, field, depth + 1, nodes);
     }
   } else if (node.IsSequence()) {
-    for (std::size_t i = 0; i < node.size(); ++i) reject_tags(node[i], fmt::format("{}[{}]", path, i));
+    for (std::size_t i = 0; i < node.size(); ++i) reject_tags(node[i], fmt::format("{}[{}]", path, i), depth + 1, nodes);
   }
 }
 
@@ -454,7 +466,8 @@ YAML::Node load_yaml(std::string_view text) {
                             counter.second.is_null() ? std::string() : fmt::format(" at line {}", counter.second.line + 1)));
   }
   if (!root.IsDefined() || root.IsNull()) return YAML::Node();
-  reject_tags(root, "");
+  long nodes = 0;
+  reject_tags(root, "", 0, nodes);
   return root;
 }
 

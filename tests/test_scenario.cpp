@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <fmt/format.h>
+
 #include <cmath>
 #include <filesystem>
 #include <initializer_list>
@@ -414,6 +416,19 @@ TEST(ScenarioTest, TextOnWhichYamlLoadAllLoopsIsRefused) {
   // Regression (fuzz_scenario, fuzz/corpus/scenario/regression-loadall-loops.yaml): yaml-cpp 0.7's
   // LoadAll never returned on this text, a byte-order mark, a directive and a second document.
   expect_error("\xef\xbb\xbf%.2\n---\n [!0, 0]\n,..\n-um\n", {"more than one document"});
+}
+
+TEST(ScenarioTest, CyclicAliasesAndAliasBombsAreRefused) {
+  // Regression (fuzz_scenario, fuzz/corpus/scenario/regression-cyclic-alias.yaml): an alias inside
+  // its own anchor made the tag check recurse until the stack overflowed.
+  expect_error("start: &a [0, 0ition: *a, ]\n", {"nests deeper than 64 levels"});
+  // Nine aliases of nine aliases, seven levels: 9^7 nodes once expanded.
+  std::string bomb = "a: &a [x, x, x, x, x, x, x, x, x]\n";
+  for (char c = 'b'; c <= 'g'; ++c) {
+    const std::string prev = std::string("*") + static_cast<char>(c - 1);
+    bomb += fmt::format("{0}: &{0} [{1}, {1}, {1}, {1}, {1}, {1}, {1}, {1}, {1}]\n", c, prev);
+  }
+  expect_error(bomb, {"holds more than 100000 nodes"});
 }
 
 TEST(ScenarioTest, RiskBehindTheStartIsRejected) {
