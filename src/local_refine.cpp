@@ -34,8 +34,10 @@ struct Search {
 };
 
 // A COBYLA run may spin inside its step without evaluating (detail/cpu_limit.hpp): it gets this
-// much CPU time, 13x what its evaluations need (~1.5 us each here, with the scorer).
-double cpu_limit_ms(int max_evaluations) { return 2.0 + 0.02 * max_evaluations; }
+// much CPU time, 30-200x what its evaluations need (~1.5 us each here, with the scorer), so that the
+// limit only ever fires inside the loop it guards, never in a normal run (an abandoned normal run
+// could be inside NLopt's malloc: a 13x margin deadlocked an ASan build on its allocator lock).
+double cpu_limit_ms(int max_evaluations) { return 10.0 + 0.05 * max_evaluations; }
 
 // COBYLA asks for the objective, then the constraints, at the same point: score it once.
 const Score& score_at(Search& search, unsigned n, const double* x) {
