@@ -256,7 +256,7 @@ PlanningProblem tightened(const PlanningProblem& problem, const PlanningProblem&
 
 /// Where the exact report rejects what the fast score passed (a limit broken between the scorer's
 /// samples), polishes again against limits tightened by the excess, up to four times, until the
-/// exact report accepts. Returns whether it did.
+/// exact report accepts. Returns whether it did; `result` changes only then (and its evaluation count).
 bool back_off(const PlanningProblem& problem, const Fitness& fitness, const OptimizerSettings& settings,
               PlanResult& result) {
   PlanningProblem tight = problem;
@@ -325,7 +325,7 @@ PlanResult plan(const PlanningProblem& problem, const OptimizerSettings& setting
   }
   if (!result.evaluation.feasible() && result.optimizer.best_score.feasible() && settings.algorithm == Algorithm::fast) {
     result.params = first_params, result.evaluation = first;
-    if (!back_off(problem, fitness, settings, result)) result.params = first_params, result.evaluation = first;
+    back_off(problem, fitness, settings, result);  // changes the result only where it succeeds
   }
   result.runtime_ms = elapsed_ms(start);
   result.converged = result.optimizer.converged;
