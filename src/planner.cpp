@@ -256,7 +256,9 @@ PlanningProblem tightened(const PlanningProblem& problem, const PlanningProblem&
 
 /// Where the exact report rejects what the fast score passed (a limit broken between the scorer's
 /// samples), polishes again against limits tightened by the excess, up to four times, until the
-/// exact report accepts. Returns whether it did; `result` changes only then (and its evaluation count).
+/// exact report accepts. Each round tightens by the first excess again, so the margin grows
+/// geometrically (tightening by each round's own, smaller, excess left one suite scenario without
+/// a path). Returns whether it did; `result` changes only then (and its evaluation count).
 bool back_off(const PlanningProblem& problem, const Fitness& fitness, const OptimizerSettings& settings,
               PlanResult& result) {
   PlanningProblem tight = problem;
