@@ -56,6 +56,7 @@ add_library(riskpath_lib
   src/model/problem.cpp
   src/model/fitness.cpp
   src/model/path_scorer.cpp
+  src/model/infeasibility.cpp
   src/plan/settings.cpp
   src/plan/budget.cpp
   # the ref. [32] baseline and the comparison's settings: no pagmo (fuzz_compare checks them)

@@ -11,7 +11,8 @@
 //    distance > R_V; the control points ordered and h within the corridor; the reported exact
 //    extrema agree with the samples (never less extreme than them); the risk agrees with an
 //    independent composite Simpson integral within 1e-6 relative; every metric finite;
-//  - infeasible: at least one reason, and violations in the evaluation;
+//  - infeasible: at least one reason, violations in the evaluation, and the argument of
+//    infeasibility_argument where it proves one; planned: no such argument (a proof it contradicts);
 //  - both: the result JSON (plan_to_json) holds no null (a NaN or infinity) and no non-finite
 //    number; a plan takes less than 10 s; 1 in 50 is planned twice and must be bit-identical.
 
@@ -33,6 +34,7 @@
 #include "detail/random.hpp"
 #include "riskpath/geometry/avoidance_path.hpp"
 #include "riskpath/error.hpp"
+#include "riskpath/model/infeasibility.hpp"
 #include "riskpath/plan/planner.hpp"
 #include "riskpath/io/result_io.hpp"
 #include "riskpath/io/scenario.hpp"
@@ -140,9 +142,11 @@ std::vector<std::string> check_plan(const Scenario& sc, const PlanResult& r) {
   if (r.status == PlanStatus::infeasible) {
     if (r.reasons.empty()) bad.push_back("infeasible without reasons");
     if (r.evaluation.violations.empty()) bad.push_back("infeasible, yet the evaluation has no violations");
+    if (r.argument != infeasibility_argument(p).value_or("")) bad.push_back("infeasible, its argument not the problem's");
   } else {
     const PathMetrics& m = r.evaluation.metrics;
     if (!r.reasons.empty()) bad.push_back("planned, with reasons");
+    if (const auto argument = infeasibility_argument(p)) bad.push_back("planned, yet the argument proves it infeasible: " + *argument);
     for (double x : {m.risk, m.length_m, m.travel_time_s, m.max_curvature, m.max_lateral_accel_mps2, m.max_heading_rad,
                      m.min_distance_m})
       if (!std::isfinite(x)) bad.push_back("planned, with a non-finite metric");

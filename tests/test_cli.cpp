@@ -237,7 +237,12 @@ TEST_F(CliTest, InfeasiblePlanExitsTwoWithoutAPath) {
   EXPECT_TRUE(clearance_reported);
   const std::vector<std::string> lines = run.err_lines();
   ASSERT_EQ(lines.size(), 1u) << run.err;
-  EXPECT_EQ(lines[0].rfind("riskpath: no feasible path; the closest candidate found misses by: ", 0), 0u) << lines[0];
+  // No h within the corridor clears the circle: the planner says so, proven, with the numbers.
+  const std::string argument = result.at("argument");
+  EXPECT_EQ(argument.rfind("proven: P5 = (x_risk, h) lies on every path", 0), 0u) << argument;
+  EXPECT_NE(argument.find("every h the corridor allows, [-0.5, 0.5] m, is inside it"), std::string::npos) << argument;
+  EXPECT_EQ(lines[0].rfind("riskpath: no feasible path (" + argument + "); the closest candidate found misses by: ", 0), 0u)
+      << lines[0];
   EXPECT_NE(lines[0].find(" m short)"), std::string::npos) << lines[0];
   EXPECT_NE(lines[0].find("--csv"), std::string::npos) << lines[0];
   EXPECT_FALSE(fs::exists(csv));

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "riskpath/plan/budget.hpp"
 #include "riskpath/plan/planner.hpp"
 
 namespace riskpath {
@@ -120,17 +121,6 @@ TEST(PlannerTest, TimeBudgetReturnsTheBestFeasiblePathInTime) {
   EXPECT_TRUE(plan(problem, s).converged);
 }
 
-TEST(PlannerTest, ANarrowCorridorIsInfeasibleWithReasons) {
-  PlanningProblem problem = paper_problem({10, 0});
-  problem.corridor = Corridor{0.5, 0.5};  // cannot clear the 2.7 m circle
-  OptimizerSettings s;
-  s.iga.generations = 30;
-  const PlanResult r = plan(problem, s);
-  EXPECT_EQ(r.status, PlanStatus::infeasible);
-  ASSERT_FALSE(r.reasons.empty());
-  EXPECT_NE(r.reasons.front().find("min distance"), std::string::npos) << r.reasons.front();
-}
-
 /// The README's vehicle: wheelbase 3 m, 0.4 g, the default lateral_accel model, R_V 2.7 m, risk
 /// 10 m ahead on the global path, no corridor.
 PlanningProblem readme_vehicle(double speed_mps) {
@@ -167,6 +157,21 @@ TEST(PlannerTest, Scenario1InA15MetreCorridorPlansOnEverySeed) {
   }
 }
 
+TEST(PlannerTest, AProvenInfeasibleProblemSkipsTheEscalationAndSaysWhy) {
+  // Within a 0.5 m corridor no h clears the 2.7 m circle at x = 10: the argument proves it, and
+  // the normal budget alone finds the closest candidate (at most 0.5 m from the centre).
+  PlanningProblem problem = paper_problem({10, 0});
+  problem.corridor = Corridor{0.5, 0.5};
+  const OptimizerSettings s;
+  const PlanResult r = plan(problem, s);
+  ASSERT_EQ(r.status, PlanStatus::infeasible);
+  EXPECT_EQ(r.argument.rfind("proven: ", 0), 0u) << r.argument;
+  EXPECT_LE(static_cast<double>(r.optimizer.evaluations), fast_evaluation_count(s.fast));
+  EXPECT_GT(r.evaluation.metrics.min_distance_m, 0.45);
+  ASSERT_FALSE(r.reasons.empty());
+  EXPECT_NE(r.reasons.front().find("min distance"), std::string::npos) << r.reasons.front();
+}
+
 TEST(PlannerTest, InfeasibleResultIsTheClosestCandidateFound) {
   // The README vehicle at 6 m/s: no optimiser here finds a path. The result is the candidate that
   // misses the limits least, with its exact report: within 1% of the curvature limit and 2 cm of
@@ -183,6 +188,9 @@ TEST(PlannerTest, InfeasibleResultIsTheClosestCandidateFound) {
   EXPECT_LE(m.max_heading_rad, problem.vehicle.max_heading_rad);
   for (const Violation& v : r.evaluation.violations)
     EXPECT_TRUE(v.limit == "max_curvature" || v.limit == "min_distance") << v.describe();
+  // The reach bound leaves h here, so nothing is proven: the planner escalated before its verdict.
+  EXPECT_TRUE(r.argument.empty()) << r.argument;
+  EXPECT_GT(static_cast<double>(r.optimizer.evaluations), fast_evaluation_count(s.fast));
 }
 
 }  // namespace

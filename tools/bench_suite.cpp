@@ -26,6 +26,7 @@
 #include "riskpath/error.hpp"
 #include "riskpath/io/result_io.hpp"
 #include "riskpath/io/scenario.hpp"
+#include "riskpath/model/infeasibility.hpp"
 
 namespace riskpath::cli {
 
@@ -43,17 +44,6 @@ constexpr std::int64_t cmaes_max_budget = 10'000'000;
 constexpr double below_best_share = 1e-9;          // a risk this far below best known is a new best
 constexpr int worst_listed = 10;
 constexpr int equal_time_attempts = 4;             // CMA-ES runs to match one planner run's wall time
-
-/// Largest |h| any curve reaches at x = x_risk, starting and ending at heading 0 with |k| <= k_max
-/// and |heading| <= theta: the heading at x is at most asin(k_max x) from either end, so
-/// y = int tan(heading) dx is at most that of two arcs of radius 1/k_max joined by a straight
-/// at theta where the arcs alone would exceed it.
-double reach_m(double x_risk, double k_max, double theta) {
-  const double r = 1.0 / k_max;
-  const double half = x_risk / 2.0;
-  if (half <= r * std::sin(theta)) return 2.0 * r * (1.0 - std::cos(std::asin(half / r)));
-  return 2.0 * r * (1.0 - std::cos(theta)) + (x_risk - 2.0 * r * std::sin(theta)) * std::tan(theta);
-}
 
 std::vector<fs::path> suite_files(const std::string& dir) {
   if (!fs::is_directory(dir)) throw Error(fmt::format("--suite {}: not a directory", dir));
@@ -110,7 +100,7 @@ json refresh_one(const fs::path& file, const SuiteArgs& args, const json& previo
   const Scenario scenario = load_scenario(file);
   const PlanningProblem& problem = scenario.problem;
   const Fitness fitness(problem);
-  const std::optional<std::string> proof = infeasibility_proof(problem);
+  const std::optional<std::string> proof = infeasibility_argument(problem);
 
   double best = inf;
   AvoidanceParams best_params;
@@ -518,31 +508,6 @@ int bench_suite(const SuiteArgs& args) {
 }
 
 }  // namespace
-
-std::optional<std::string> infeasibility_proof(const PlanningProblem& problem) {
-  const Fitness fitness(problem);
-  const double x = problem.risk.position.x, y = problem.risk.position.y;
-  const double radius = problem.vehicle.radius_m;
-  const double theta = problem.vehicle.max_heading_rad;
-  const double reach = reach_m(x, fitness.max_curvature(), theta);
-  const double lower = fitness.bounds().lower[4], upper = fitness.bounds().upper[4];
-  // h must leave (y - R_V, y + R_V) with a margin for rounding: claim a proof only beyond 1e-9 m.
-  const double margin = 1e-9;
-  const auto clears = [&](double lo, double hi) { return lo <= hi && (hi > y + radius - margin || lo < y - radius + margin); };
-  if (clears(std::max(lower, -reach), std::min(upper, reach))) return std::nullopt;
-  const std::string clearance = fmt::format(
-      "P5 = (x_risk, h) lies on every path, so clearance needs h outside [{:.6g}, {:.6g}] m (y_risk {:.6g} -+ R_V {:.6g})",
-      y - radius, y + radius, y, radius);
-  if (!clears(lower, upper)) {
-    return fmt::format("proven: {}; every h the corridor allows, [{:.6g}, {:.6g}] m, is inside it", clearance, lower, upper);
-  }
-  const std::string bound = fmt::format(
-      "from heading 0 back to heading 0 within k_max {:.6g} 1/m and {:.6g} deg no curve gets farther aside at x_risk "
-      "{:.6g} m than arc-straight-arc, |h| <= {:.6g} m", fitness.max_curvature(), theta * 180.0 / std::acos(-1.0), x, reach);
-  if (!clears(-reach, reach)) return fmt::format("proven: {}; {}", clearance, bound);
-  return fmt::format("proven: {}; {}; together with the corridor [{:.6g}, {:.6g}] m no h is left", clearance, bound,
-                     lower, upper);
-}
 
 int run_bench_suite(const SuiteArgs& args) { return args.refresh ? refresh_best_known(args) : bench_suite(args); }
 

@@ -3,10 +3,7 @@
 // against pagmo's CMA-ES at equal evaluations and at equal wall time; `--refresh-best-known`
 // computes those values (docs/suite.md). Built into riskpath-compare (pagmo).
 
-#include <optional>
 #include <string>
-
-#include "riskpath/model/fitness.hpp"
 
 namespace riskpath::cli {
 
@@ -24,12 +21,5 @@ struct SuiteArgs {
 };
 
 int run_bench_suite(const SuiteArgs& args);
-
-/// A proof that no curve of the model is feasible, or nullopt where this argument finds none.
-/// P5 = (x_risk, h) lies on every path, so clearance needs |h - y_risk| > R_V; h is bounded by
-/// the corridor (or the default gene bounds); and no curve from heading 0 back to heading 0 within
-/// k_max and the heading limit reaches further aside than arc, straight, arc (docs/suite.md).
-/// The text starts with "proven: ".
-std::optional<std::string> infeasibility_proof(const PlanningProblem& problem);
 
 }  // namespace riskpath::cli

@@ -196,7 +196,8 @@ int run_plan(const CommonArgs& args, const PlanOverrides& overrides) {
     std::string skipped;
     if (!args.csv.empty()) skipped += " --csv";
     if (!args.geojson.empty()) skipped += " --geojson";
-    std::cerr << fmt::format("riskpath: no feasible path; the closest candidate found misses by: {}{}\n",
+    std::cerr << fmt::format("riskpath: no feasible path{}; the closest candidate found misses by: {}{}\n",
+                             result.argument.empty() ? "" : fmt::format(" ({})", result.argument),
                              fmt::join(result.reasons, "; "),
                              skipped.empty() ? "" : fmt::format(" (not written, an earlier file there removed:{})", skipped));
     return exit_infeasible;
@@ -297,7 +298,9 @@ int run_batch(const CommonArgs& args, const PlanOverrides& overrides, const std:
       codes[i] = result.status == PlanStatus::planned ? exit_ok : exit_infeasible;
       lines[i] = result.status == PlanStatus::planned
                      ? fmt::format("{}: planned, risk {:.4f}, {:.2f} ms", name, result.evaluation.metrics.risk, result.runtime_ms)
-                     : fmt::format("{}: no feasible path: {}", name, fmt::join(result.reasons, "; "));
+                     : fmt::format("{}: no feasible path{}: {}", name,
+                                   result.argument.empty() ? "" : " (proven; its argument is in the result)",
+                                   fmt::join(result.reasons, "; "));
     } catch (const std::exception& e) {
       codes[i] = exit_error;
       lines[i] = one_line(fmt::format("{}: error: {}", name, e.what()));

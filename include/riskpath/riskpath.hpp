@@ -16,6 +16,7 @@
 #include "riskpath/geometry/avoidance_path.hpp"
 #include "riskpath/io/result_io.hpp"
 #include "riskpath/io/scenario.hpp"
+#include "riskpath/model/infeasibility.hpp"
 #include "riskpath/model/problem.hpp"
 #include "riskpath/plan/planner.hpp"
 

@@ -215,6 +215,7 @@ json plan_to_json(const Scenario& scenario, const PlanResult& result, const Outp
     out["reasons"] = result.reasons;
     // The candidate that breaks the limits least, and by how much (its metrics' violations).
     out["closest"] = {{"params", params_json(result.params)}, {"metrics", metrics_json(result.evaluation)}};
+    if (!result.argument.empty()) out["argument"] = result.argument;
   }
   out["optimizer"] = optimizer_json(scenario, result.optimizer);
   out["runtime_ms"] = number_or_null(result.runtime_ms);

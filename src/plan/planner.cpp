@@ -9,6 +9,7 @@
 #include "optimize/detail/iga.hpp"
 #include "optimize/detail/multistart.hpp"
 #include "riskpath/error.hpp"
+#include "riskpath/model/infeasibility.hpp"
 #include "riskpath/plan/budget.hpp"
 
 namespace riskpath {
@@ -147,11 +148,10 @@ bool mirror_symmetric(const PlanningProblem& problem) {
 }
 
 /// The default planner: samples, then run_multistart from the best distinct ones; where no
-/// candidate is feasible, rounds of 8x more samples and 2x more starts within the escalation
+/// candidate is feasible, rounds of 4x more samples and 2x more starts within `fast`'s escalation
 /// budget (or the time budget).
 OptimizerResult run_fast(const PlanningProblem& problem, const ScoreFunction& score, const Bounds& bounds,
-                         const OptimizerSettings& settings, Clock::time_point start) {
-  const FastParams& fast = settings.fast;
+                         const OptimizerSettings& settings, const FastParams& fast, Clock::time_point start) {
   std::int64_t used = 0;
   const ScoreFunction counted = [&score, &used](const std::vector<double>& genes) {
     ++used;
@@ -270,6 +270,7 @@ bool back_off(const PlanningProblem& problem, const Fitness& fitness, const Opti
 PlanResult plan(const PlanningProblem& problem, const OptimizerSettings& settings) {
   validate(settings);
   const Fitness fitness(problem);
+  const std::optional<std::string> argument = infeasibility_argument(problem);
   const auto start = Clock::now();
   Archive archive;
   const ScoreFunction score = [&fitness, &archive](const std::vector<double>& genes) {
@@ -279,7 +280,14 @@ PlanResult plan(const PlanningProblem& problem, const OptimizerSettings& setting
   };
   PlanResult result;
   switch (settings.algorithm) {
-    case Algorithm::fast: result.optimizer = run_fast(problem, score, fitness.bounds(), settings, start); break;
+    case Algorithm::fast: {
+      // Where no path exists, proven, the normal search still finds the closest candidate; no
+      // escalation looks for a path that is not there.
+      FastParams fast = settings.fast;
+      if (argument) fast.escalation_evaluations = 0;
+      result.optimizer = run_fast(problem, score, fitness.bounds(), settings, fast, start);
+      break;
+    }
     case Algorithm::iga: {
       IgaParams iga = settings.iga;
       iga.time_budget_ms = settings.time_budget_ms;
@@ -309,6 +317,7 @@ PlanResult plan(const PlanningProblem& problem, const OptimizerSettings& setting
   result.converged = result.optimizer.converged;
   result.status = result.evaluation.feasible() ? PlanStatus::planned : PlanStatus::infeasible;
   for (const Violation& v : result.evaluation.violations) result.reasons.push_back(v.describe());
+  if (result.status == PlanStatus::infeasible && argument) result.argument = *argument;
   return result;
 }
 

@@ -1,0 +1,24 @@
+#pragma once
+// A proof that a planning problem has no feasible path, from three facts every path of the model
+// obeys (docs/model.md §11): it passes through P5 = (x_risk, h), h lies within the gene bounds,
+// and no curve from heading 0 back to heading 0 within k_max and the heading limit gets farther
+// aside at x_risk than two arcs joined by a straight.
+
+#include <optional>
+#include <string>
+
+#include "riskpath/model/problem.hpp"
+
+namespace riskpath {
+
+/// Largest |h|, m, that any curve reaches at x = `x_risk_m` > 0 from heading 0 back to heading 0
+/// with |k| <= `k_max_per_m` and |heading| <= `max_heading_rad` (< 90 deg): two arcs of radius
+/// 1/k_max, joined by a straight at the heading limit where the arcs alone would pass it.
+double reach_m(double x_risk_m, double k_max_per_m, double max_heading_rad);
+
+/// The argument, with its numbers, that no h is left for a feasible path ("proven: ..."), or none
+/// where the three facts leave some h (the problem may still be infeasible). Claims a proof only
+/// where every h misses by more than 1e-9 m.
+std::optional<std::string> infeasibility_argument(const PlanningProblem& problem);
+
+}  // namespace riskpath

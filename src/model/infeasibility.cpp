@@ -1,0 +1,42 @@
+#include "riskpath/model/infeasibility.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include <fmt/core.h>
+
+namespace riskpath {
+
+double reach_m(double x_risk_m, double k_max_per_m, double max_heading_rad) {
+  const double r = 1.0 / k_max_per_m, half = x_risk_m / 2.0;
+  if (half <= r * std::sin(max_heading_rad)) return 2.0 * r * (1.0 - std::cos(std::asin(half / r)));
+  return 2.0 * r * (1.0 - std::cos(max_heading_rad)) +
+         (x_risk_m - 2.0 * r * std::sin(max_heading_rad)) * std::tan(max_heading_rad);
+}
+
+std::optional<std::string> infeasibility_argument(const PlanningProblem& problem) {
+  const double x = problem.risk.position.x, y = problem.risk.position.y;
+  const double radius = problem.vehicle.radius_m, theta = problem.vehicle.max_heading_rad;
+  const double k_max = max_curvature(problem.vehicle);
+  const double reach = reach_m(x, k_max, theta);
+  const Bounds bounds = gene_bounds(problem);
+  const double lower = bounds.lower[4], upper = bounds.upper[4];
+  constexpr double margin = 1e-9;  // a proof only beyond rounding, m
+  const auto clears = [&](double lo, double hi) { return lo <= hi && (hi > y + radius - margin || lo < y - radius + margin); };
+  if (clears(std::max(lower, -reach), std::min(upper, reach))) return std::nullopt;
+  const std::string clearance = fmt::format(
+      "P5 = (x_risk, h) lies on every path, so clearance needs h outside [{:.6g}, {:.6g}] m (y_risk {:.6g} -+ R_V {:.6g})",
+      y - radius, y + radius, y, radius);
+  if (!clears(lower, upper))
+    return fmt::format("proven: {}; every h the corridor allows, [{:.6g}, {:.6g}] m, is inside it", clearance, lower, upper);
+  const std::string bound = fmt::format(
+      "from heading 0 back to heading 0 within k_max {:.6g} 1/m and {:.6g} deg no curve gets farther aside at x_risk "
+      "{:.6g} m than arc-straight-arc, |h| <= {:.6g} m",
+      k_max, theta * 180.0 / std::numbers::pi, x, reach);
+  if (!clears(-reach, reach)) return fmt::format("proven: {}; {}", clearance, bound);
+  return fmt::format("proven: {}; {}; together with the corridor [{:.6g}, {:.6g}] m no h is left", clearance, bound,
+                     lower, upper);
+}
+
+}  // namespace riskpath

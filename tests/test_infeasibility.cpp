@@ -1,0 +1,94 @@
+// The infeasibility argument (model/infeasibility.hpp, docs/model.md §11): the reach bound against
+// an independent integral and against random curves, and the argument on problems whose answer
+// is known.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "detail/random.hpp"
+#include "riskpath/geometry/avoidance_path.hpp"
+#include "riskpath/model/infeasibility.hpp"
+
+namespace riskpath {
+namespace {
+
+constexpr double deg = std::numbers::pi / 180.0;
+
+/// h = integral of tan(heading) over [0, x_risk] along the pointwise largest heading, sin(heading)
+/// <= k_max min(x, x_risk - x) and heading <= the limit: composite Simpson, 20 000 intervals.
+double reach_by_integral(double x_risk, double k_max, double max_heading_rad) {
+  const auto tan_heading = [&](double x) {
+    const double s = std::min(1.0, k_max * std::min(x, x_risk - x));
+    return std::tan(std::min(std::asin(s), max_heading_rad));
+  };
+  constexpr int n = 20000;
+  const double step = x_risk / n;
+  double sum = tan_heading(0.0) + tan_heading(x_risk);
+  for (int i = 1; i < n; ++i) sum += (i % 2 == 1 ? 4.0 : 2.0) * tan_heading(i * step);
+  return sum * step / 3.0;
+}
+
+TEST(InfeasibilityTest, ReachIsTheIntegralOfTheLargestHeading) {
+  // Arcs alone (x_risk / 2 <= R sin(limit)) and arcs joined by a straight at the limit.
+  const struct { double x_risk, k_max, heading_deg; } cases[] = {
+      {3.0, 0.3, 60.0}, {10.0, 0.3, 30.0}, {10.0, 0.05, 45.0}, {80.0, 0.1, 20.0}, {5.0, 0.39, 89.0}};
+  for (const auto& c : cases) {
+    const double expected = reach_by_integral(c.x_risk, c.k_max, c.heading_deg * deg);
+    EXPECT_NEAR(reach_m(c.x_risk, c.k_max, c.heading_deg * deg), expected, 1e-6 * expected)
+        << c.x_risk << " m, " << c.k_max << " 1/m, " << c.heading_deg << " deg";
+  }
+}
+
+TEST(InfeasibilityTest, NoCurveGetsFartherAsideThanItsOwnLimitsAllow) {
+  // Every avoidance curve, whatever its limits: |h| <= reach_m(x_risk, its largest |k|, its
+  // largest |heading|), where that heading is below 90 deg (the bound's premise).
+  detail::Random random(20261218);
+  int checked = 0;
+  for (int i = 0; i < 3000; ++i) {
+    const double x5 = random.uniform(2.0, 80.0);
+    double x[4];
+    for (double& v : x) v = random.uniform(0.0, x5);
+    std::sort(x, x + 4);
+    const AvoidanceParams p{x[0], x[1], x[2], x[3], random.uniform(-0.8, 0.8) * x5};
+    const AvoidancePath path({0.0, x5}, p);
+    const double heading = path.max_abs_heading().value;
+    if (!(heading < 89.0 * deg)) continue;
+    const double k = path.max_abs_curvature().value;
+    EXPECT_LE(std::abs(p.h), reach_m(x5, k, heading) * (1.0 + 1e-9) + 1e-12) << "curve " << i;
+    ++checked;
+  }
+  EXPECT_GT(checked, 1000);
+}
+
+PlanningProblem risk_ahead(double x_m, double y_m) {
+  PlanningProblem p;
+  p.risk = {{x_m, y_m}, 1.0, 0.02};
+  return p;
+}
+
+TEST(InfeasibilityTest, ACorridorInsideTheCircleIsProven) {
+  PlanningProblem p = risk_ahead(10.0, 0.0);  // R_V 2.7 m
+  p.corridor = Corridor{0.5, 0.5};
+  const auto argument = infeasibility_argument(p);
+  ASSERT_TRUE(argument);
+  EXPECT_NE(argument->find("every h the corridor allows, [-0.5, 0.5] m, is inside it"), std::string::npos) << *argument;
+  p.corridor = Corridor{0.5, 2.8};  // room on the right, past 2.7 m
+  EXPECT_FALSE(infeasibility_argument(p));
+}
+
+TEST(InfeasibilityTest, ARiskTooCloseToTurnAsideIsProvenByTheReach) {
+  PlanningProblem p = risk_ahead(10.0, 0.0);
+  p.vehicle.speed_mps = 15.0;  // k_max = 0.4 g / v^2 = 0.0174 1/m: |h| <= 0.44 m at 10 m
+  const double reach = reach_m(10.0, max_curvature(p.vehicle), p.vehicle.max_heading_rad);
+  ASSERT_LT(reach, p.vehicle.radius_m);
+  const auto argument = infeasibility_argument(p);
+  ASSERT_TRUE(argument);
+  EXPECT_NE(argument->find("than arc-straight-arc"), std::string::npos) << *argument;
+  p.vehicle.speed_mps = 4.0;  // the paper's vehicle: planned (test_planner.cpp)
+  EXPECT_FALSE(infeasibility_argument(p));
+}
+
+}  // namespace
+}  // namespace riskpath
