@@ -139,6 +139,22 @@ struct Quintic {
   }
 };
 
+/// The signed curvature of Q1 (> 0 turning left) at `count` points t from the end whose expansion
+/// is `c` (Quintic::front or back): x' y'' - y' x'' takes the same form from either end (both
+/// factors of each product change sign with d/du = -d/dt). One loop without branches, vectorised.
+void signed_curvature_at(const Expansion& e, double h, const double* __restrict t, std::size_t count,
+                         double* __restrict kappa) {
+  const double c1 = e.c[1], c2 = 2 * e.c[2], c3 = 3 * e.c[3], c4 = 4 * e.c[4], c5 = 5 * e.c[5];
+  for (std::size_t i = 0; i < count; ++i) {
+    const double ti = t[i], ri = 1.0 - ti;
+    const double x1 = (((c5 * ti + c4) * ti + c3) * ti + c2) * ti + c1;
+    const double x2 = ((4 * c5 * ti + 3 * c4) * ti + 2 * c3) * ti + c2;
+    const double y1 = h * (30 * ti * ti * ri * ri), y2 = h * (60 * ti * ri * (1 - 2 * ti));
+    const double d = x1 * x1 + y1 * y1;
+    kappa[i] = (x1 * y2 - y1 * x2) / (d * std::sqrt(d));
+  }
+}
+
 /// The root of f in [a, b] where fa = f(a).f and fb = f(b).f differ in sign: Newton steps from
 /// the secant point, kept inside the shrinking bracket (bisection where a step leaves it).
 template <class F>
@@ -693,20 +709,22 @@ class CurvatureSearch {
   template <class Grid>
   void sample_between(double lo, double hi, Grid& grid, Grid& values) {
     const std::size_t intervals = grid.size() - 1;
-    bool turns_left[backtrack_samples + 1];
+    double t[backtrack_samples + 1], signed_kappa[backtrack_samples + 1];
+    std::size_t front = 0;  // the samples at u <= 1/2, from the front expansion; the rest from the back
     for (std::size_t i = 0; i <= intervals; ++i) {
       grid[i] = lo + (hi - lo) * static_cast<double>(i) / static_cast<double>(intervals);
-      const Jet j = q_.at(grid[i]);
-      const double d = j.x1 * j.x1 + j.y1 * j.y1, cross = j.x1 * j.y2 - j.y1 * j.x2;
-      values[i] = std::abs(cross) / (d * std::sqrt(d));
-      turns_left[i] = cross > 0.0;
+      front += grid[i] <= 0.5;
+      t[i] = grid[i] <= 0.5 ? grid[i] : 1.0 - grid[i];
     }
+    signed_curvature_at(q_.front, q_.h, t, front, signed_kappa);
+    signed_curvature_at(q_.back, q_.h, t + front, intervals + 1 - front, signed_kappa + front);
+    for (std::size_t i = 0; i <= intervals; ++i) values[i] = std::abs(signed_kappa[i]);
     std::size_t peaks[backtrack_samples], count = 0;
     for (std::size_t i = 1; i < intervals; ++i) {
       peaks[count] = i;
       count += values[i] >= values[i - 1] && values[i] >= values[i + 1] && values[i] > curvature_refine_share * k_max_;
     }
-    refine_lobes(grid, peaks, count, values.data(), [&turns_left](std::size_t i) { return turns_left[i]; });
+    refine_lobes(grid, peaks, count, values.data(), [&signed_kappa](std::size_t i) { return signed_kappa[i] > 0.0; });
   }
 
   const Quintic& q_;
