@@ -30,6 +30,7 @@ endif()
 # finds the same ones (cmake/riskpathConfig.cmake.in).
 include(cmake/riskpathDependencies.cmake)
 riskpath_find_dependencies()
+find_package(Boost REQUIRED)  # Boost.Math, header-only and private: not a dependency of the package
 if(RISKPATH_BUILD_CLI)
   find_package(CLI11 REQUIRED)
 endif()
@@ -82,6 +83,8 @@ target_sources(riskpath_lib PUBLIC FILE_SET HEADERS BASE_DIRS include FILES ${RI
 target_include_directories(riskpath_lib
   PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+# Boost.Math's Brent minimiser (header-only, private: not part of the installed interface).
+target_include_directories(riskpath_lib SYSTEM PRIVATE ${Boost_INCLUDE_DIRS})
 target_link_libraries(riskpath_lib
   PUBLIC nlohmann_json::nlohmann_json
   PRIVATE GeographicLib::GeographicLib yaml-cpp fmt::fmt NLopt::nlopt_cxx)

@@ -13,6 +13,7 @@ packages=(
   libbenchmark-dev       # micro-benchmarks
   libpagmo-dev           # baseline optimisers
   libnlopt-cxx-dev       # local refinement
+  libboost-dev           # Boost.Math's Brent minimiser (header-only): the steering-rate extremum
   python3-matplotlib python3-numpy  # figures, run by /usr/bin/python3
   clang libclang-rt-14-dev          # libFuzzer targets (scripts/reliability, docs/reliability.md)
 )

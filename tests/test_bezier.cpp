@@ -130,6 +130,33 @@ TEST(BezierTest, ExtremaAgreeWithBruteForceOnRandomCurves) {
   }
 }
 
+TEST(BezierTest, SteerChangeIsTheArcLengthDerivativeOfTheWheelAngle) {
+  // d delta / ds with delta = atan(L k), by central differences of the curvature over the arc.
+  std::mt19937_64 rng(20261218);
+  constexpr double wheelbase = 2.5;
+  for (int trial = 0; trial < 20; ++trial) {
+    const BezierCurve c(random_points(rng, 5));
+    for (const double u : {0.13, 0.5, 0.77}) {
+      constexpr double du = 1e-5;
+      const double delta_ds = (std::atan(wheelbase * c.curvature(u + du)) - std::atan(wheelbase * c.curvature(u - du))) /
+                              c.arc_length(u - du, u + du);
+      EXPECT_NEAR(c.steer_change(u, wheelbase), delta_ds, 1e-5 * (1.0 + std::abs(delta_ds))) << "trial " << trial << " u " << u;
+    }
+  }
+}
+
+TEST(BezierTest, LargestSteerChangeAgreesWithBruteForce) {
+  std::mt19937_64 rng(2026);
+  for (int trial = 0; trial < 40; ++trial) {
+    const BezierCurve c(random_points(rng, 3 + trial % 5));
+    const double wheelbase = 1.0 + trial % 4;
+    const double found = c.max_abs_steer_change(wheelbase).value;
+    const double reference = brute_max([&](double u) { return std::abs(c.steer_change(u, wheelbase)); }, 200000);
+    EXPECT_GE(found, reference * (1 - 1e-7)) << "trial " << trial;
+    EXPECT_LE(found, reference * (1 + 1e-7)) << "trial " << trial;
+  }
+}
+
 TEST(BezierTest, NarrowCurvatureSpikeAtAVanishingLegIsFound) {
   // A quintic shaped like the avoidance curve whose last leg P4 -> P5 nearly vanishes: the curve
   // turns in a sliver of u next to 1 (docs/model.md §2.4). 200 even samples do not see the spike.

@@ -13,6 +13,7 @@
 #include "riskpath/error.hpp"
 #include "riskpath/geometry/avoidance_path.hpp"
 #include "riskpath/model/fitness.hpp"
+#include "riskpath/model/margins.hpp"
 
 namespace riskpath {
 namespace {
@@ -139,6 +140,7 @@ TEST(FitnessTest, ScoreNeverPassesWhatTheExactReportRejects) {
     p.vehicle.speed_mps = uniform(1, 10);
     p.vehicle.max_heading_rad = uniform(0.3, 1.2);
     p.risk_distance = pi % 2 ? RiskDistance::edge : RiskDistance::center;
+    if (pi % 3 == 1) p.vehicle.max_steer_rate_rad_s = uniform(0.3, 3.0);  // the steering rate too
     std::optional<Fitness> f;
     try {
       f.emplace(p);
@@ -451,6 +453,28 @@ TEST(FitnessTest, HeadingWindowPastNinetyDegreesHasAPositiveMargin) {
     }
   }
   EXPECT_GE(past, 3);
+}
+
+TEST(FitnessTest, SteeringRateIsReportedAndScoredAgainstItsLimit) {
+  PlanningProblem p = paper_problem({10, 0});
+  const AvoidanceParams a{0.967, 4.281, 4.055, 8.420, 5.227};  // the published path of scenario 1
+  const double rate = p.vehicle.speed_mps * path_of(p, a).max_abs_steer_change(p.vehicle.wheelbase_m).value;
+  const Evaluation free = Fitness(p).evaluate(a);
+  EXPECT_DOUBLE_EQ(free.metrics.max_steer_rate_rad_s, rate);  // reported without a limit too
+  EXPECT_EQ(Fitness(p).score(Fitness::to_genes(a)).margins[steer_rate_margin], -1.0);
+  for (const double share : {0.5, 2.0}) {  // the limit at half and at twice the path's rate
+    p.vehicle.max_steer_rate_rad_s = rate * share;
+    const Fitness f(p);
+    const Evaluation e = f.evaluate(a);
+    const Score s = f.score(Fitness::to_genes(a));
+    EXPECT_EQ(has_violation(e, "max_steer_rate"), share < 1.0);
+    EXPECT_NEAR(s.margins[steer_rate_margin], 1.0 / share - 1.0, 1e-6) << share;
+    if (share < 1.0) {
+      EXPECT_FALSE(s.feasible());
+      EXPECT_EQ(e.violations.back().describe().rfind("max steering rate ", 0), 0u) << e.violations.back().describe();
+      EXPECT_NEAR(e.violations.back().value, rate * deg, 1e-9 * rate * deg);
+    }
+  }
 }
 
 TEST(FitnessTest, DefaultBoundsFollowTheHeadingLimit) {

@@ -3,12 +3,15 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 #include "riskpath/plan/budget.hpp"
 #include "riskpath/plan/planner.hpp"
 
 namespace riskpath {
 namespace {
+
+constexpr double deg = std::numbers::pi / 180.0;
 
 PlanningProblem paper_problem(Vec2 risk) {
   PlanningProblem p;
@@ -154,6 +157,34 @@ TEST(PlannerTest, Scenario1InA15MetreCorridorPlansOnEverySeed) {
     OptimizerSettings s;
     s.iga.seed = seed;
     EXPECT_EQ(plan(problem, s).status, PlanStatus::planned) << "seed " << seed;
+  }
+}
+
+TEST(PlannerTest, ASteeringRateLimitHoldsOnDenseWaypoints) {
+  // Regression (issue #15): the optimal path of scenario 1 asks for ~1e5 deg/s of steering at its
+  // start. With 90 deg/s, the rate from the waypoints' curvature, by differences of
+  // delta = atan(L k) over 5 mm, stays within the limit (to the differences' error), and reaches it.
+  PlanningProblem problem = paper_problem({10, 0});
+  const double wheelbase = problem.vehicle.wheelbase_m, speed = problem.vehicle.speed_mps;
+  EXPECT_GT(plan(problem, OptimizerSettings{}).evaluation.metrics.max_steer_rate_rad_s, 1000 * deg);
+  const double limit = 90 * deg;
+  problem.vehicle.max_steer_rate_rad_s = limit;
+  for (std::uint64_t seed = 1; seed <= 10; ++seed) {
+    OptimizerSettings s;
+    s.iga.seed = seed;
+    const PlanResult r = plan(problem, s);
+    ASSERT_EQ(r.status, PlanStatus::planned) << "seed " << seed;
+    EXPECT_LE(r.evaluation.metrics.max_steer_rate_rad_s, limit);
+    const std::vector<PathSample> w = path_of(problem, r.params).sample(0.005);
+    double fastest = 0.0;
+    for (std::size_t i = 1; i < w.size(); ++i) {
+      const double ds = w[i].s - w[i - 1].s;
+      if (ds < 1e-3) continue;  // the short step at P5
+      const double change = std::atan(wheelbase * w[i].curvature) - std::atan(wheelbase * w[i - 1].curvature);
+      fastest = std::max(fastest, speed * std::abs(change) / ds);
+    }
+    EXPECT_LE(fastest, limit * 1.001) << "seed " << seed;
+    EXPECT_GT(fastest, limit * 0.99) << "seed " << seed;
   }
 }
 

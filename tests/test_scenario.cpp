@@ -176,6 +176,13 @@ TEST(ScenarioTest, LateralAccelInMps2) {
   EXPECT_DOUBLE_EQ(s.problem.vehicle.max_lateral_accel_mps2, 3.5);
 }
 
+TEST(ScenarioTest, SteeringRateLimitInDegreesPerSecond) {
+  EXPECT_FALSE(parse_scenario(minimal).problem.vehicle.max_steer_rate_rad_s);  // none by default
+  const Scenario s = parse_scenario(edit(minimal, "radius_m: 2.7", "radius_m: 2.7\n  max_steer_rate_deg_s: 90"));
+  ASSERT_TRUE(s.problem.vehicle.max_steer_rate_rad_s);
+  EXPECT_DOUBLE_EQ(*s.problem.vehicle.max_steer_rate_rad_s, 90 * deg);
+}
+
 TEST(ScenarioTest, GeodeticTestVehicle) {
   const Scenario s = parse_scenario(geodetic);
   EXPECT_EQ(s.frame, Frame::geodetic);
@@ -384,6 +391,10 @@ TEST(ScenarioTest, RangeChecksNameTheKey) {
   }
   expect_error(edit(minimal, "radius_m: 2.7", "radius_m: 2.7\n  max_steer_deg: 90"),
                {"vehicle.max_steer_deg = 90: must be in (0, 90)"});
+  expect_error(edit(minimal, "radius_m: 2.7", "radius_m: 2.7\n  max_steer_rate_deg_s: 0"),
+               {"vehicle.max_steer_rate_deg_s = 0: must be > 0"});
+  expect_error(edit(minimal, "radius_m: 2.7", "radius_m: 2.7\n  max_steer_rate_deg_s: -90"),
+               {"vehicle.max_steer_rate_deg_s = -90: must be > 0"});
   expect_error(minimal + "corridor: {left_m: -1, right_m: 2}\n", {"corridor.left_m = -1: must be >= 0"});
   expect_error(minimal + "corridor: {left_m: 0, right_m: 0}\n", {"corridor: left_m and right_m are both 0"});
   expect_error(edit(geodetic, "lat_deg: \"34°31'47.02\\\"N\"", "lat_deg: 91"),

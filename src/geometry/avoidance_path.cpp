@@ -40,6 +40,10 @@ CurveExtremum AvoidancePath::max_abs_curvature() const { return first_.max_abs_c
 
 CurveExtremum AvoidancePath::max_abs_heading() const { return first_.max_abs_heading(); }
 
+CurveExtremum AvoidancePath::max_abs_steer_change(double wheelbase_m) const {
+  return first_.max_abs_steer_change(wheelbase_m);
+}
+
 CurveExtremum AvoidancePath::min_distance_to(Vec2 p) const {
   const CurveExtremum a = first_.min_distance_to(p);
   CurveExtremum b = second_.min_distance_to(p);

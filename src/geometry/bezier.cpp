@@ -6,6 +6,8 @@
 #include <numbers>
 #include <utility>
 
+#include <boost/math/tools/minima.hpp>
+
 #include "geometry/detail/bernstein.hpp"
 #include "geometry/detail/quadrature.hpp"
 #include "riskpath/error.hpp"
@@ -126,6 +128,7 @@ BezierCurve::BezierCurve(std::vector<Vec2> control_points) : points_(std::move(c
   for (Vec2& q : unit) q = {std::ldexp(q.x, -exponent), std::ldexp(q.y, -exponent)};
   d1_ = hodograph(unit);
   if (d1_.size() >= 2) d2_ = hodograph(d1_);
+  if (d2_.size() >= 2) d3_ = hodograph(d2_);
 }
 
 Vec2 BezierCurve::point(double u) const { return bernstein_point(points_, u); }
@@ -261,6 +264,43 @@ CurveExtremum BezierCurve::max_abs_heading() const {
     candidates.insert(candidates.end(), slowest.begin(), slowest.end());
   }
   return best_of(candidates, [this](double u) { return std::abs(heading(u)); }, true);
+}
+
+double BezierCurve::steer_change(double u, double wheelbase_m) const {
+  // At unit scale (lengths / scale_): with N = x'y'' - y'x'', D = |B'|^2, k = N / D^(3/2) and
+  // dk/ds = (N' D - 3/2 N D') / D^3, so L dk/ds / (1 + (L k)^2) = L M / (D^3 + L^2 N^2) with
+  // M = N' D - 3/2 N D'; back in metres it is divided by scale_ once.
+  const Vec2 d = bernstein_point(d1_, u);
+  const Vec2 dd = d2_.empty() ? Vec2{} : bernstein_point(d2_, u);
+  const Vec2 ddd = d3_.empty() ? Vec2{} : bernstein_point(d3_, u);
+  const double length = wheelbase_m / scale_;
+  const double n = cross(d, dd), speed2 = dot(d, d);
+  const double m = cross(d, ddd) * speed2 - 3.0 * n * dot(d, dd);
+  const double w = speed2 * speed2 * speed2 + length * length * n * n;
+  if (!(w > 0.0)) return std::numeric_limits<double>::quiet_NaN();
+  return length * m / w / scale_;
+}
+
+CurveExtremum BezierCurve::max_abs_steer_change(double wheelbase_m) const {
+  const auto value = [&](double u) { return std::abs(steer_change(u, wheelbase_m)); };
+  constexpr int uniform = 256, ladder = 40;
+  std::vector<double> grid;
+  for (int k = ladder; k >= 1; --k) grid.push_back(std::ldexp(1.0, -k) / uniform);
+  for (int i = 0; i <= uniform; ++i) grid.push_back(static_cast<double>(i) / uniform);
+  for (int k = 1; k <= ladder; ++k) grid.push_back(1.0 - std::ldexp(1.0, -k) / uniform);
+  std::sort(grid.begin(), grid.end());
+  grid.insert(grid.begin(), 0.0);
+  std::vector<double> values(grid.size());
+  for (std::size_t i = 0; i < grid.size(); ++i) values[i] = value(grid[i]);
+  std::vector<double> candidates;
+  for (std::size_t i = 1; i + 1 < grid.size(); ++i) {
+    if (!(values[i] >= values[i - 1] && values[i] >= values[i + 1])) continue;
+    const auto [u, negated] = boost::math::tools::brent_find_minima([&](double t) { return -value(t); }, grid[i - 1],
+                                                                    grid[i + 1], std::numeric_limits<double>::digits / 2);
+    candidates.push_back(-negated > values[i] ? u : grid[i]);
+  }
+  candidates.push_back(0.0);
+  return best_of(candidates, value, true);
 }
 
 CurveExtremum BezierCurve::min_distance_to(Vec2 p) const {

@@ -62,6 +62,7 @@ json metrics_json(const Evaluation& evaluation) {
           {"max_lateral_accel_mps2", number_or_null(m.max_lateral_accel_mps2)},
           {"max_heading_deg", number_or_null(m.max_heading_rad * deg_per_rad)},
           {"min_distance_m", number_or_null(m.min_distance_m)},
+          {"max_steer_rate_deg_s", number_or_null(m.max_steer_rate_rad_s * deg_per_rad)},
           {"feasible", evaluation.feasible()},
           {"violations", std::move(violations)}};
 }
@@ -197,12 +198,14 @@ json frame_json(const Scenario& scenario) {
 }
 
 json limits_json(const Vehicle& vehicle) {
-  return {{"max_curvature", number_or_null(max_curvature(vehicle))},
-          {"max_heading_deg", number_or_null(vehicle.max_heading_rad * deg_per_rad)},
-          {"radius_m", number_or_null(vehicle.radius_m)},
-          {"max_lateral_accel_mps2", number_or_null(vehicle.max_lateral_accel_mps2)},
-          {"speed_mps", number_or_null(vehicle.speed_mps)},
-          {"curvature_model", to_string(vehicle.curvature_model)}};
+  json limits = {{"max_curvature", number_or_null(max_curvature(vehicle))},
+                 {"max_heading_deg", number_or_null(vehicle.max_heading_rad * deg_per_rad)},
+                 {"radius_m", number_or_null(vehicle.radius_m)},
+                 {"max_lateral_accel_mps2", number_or_null(vehicle.max_lateral_accel_mps2)},
+                 {"speed_mps", number_or_null(vehicle.speed_mps)},
+                 {"curvature_model", to_string(vehicle.curvature_model)}};
+  if (vehicle.max_steer_rate_rad_s) limits["max_steer_rate_deg_s"] = number_or_null(*vehicle.max_steer_rate_rad_s * deg_per_rad);
+  return limits;
 }
 
 json plan_to_json(const Scenario& scenario, const PlanResult& result, const OutputOptions& options) {

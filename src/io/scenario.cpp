@@ -268,7 +268,8 @@ double read_limit_angle(const MapReader& map, std::string_view key, double fallb
 Vehicle read_vehicle(const YAML::Node& node) {
   const MapReader map(node, "vehicle",
                       {"wheelbase_m", "max_lateral_accel_g", "max_lateral_accel_mps2", "speed_mps", "radius_m",
-                       "max_heading_deg", "curvature_model", "max_curvature", "max_steer_deg", "gravity_mps2"});
+                       "max_heading_deg", "curvature_model", "max_curvature", "max_steer_deg", "gravity_mps2",
+                       "max_steer_rate_deg_s"});
   Vehicle vehicle;
   vehicle.wheelbase_m = map.positive("wheelbase_m");
 
@@ -292,6 +293,7 @@ Vehicle read_vehicle(const YAML::Node& node) {
   vehicle.curvature_model = map.enumeration_or("curvature_model", vehicle.curvature_model,
                                                {CurvatureModel::lateral_accel, CurvatureModel::paper});
   if (map.has("max_curvature")) vehicle.max_curvature = map.positive("max_curvature");
+  if (map.has("max_steer_rate_deg_s")) vehicle.max_steer_rate_rad_s = deg_to_rad(map.positive("max_steer_rate_deg_s"));
   return vehicle;
 }
 

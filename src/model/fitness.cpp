@@ -22,6 +22,8 @@ std::string Violation::describe() const {
   if (limit == "max_curvature")
     return fmt::format("max curvature {:.6g} > {:.6g} 1/m ({:.3g}% over)", value, bound, over);
   if (limit == "max_heading") return fmt::format("max heading {:.6g} > {:.6g} deg ({:.3g} deg over)", value, bound, value - bound);
+  if (limit == "max_steer_rate")
+    return fmt::format("max steering rate {:.6g} > {:.6g} deg/s ({:.3g}% over)", value, bound, over);
   if (limit == "min_distance")
     return fmt::format("min distance to the risk centre {:.6g} <= vehicle radius {:.6g} m ({:.3g} m short)", value,
                        bound, bound - value);
@@ -49,6 +51,8 @@ Fitness::Fitness(const PlanningProblem& problem)
           .risk = problem.risk.position,
           .decay = problem.risk.decay,
           .risk_scale = field_.value(problem.risk.position),
+          .wheelbase_m = problem.vehicle.wheelbase_m,
+          .max_steer_change = max_steer_change_per_m(problem.vehicle),
       })) {}
 
 PathAnchor Fitness::anchor() const { return anchor_of(problem_); }
@@ -86,6 +90,7 @@ double check_limits(const Fitness& fitness, const AvoidancePath& path, PathMetri
   m.max_lateral_accel_mps2 = lateral_accel(vehicle, m.max_curvature);
   m.max_heading_rad = path.max_abs_heading().value;
   m.min_distance_m = path.min_distance_to(problem.risk.position).value;
+  m.max_steer_rate_rad_s = vehicle.speed_mps * path.max_abs_steer_change(vehicle.wheelbase_m).value;
 
   // Fit1: max |k| <= k_max.
   if (!(m.max_curvature <= fitness.max_curvature())) {
@@ -101,6 +106,11 @@ double check_limits(const Fitness& fitness, const AvoidancePath& path, PathMetri
   if (!(m.min_distance_m > vehicle.radius_m)) {
     broken("min_distance", m.min_distance_m, vehicle.radius_m);
     graded += detail::clearance_violation(m.min_distance_m, vehicle.radius_m);
+  }
+  // |d delta / dt| <= the steering-rate limit, where the vehicle has one.
+  if (vehicle.max_steer_rate_rad_s && !(m.max_steer_rate_rad_s <= *vehicle.max_steer_rate_rad_s)) {
+    broken("max_steer_rate", m.max_steer_rate_rad_s * rad_to_deg, *vehicle.max_steer_rate_rad_s * rad_to_deg);
+    graded += detail::excess(m.max_steer_rate_rad_s, *vehicle.max_steer_rate_rad_s);
   }
   return graded;
 }

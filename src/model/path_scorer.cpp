@@ -6,6 +6,8 @@
 #include <numbers>
 #include <span>
 
+#include <boost/math/tools/minima.hpp>
+
 #include "model/detail/batch_exp.hpp"
 #include "geometry/detail/bernstein.hpp"
 #include "geometry/detail/gauss_legendre.hpp"
@@ -757,6 +759,57 @@ PathScorer::PathScorer(const ScorerSetup& setup) : s_(setup) {
   per_half_tan_ = 1.0 / std::tan(0.5 * s_.max_heading_rad);
 }
 
+/// |d delta / ds| of Q1 at u, per unit length at unit scale (`wheelbase`: L at unit scale):
+/// L |M| / (D^3 + L^2 N^2), N = x'y'' - y'x'', D = |B'|^2, M = N' D - 3/2 N D'
+/// (BezierCurve::steer_change).
+double steer_change_at(const Quintic& q, double u, double wheelbase) {
+  const Jet j = q.at(u);
+  const double n = j.x1 * j.y2 - j.y1 * j.x2, d = j.x1 * j.x1 + j.y1 * j.y1;
+  const double m = (j.x1 * j.y3 - j.y1 * j.x3) * d - 3.0 * n * (j.x1 * j.x2 + j.y1 * j.y2);
+  const double w = d * d * d + wheelbase * wheelbase * n * n;
+  return w > 0.0 ? wheelbase * std::abs(m) / w : 0.0;
+}
+
+/// The largest of `best` and of |d delta / ds| at each local maximum of `values` (at `u`, ascending)
+/// above `floor`, refined by Brent's method between its neighbours.
+double refine_steer_peaks(const Quintic& q, double wheelbase, std::span<const double> u, const double* values,
+                          double floor, double best) {
+  const std::size_t count = u.size();
+  for (std::size_t k = 0; k < count; ++k) {
+    const bool peak = (k == 0 || values[k] >= values[k - 1]) && (k + 1 == count || values[k] >= values[k + 1]);
+    if (!peak || !(values[k] > floor)) continue;
+    const double lo = u[k == 0 ? 0 : k - 1], hi = u[k + 1 == count ? k : k + 1];
+    const auto [at, negated] =
+        boost::math::tools::brent_find_minima([&](double t) { return -steer_change_at(q, t, wheelbase); }, lo, hi, 26);
+    best = std::max(best, -negated);
+  }
+  return best;
+}
+
+/// The largest |d delta / ds| of Q1 at unit scale: sampled at the nodes (M is Samples::rising's
+/// magnitude, D^3 + L^2 N^2 = D^3 (1 + (L k)^2)), and where P2 -> P3 runs backwards also on a
+/// uniform grid of backtrack_samples intervals (the rate varies faster than the nodes resolve
+/// there); each sampled local maximum above half of `limit` (at unit scale) refined by Brent's
+/// method between its neighbours, so that the margin follows the peak between the samples.
+double max_steer_change(const Quintic& q, const Nodes& n, const Samples& at, bool backwards, double wheelbase,
+                        double limit) {
+  double value[node_count];
+  for (std::size_t k = 0; k < node_count; ++k) {
+    const double d = at.speed[k] * at.speed[k], lk = wheelbase * at.kappa[k];
+    const double v = wheelbase * std::abs(at.rising[k]) / (d * d * d * (1.0 + lk * lk));
+    value[k] = v == v ? v : 0.0;  // NaN (a stop) counts as none: the exact report decides
+  }
+  double most = refine_steer_peaks(q, wheelbase, n.u, value, 0.5 * limit, *std::max_element(value, value + node_count));
+  if (!backwards) return most;
+  std::array<double, backtrack_samples + 1> grid, grid_value;
+  for (std::size_t i = 0; i < grid.size(); ++i) {
+    grid[i] = static_cast<double>(i) / backtrack_samples;
+    grid_value[i] = steer_change_at(q, grid[i], wheelbase);
+  }
+  return refine_steer_peaks(q, wheelbase, grid, grid_value.data(), 0.5 * limit,
+                            std::max(most, *std::max_element(grid_value.begin(), grid_value.end())));
+}
+
 Score PathScorer::score(const AvoidanceParams& p) const {
   const double x0 = s_.x_start, x5 = s_.x_mirror;
   const double gaps[] = {p.x1 - x0, p.x2 - p.x1, p.x4 - p.x3, x5 - p.x4};
@@ -815,6 +868,13 @@ Score PathScorer::score(const AvoidanceParams& p) const {
     window_k[window_of(peak_u)] = k;
   }
   violation += excess(k, s_.max_curvature);
+  double steer_margin = -1.0;  // none without a steering-rate limit
+  if (s_.max_steer_change > 0.0) {
+    const double wheelbase = s_.wheelbase_m * to_unit, limit = s_.max_steer_change * scale;  // unit scale
+    const double steer = max_steer_change(quintic, n, at, backwards, wheelbase, limit) * to_unit;  // rad/m
+    violation += excess(steer, s_.max_steer_change);
+    steer_margin = steer / s_.max_steer_change - 1.0;
+  }
 
   // Q2 mirrors Q1 about the line through the risk: twice Q1's integral.
   const double risk = 2.0 * s_.risk_scale * e.integral * scale;
@@ -825,6 +885,7 @@ Score PathScorer::score(const AvoidanceParams& p) const {
     margins[first_curvature_window + w] = window_k[w] * per_k_max - 1.0;
     margins[first_heading_window + w] = headings[w] * per_half_tan_ - 1.0;
   }
+  margins[steer_rate_margin] = steer_margin;
   if (violation > 0.0) return {risk, violation, violation, margins};
   return {risk, 0.0, *std::max_element(margins.begin(), margins.end()), margins};
 }

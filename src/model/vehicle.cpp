@@ -20,7 +20,13 @@ void validate(const Vehicle& v) {
   require_open_interval("vehicle.max_heading_rad", v.max_heading_rad, 0.0, std::numbers::pi / 2);
   require_open_interval("vehicle.max_steer_rad", v.max_steer_rad, 0.0, std::numbers::pi / 2);
   if (v.max_curvature) require_greater("vehicle.max_curvature", *v.max_curvature, 0.0);
+  if (v.max_steer_rate_rad_s) {
+    require_finite("vehicle.max_steer_rate_rad_s", *v.max_steer_rate_rad_s);
+    require_greater("vehicle.max_steer_rate_rad_s", *v.max_steer_rate_rad_s, 0.0);
+  }
 }
+
+double max_steer_change_per_m(const Vehicle& v) { return v.max_steer_rate_rad_s ? *v.max_steer_rate_rad_s / v.speed_mps : 0.0; }
 
 double steer_at_lateral_limit(const Vehicle& v) {
   const double ratio = v.max_lateral_accel_mps2 * v.wheelbase_m / (v.speed_mps * v.speed_mps);

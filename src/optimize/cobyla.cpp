@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <array>
 #include <memory>
 #include <tuple>
 
@@ -84,8 +85,12 @@ void optimize(void* data) {  // no destructors here: run_with_cpu_limit may jump
 /// A score function as COBYLA sees it (cobyla_on_score), the best candidate kept in `result`.
 class ScoreProblem : public CobylaProblem {
  public:
-  ScoreProblem(const ScoreFunction& score, OptimizerResult& result, unsigned margins)
-      : CobylaProblem(margins), score_(score), result_(result) {}
+  ScoreProblem(const ScoreFunction& score, OptimizerResult& result, const MarginSet& margins)
+      : CobylaProblem(static_cast<unsigned>(margins.count())), score_(score), result_(result) {
+    std::size_t c = 0;
+    for (std::size_t i = 0; i < margins.size(); ++i)
+      if (margins[i]) followed_[c++] = i;
+  }
 
   double evaluate(const std::vector<double>& x, double* constraints) override {
     const Score s = score_(x);
@@ -96,7 +101,7 @@ class ScoreProblem : public CobylaProblem {
     } else if (better(s, result_.best_score)) {
       result_.best = x, result_.best_score = s;
     }
-    std::copy(s.margins.begin(), s.margins.begin() + constraint_count(), constraints);
+    for (unsigned c = 0; c < constraint_count(); ++c) constraints[c] = s.margins[followed_[c]];
     return s.violation >= 1.0 ? worst_objective_ : s.objective;
   }
 
@@ -104,6 +109,7 @@ class ScoreProblem : public CobylaProblem {
   const ScoreFunction& score_;
   OptimizerResult& result_;
   double worst_objective_ = 0.0;  // stands in for the objective where the score has none (out of order)
+  std::array<std::size_t, std::tuple_size_v<Margins>> followed_{};  // the margins COBYLA follows, in order
 };
 
 }  // namespace
@@ -143,7 +149,7 @@ bool run_cobyla(CobylaProblem& problem, const Bounds& bounds, const std::vector<
 OptimizerResult cobyla_on_score(const ScoreFunction& score, const Bounds& bounds, const std::vector<double>& start,
                                 CobylaSettings settings) {
   OptimizerResult result;
-  ScoreProblem problem(score, result, static_cast<unsigned>(settings.margins));
+  ScoreProblem problem(score, result, settings.margins);
   settings.cpu_limit_ms = cpu_limit_ms(settings.max_evaluations);
   result.converged = run_cobyla(problem, bounds, start, settings);
   return result;

@@ -21,7 +21,8 @@ void validate(const MultistartParams& p) {
   require_greater("optimizer.polish_step", p.polish_step, 0.0);
   in_range("optimizer.polish_restarts", p.polish_restarts, 1, 100);
   in_range("optimizer.time_budget_ms", p.max_time_ms, 0.0, 1e9);
-  in_range("optimizer.round_margins", p.round_margins, 1, static_cast<int>(std::tuple_size_v<Margins>));
+  if (p.margins.none()) throw Error("optimizer.margins: none chosen; COBYLA follows at least one");
+  if (p.round_margins.none()) throw Error("optimizer.round_margins: none chosen; COBYLA follows at least one");
 }
 
 namespace {
@@ -99,7 +100,7 @@ OptimizerResult detail::multistart(const ScoreFunction& score, const Bounds& bou
     return result;
   }
   local.initial_step = params.polish_step;
-  local.margins = static_cast<int>(std::tuple_size_v<Margins>);
+  local.margins = params.margins;
   int left = params.polish_evaluations;
   for (int r = 0; r < params.polish_restarts && left > 0; ++r) {
     local.max_evaluations = std::max(1, r + 1 == params.polish_restarts ? left : params.polish_evaluations / params.polish_restarts);

@@ -10,6 +10,7 @@
 #include "optimize/detail/multistart.hpp"
 #include "riskpath/error.hpp"
 #include "riskpath/model/infeasibility.hpp"
+#include "riskpath/model/margins.hpp"
 #include "riskpath/plan/budget.hpp"
 
 namespace riskpath {
@@ -161,6 +162,8 @@ OptimizerResult run_fast(const PlanningProblem& problem, const ScoreFunction& sc
   MultistartParams local = fast.local;
   local.first_step = fast.local_step_share * span;
   local.polish_step = fast.polish_step_share * span;
+  const bool steer_limit = problem.vehicle.max_steer_rate_rad_s.has_value();
+  local.margins = local.round_margins = followed_margins(steer_limit, false);
   const bool symmetric = mirror_symmetric(problem);
   const Sampler sampler(bounds, symmetric, problem.corridor.has_value(), settings.iga.seed);
   const bool left_room = bounds.upper[4] > 0.0, right_room = !symmetric && bounds.lower[4] < 0.0;
@@ -199,7 +202,7 @@ OptimizerResult run_fast(const PlanningProblem& problem, const ScoreFunction& sc
     // Where nothing feasible is known yet, the rounds follow the five limits' margins only, not the
     // windows (which serve the optimum's ridge, in the polish): each COBYLA step costs half as much,
     // and an infeasible verdict comes within its time.
-    local.round_margins = static_cast<int>(primary_margins);
+    local.round_margins = followed_margins(steer_limit, true);
     const double next = fast_evaluation_count(round) - sampled_before;
     if (static_cast<double>(used) - fast_evaluation_count(fast) + next > fast.escalation_evaluations) break;
   }
@@ -227,6 +230,8 @@ PlanningProblem tightened(const PlanningProblem& problem, const PlanningProblem&
     p.vehicle.max_heading_rad *= std::min(1.0 - 1e-9, original.vehicle.max_heading_rad / m.max_heading_rad * (1.0 - 1e-6));
   if (!(m.min_distance_m > original.vehicle.radius_m))
     p.vehicle.radius_m *= std::max(1.0 + 1e-9, original.vehicle.radius_m / m.min_distance_m * (1.0 + 1e-6));
+  if (const auto& rate = original.vehicle.max_steer_rate_rad_s; rate && m.max_steer_rate_rad_s > *rate)
+    *p.vehicle.max_steer_rate_rad_s *= std::min(1.0 - 1e-9, *rate / m.max_steer_rate_rad_s * (1.0 - 1e-6));
   return p;
 }
 
@@ -242,6 +247,7 @@ bool back_off(const PlanningProblem& problem, const Fitness& fitness, const Opti
   MultistartParams polish = settings.fast.local;
   const double span = fitness.bounds().upper[0] - fitness.bounds().lower[0];
   polish.first_evaluations = std::max(6, polish.polish_evaluations);
+  polish.margins = polish.round_margins = followed_margins(problem.vehicle.max_steer_rate_rad_s.has_value(), false);
   polish.first_step = polish.polish_step = settings.fast.polish_step_share * span;
   for (int round = 0; round < 4; ++round) {
     try {

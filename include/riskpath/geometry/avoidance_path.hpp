@@ -51,6 +51,9 @@ class AvoidancePath {
   CurveExtremum max_abs_curvature() const;
   /// max |heading| over the whole path, rad; u in [0, 2] as above.
   CurveExtremum max_abs_heading() const;
+  /// max |d delta / ds| over the whole path for a bicycle of wheelbase `wheelbase_m`, rad/m
+  /// (BezierCurve::steer_change); Q1's, as above.
+  CurveExtremum max_abs_steer_change(double wheelbase_m) const;
   /// min distance from the path to p, m; u in [0, 2] as above.
   CurveExtremum min_distance_to(Vec2 p) const;
   /// Samples at fixed arc-length spacing (m, > 0), P0 and P10 included.

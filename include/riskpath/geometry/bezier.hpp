@@ -57,6 +57,13 @@ class BezierCurve {
   CurveExtremum max_abs_heading() const;
   /// min |B(u) - p| over [0, 1], m.
   CurveExtremum min_distance_to(Vec2 p) const;
+  /// d delta / ds, rad/m: how fast the front-wheel angle delta = atan(L k) of a kinematic bicycle
+  /// of wheelbase `wheelbase_m` (> 0) that follows the curve changes per metre travelled,
+  /// L (dk/ds) / (1 + (L k)^2) (docs/model.md §3.4); NaN where the curve stops (B' = 0).
+  double steer_change(double u, double wheelbase_m) const;
+  /// max |steer_change(u)| over [0, 1], rad/m: from 256 uniform samples and ladders of samples
+  /// towards both ends (down to 2^-40 of u), each local maximum refined by Brent's method.
+  CurveExtremum max_abs_steer_change(double wheelbase_m) const;
 
  private:
   void advance_to_length(double s, double lo, double total, double& u, double& length_at_u) const;
@@ -65,6 +72,7 @@ class BezierCurve {
   double scale_ = 1.0;    // a power of two near the curve's extent, m
   std::vector<Vec2> d1_;  // hodograph control points / scale_, degree n-1
   std::vector<Vec2> d2_;  // second hodograph / scale_, degree n-2 (empty for n = 1)
+  std::vector<Vec2> d3_;  // third hodograph / scale_, degree n-3 (empty for n <= 2)
 };
 
 /// Reference evaluation by de Casteljau's algorithm (for tests and cross-checks).

@@ -20,7 +20,9 @@ class PathScorer;
 
 /// A limit a curve breaks: its name, the curve's value and the bound, in the limit's unit.
 struct Violation {
-  std::string limit;   ///< "max_curvature" (1/m), "max_heading" (deg), "min_distance" (m), "ordering" (m)
+  /// "max_curvature" (1/m), "max_heading" (deg), "min_distance" (m), "max_steer_rate" (deg/s),
+  /// "ordering" (m), "corridor" (m)
+  std::string limit;
   double value = 0.0;  ///< the curve's value
   double bound = 0.0;  ///< the limit it breaks
   std::string describe() const;  ///< one line, e.g. "max_curvature 0.352 > 0.3105 1/m"
@@ -35,6 +37,9 @@ struct PathMetrics {
   double max_lateral_accel_mps2 = 0.0;  ///< v^2 max |k|
   double max_heading_rad = 0.0;    ///< max |theta|
   double min_distance_m = 0.0;     ///< min distance from the path to the risk centre
+  /// The fastest the path turns the front wheels at the vehicle's speed, v max |d delta / ds|,
+  /// rad/s (docs/model.md §3.4)
+  double max_steer_rate_rad_s = 0.0;
 };
 
 /// Full evaluation of one candidate: metrics, violated limits, and the GA's ranking score.

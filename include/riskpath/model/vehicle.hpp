@@ -30,6 +30,9 @@ struct Vehicle {
   double max_steer_rad = std::numbers::pi / 4;  ///< front-wheel angle limit delta_max, rad, in (0, pi/2); default 45 deg
   /// If set, the curvature limit in 1/m (> 0), replacing the kinematic value (no steering cap).
   std::optional<double> max_curvature;
+  /// If set, the fastest the front-wheel angle delta = atan(L k) may turn, |d delta / dt|, rad/s
+  /// (> 0): at speed v the path's |d delta / ds| <= this / v (docs/model.md §3.4). Default none.
+  std::optional<double> max_steer_rate_rad_s;
 };
 
 /// Throws Error naming the first field out of range.
@@ -42,6 +45,10 @@ double steer_at_lateral_limit(const Vehicle& vehicle);
 /// The path-curvature limit k_max, 1/m: the curvature model's value capped by tan(delta_max)/L,
 /// or `max_curvature` when given. For a valid vehicle (validate()).
 double max_curvature(const Vehicle& vehicle);
+
+/// The largest |d delta / ds| a path may ask of the steering, rad/m: max_steer_rate_rad_s / v; 0
+/// where the vehicle has no steering-rate limit.
+double max_steer_change_per_m(const Vehicle& vehicle);
 
 /// Lateral acceleration v^2 |k| a path of curvature k implies at the vehicle's speed, m/s^2.
 double lateral_accel(const Vehicle& vehicle, double curvature);

@@ -20,9 +20,11 @@ struct MultistartParams {
   double polish_step = 0.2;     ///< the polish's first step, gene units, > 0; halved at each restart; default 0.2
   int polish_restarts = 3;      ///< COBYLA runs of the polish, each from the best so far, [1, 100]; default 3
   double max_time_ms = 0.0;     ///< stop after the round that passes this wall time, ms, >= 0; 0 = none
-  /// The score's margins COBYLA follows in the rounds (the polish follows all), [1, 25]; default
-  /// 25. Fewer make each step cheaper where only feasibility is sought.
-  int round_margins = static_cast<int>(std::tuple_size_v<Margins>);
+  /// The score's margins COBYLA follows in the polish, at least one; default all.
+  MarginSet margins = MarginSet().set();
+  /// Those it follows in the rounds, at least one; default all. Fewer make each step cheaper where
+  /// only feasibility is sought.
+  MarginSet round_margins = MarginSet().set();
 };
 
 /// Throws Error naming the first parameter out of range (as optimizer.*).

@@ -2,15 +2,18 @@
 // What every optimiser sees: a score function over a box of genes, and what it returns.
 
 #include <array>
+#include <bitset>
 #include <cstdint>
 #include <functional>
 #include <vector>
 
 namespace riskpath {
 
-/// Signed constraint margins of a candidate, each <= 0 where its limit holds: room for 25; a score
+/// Signed constraint margins of a candidate, each <= 0 where its limit holds: room for 26; a score
 /// function fills those it has and leaves the rest at 0.
-using Margins = std::array<double, 25>;
+using Margins = std::array<double, 26>;
+/// Which of a score's margins a local optimiser follows as constraints (bit i: margins[i]).
+using MarginSet = std::bitset<std::tuple_size_v<Margins>>;
 
 /// A candidate's objective and graded constraint violation (0 iff feasible).
 struct Score {

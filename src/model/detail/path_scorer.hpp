@@ -29,6 +29,8 @@ struct ScorerSetup {
   Vec2 risk;                     ///< risk centre, path frame; risk.x == x_mirror
   double decay = 0.0;            ///< alpha, 1/m
   double risk_scale = 0.0;       ///< peak, times exp(alpha R_V) for edge distance
+  double wheelbase_m = 0.0;      ///< L, m (the steering-rate limit's delta = atan(L k))
+  double max_steer_change = 0.0; ///< limit on |d delta / ds|, rad/m; 0 = none
 };
 
 class PathScorer {

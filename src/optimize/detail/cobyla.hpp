@@ -34,9 +34,9 @@ struct CobylaSettings {
   /// CPU-time bound on the whole run, ms, >= 0 (run_with_cpu_limit: COBYLA can spin inside its
   /// trust-region step); 0 = none.
   double cpu_limit_ms = 0.0;
-  /// For cobyla_on_score: how many of the score's margins, from the first, are COBYLA's
-  /// constraints, [1, 25]; its work per step grows with them.
-  int margins = static_cast<int>(std::tuple_size_v<Margins>);
+  /// For cobyla_on_score: the score's margins that are COBYLA's constraints, at least one; its
+  /// work per step grows with them. Default all.
+  MarginSet margins = MarginSet().set();
 };
 
 /// Runs COBYLA from `start` within `bounds`, over y in R^n with x = lower + (upper - lower)
