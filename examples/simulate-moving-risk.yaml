@@ -17,6 +17,7 @@ vehicle:
   speed_mps: 4.0
   radius_m: 2.7
   curvature_model: lateral_accel
+  max_steer_rate_deg_s: 90      # the simulated actuator's rate: plans it can follow
 sensor: {noise_m: 0.05, seed: 3}
 risk_updates:
   - {t_s: 0.0, position: [11.2, -0.5]}   # the first sighting (used at the detection, t = 1.25 s)

@@ -176,6 +176,24 @@ INSTANTIATE_TEST_SUITE_P(
       return name;
     });
 
+TEST(Loop, PathsWithinTheActuatorsSteeringRateAreTrackedWithinFiveCentimetres) {
+  // Regression (issue #15): scenario 1's optimal path asks for ~1e5 deg/s at its start; the
+  // simulated 90 deg/s actuator lags and cuts in by 0.17 m (lookahead 2 m), and with a 1 m
+  // lookahead it oscillates into the risk. Planned within 90 deg/s, the vehicle follows it within
+  // 0.07 m at 2 m and within 0.015 m at 1 m (measured).
+  const std::string limited = "vehicle: {wheelbase_m: 3, max_lateral_accel_g: 0.4, gravity_mps2: 10, speed_mps: 4, "
+                              "radius_m: 2.7, max_steer_rate_deg_s: 90}\n";
+  std::string text = scenario_1_text("simulation: {lookahead_m: 1}");
+  const SimulationResult free = simulate(simulation_setup(parse_scenario(text)));
+  EXPECT_EQ(free.summary.outcome, Outcome::collision);
+  const std::string plain = "vehicle: {wheelbase_m: 3, max_lateral_accel_g: 0.4, gravity_mps2: 10, speed_mps: 4, radius_m: 2.7}\n";
+  text.replace(text.find(plain), plain.size(), limited);
+  const SimulationResult r = simulate(simulation_setup(parse_scenario(text)));
+  EXPECT_EQ(r.summary.outcome, Outcome::rejoined);
+  EXPECT_LE(r.summary.max_cross_track_m, 0.05);
+  EXPECT_LE(r.summary.max_steer_rate_rad_s, 90 * pi / 180 * (1 + 1e-9));
+}
+
 // --------------------------------------------------------------------------------- replanning
 
 TEST(Loop, MovingRiskReplansTwiceOnTheGlobalPathAndKeepsTheCurveOnce) {
