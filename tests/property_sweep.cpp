@@ -7,8 +7,9 @@
 // exercised too); a scenario validate() rejects must fail with riskpath::Error and is counted as
 // rejected. Otherwise it is planned (the default `fast`, or `iga` at a small budget for a share),
 // and then:
-//  - planned: 20001 samples per quintic: |k| <= k_max (1 + 1e-9), |heading| <= limit (1 + 1e-9),
-//    distance > R_V; the control points ordered and h within the corridor; the reported exact
+//  - planned: P0 at the start state (offset, heading, curvature to 1e-9); 20001 samples per
+//    quintic: |k| <= k_max (1 + 1e-9), |heading| <= limit (1 + 1e-9), distance > R_V, the
+//    steering rate within its limit (1 + 1e-9) where the vehicle has one; the control points ordered and h within the corridor; the reported exact
 //    extrema agree with the samples (never less extreme than them); the risk agrees with an
 //    independent composite Simpson integral within 1e-6 relative; every metric finite;
 //  - infeasible: at least one reason, violations in the evaluation, and the argument of
@@ -94,12 +95,19 @@ std::string random_scenario(std::uint64_t seed, std::uint64_t i, double iga_shar
   if (d.chance(0.5)) y += fmt::format("  curvature_model: {}\n", d.chance(0.5) ? "paper" : "lateral_accel");
   if (d.chance(0.4)) y += fmt::format("  max_steer_deg: {:.17g}\n", d.uniform(2.0, 85.0));
   if (d.chance(0.1)) y += fmt::format("  max_curvature: {:.17g}\n", d.log_uniform(0.005, 2.0));
+  const std::size_t vehicle_end = y.size();
   const std::uint64_t plan_seed = d.bits() >> 1;
   if (d.chance(iga_share)) {
     y += fmt::format("optimizer: {{algorithm: iga, population: {}, generations: {}, seed: {}}}\n", d.integer(4, 30),
                      d.integer(1, 30), plan_seed);
   } else {
     y += fmt::format("optimizer: {{seed: {}}}\n", plan_seed);
+  }
+  // Drawn last, so that the draws above (and the scenarios of earlier sweeps) stay as they were.
+  if (d.chance(0.15)) y.insert(vehicle_end, fmt::format("  max_steer_rate_deg_s: {:.17g}\n", d.log_uniform(5.0, 500.0)));
+  if (d.chance(0.15)) {
+    y += fmt::format("start_state: {{offset_m: {:.17g}, heading_deg: {:.17g}, curvature: {:.17g}}}\n", d.uniform(-3, 3),
+                     d.uniform(-40, 40), d.uniform(-0.3, 0.3));
   }
   return y;
 }
@@ -152,18 +160,25 @@ std::vector<std::string> check_plan(const Scenario& sc, const PlanResult& r) {
       if (!std::isfinite(x)) bad.push_back("planned, with a non-finite metric");
     const AvoidanceParams& a = r.params;
     const double x5 = p.risk.position.x;
+    const AvoidancePath path = path_of(p, a);
+    const StartState& state = p.start_state;
+    const Vec2 p0 = path.first().point(0.0);
+    const double k0 = path.first().curvature(0.0), heading0 = path.first().heading(0.0);
+    if (!(std::abs(p0.y - state.offset_m) <= 1e-9 && std::abs(heading0 - state.heading_rad) <= 1e-9 &&
+          std::abs(k0 - state.curvature) <= 1e-9 * (1 + std::abs(state.curvature))))
+      bad.push_back(fmt::format("P0 ({}, {}), heading {} rad, curvature {} 1/m: not the start state", p0.x, p0.y, heading0, k0));
     if (!(0.0 < a.x1 && a.x1 < a.x2 && a.x3 < a.x4 && a.x4 < x5))
       bad.push_back(fmt::format("control points out of order: x1 {} x2 {} x3 {} x4 {} x5 {}", a.x1, a.x2, a.x3, a.x4, x5));
     if (p.corridor && !(a.h <= p.corridor->left_m && -a.h <= p.corridor->right_m))
       bad.push_back(fmt::format("h {} outside the corridor [-{}, {}]", a.h, p.corridor->right_m, p.corridor->left_m));
-    const AvoidancePath path({0.0, x5}, a);
-    double dense_k = 0.0, dense_heading = 0.0, dense_d = INFINITY, risk = 0.0;
+    double dense_k = 0.0, dense_heading = 0.0, dense_d = INFINITY, risk = 0.0, dense_steer = 0.0;
     for (const BezierCurve* q : {&path.first(), &path.second()}) {
       for (int i = 0; i <= samples; ++i) {
         const double u = static_cast<double>(i) / samples;
         dense_k = std::max(dense_k, std::abs(q->curvature(u)));
         dense_heading = std::max(dense_heading, std::abs(q->heading(u)));
         dense_d = std::min(dense_d, distance(q->point(u), p.risk.position));
+        if (v.max_steer_rate_rad_s) dense_steer = std::max(dense_steer, v.speed_mps * std::abs(q->steer_change(u, v.wheelbase_m)));
       }
       risk += simpson_risk(*q, p);
     }
@@ -177,6 +192,10 @@ std::vector<std::string> check_plan(const Scenario& sc, const PlanResult& r) {
       bad.push_back(fmt::format("reported max heading {:.17g} below the dense {:.17g}", m.max_heading_rad, dense_heading));
     if (!(dense_d >= m.min_distance_m * (1 - 1e-9) - 1e-12))
       bad.push_back(fmt::format("reported min distance {:.17g} above the dense {:.17g}", m.min_distance_m, dense_d));
+    if (v.max_steer_rate_rad_s && !(dense_steer <= *v.max_steer_rate_rad_s * (1 + 1e-9)))
+      bad.push_back(fmt::format("dense max steering rate {:.17g} > limit {:.17g} rad/s", dense_steer, *v.max_steer_rate_rad_s));
+    if (!(dense_steer <= m.max_steer_rate_rad_s * (1 + 1e-9) + 1e-12))
+      bad.push_back(fmt::format("reported max steering rate {:.17g} below the dense {:.17g}", m.max_steer_rate_rad_s, dense_steer));
     if (!(std::abs(risk - m.risk) <= 1e-6 * std::abs(risk)))
       bad.push_back(fmt::format("risk {:.17g}, independent Simpson integral {:.17g}", m.risk, risk));
   }

@@ -2,6 +2,7 @@
 // and the published curves' reference figures (docs/model.md §7).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <random>
@@ -53,7 +54,7 @@ class RandomPaths : public ::testing::Test {
     std::uniform_real_distribution<double> unit(0.0, 1.0);
     for (int i = 0; i < 200; ++i) {
       const double x5 = 3.0 + 20.0 * unit(rng);
-      paths.emplace_back(PathAnchor{0.0, x5},
+      paths.emplace_back(PathAnchor{0.0, x5, {}},
                          AvoidanceParams{x5 * unit(rng), x5 * unit(rng), x5 * unit(rng), x5 * unit(rng), 16 * unit(rng) - 8});
     }
   }
@@ -95,6 +96,41 @@ TEST_F(RandomPaths, SecondQuinticMirrorsTheFirst) {
     EXPECT_NEAR(path.second().max_abs_curvature().value, path.max_abs_curvature().value,
                 1e-9 * (1 + path.max_abs_curvature().value));
   }
+}
+
+TEST(AvoidancePathTest, AStartStateFixesPositionHeadingAndCurvatureAtP0) {
+  // Seeded random states and curves: Q1 starts at (0, offset) with the state's heading and
+  // curvature (to 1e-9), Q2 is the one the curve would have from the global path, and the path
+  // still meets it at P5 and rejoins with heading and curvature 0.
+  std::mt19937_64 rng(1215);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  for (int i = 0; i < 500; ++i) {
+    const double x5 = 3.0 + 20.0 * unit(rng);
+    double x[4] = {x5 * unit(rng), x5 * unit(rng), x5 * unit(rng), x5 * unit(rng)};
+    std::sort(x, x + 2), std::sort(x + 2, x + 4);
+    const AvoidanceParams p{x[0], x[1], x[2], x[3], 16 * unit(rng) - 8};
+    const StartState state{4 * unit(rng) - 2, 1.4 * unit(rng) - 0.7, 0.6 * unit(rng) - 0.3};
+    const AvoidancePath path(PathAnchor{0.0, x5, state}, p), plain(PathAnchor{0.0, x5, {}}, p);
+    EXPECT_FALSE(path.mirror_symmetric());
+    const Vec2 p0 = path.first().point(0.0);
+    EXPECT_NEAR(p0.x, 0.0, 1e-12);
+    EXPECT_NEAR(p0.y, state.offset_m, 1e-12);
+    EXPECT_NEAR(path.first().heading(0.0), state.heading_rad, 1e-9) << i;
+    EXPECT_NEAR(path.first().curvature(0.0), state.curvature, 1e-9 * (1 + std::abs(state.curvature))) << i;
+    for (std::size_t k = 3; k < 11; ++k) {  // P3..P10 as from the global path
+      EXPECT_EQ(path.control_points()[k].x, plain.control_points()[k].x);
+      EXPECT_EQ(path.control_points()[k].y, plain.control_points()[k].y);
+    }
+    EXPECT_NEAR(path.first().heading(1.0), 0.0, 1e-12);
+    EXPECT_NEAR(path.first().curvature(1.0), 0.0, 1e-12);
+    EXPECT_NEAR(path.length(), path.first().arc_length() + path.second().arc_length(), 1e-12 * path.length());
+  }
+}
+
+TEST(AvoidancePathTest, OnTheGlobalPathTheStartOrdinatesAreZero) {
+  const std::array<double, 3> y = start_ordinates({0.0, 10.0, {}}, {1, 4, 4, 8, 5});
+  for (const double v : y) EXPECT_EQ(v, 0.0);
+  EXPECT_TRUE(AvoidancePath({0.0, 10.0, {}}, {1, 4, 4, 8, 5}).mirror_symmetric());
 }
 
 TEST(AvoidancePathTest, SamplesRunFromP0ToP10AtTheSpacing) {

@@ -141,6 +141,8 @@ TEST(FitnessTest, ScoreNeverPassesWhatTheExactReportRejects) {
     p.vehicle.max_heading_rad = uniform(0.3, 1.2);
     p.risk_distance = pi % 2 ? RiskDistance::edge : RiskDistance::center;
     if (pi % 3 == 1) p.vehicle.max_steer_rate_rad_s = uniform(0.3, 3.0);  // the steering rate too
+    if (pi % 2 == 1)  // and a start off the global path
+      p.start_state = {uniform(-2, 2), uniform(-0.5, 0.5) * p.vehicle.max_heading_rad, uniform(-0.5, 0.5) * max_curvature(p.vehicle)};
     std::optional<Fitness> f;
     try {
       f.emplace(p);

@@ -23,7 +23,7 @@ PlanningProblem paper_problem(Vec2 risk) {
 
 // Dense, independent re-check of a planned path: 20001 samples per quintic.
 void expect_within_limits(const PlanResult& r, const PlanningProblem& problem, double k_max) {
-  const AvoidancePath path({0.0, problem.risk.position.x}, r.params);
+  const AvoidancePath path = path_of(problem, r.params);
   for (const BezierCurve* q : {&path.first(), &path.second()}) {
     for (int i = 0; i <= 20000; ++i) {
       const double u = i / 20000.0;
@@ -185,6 +185,25 @@ TEST(PlannerTest, ASteeringRateLimitHoldsOnDenseWaypoints) {
     }
     EXPECT_LE(fastest, limit * 1.001) << "seed " << seed;
     EXPECT_GT(fastest, limit * 0.99) << "seed " << seed;
+  }
+}
+
+TEST(PlannerTest, PlansFromAStartStateOffTheGlobalPath) {
+  // Left and right of the global path, heading towards and away from it, turning either way: the
+  // path starts at the state (to 1e-9), keeps every limit on dense samples, and rejoins.
+  const StartState states[] = {{0.8, 12 * deg, 0.05}, {-1.5, -20 * deg, -0.1}, {1.0, -15 * deg, 0.08}, {-0.5, 25 * deg, 0.0}};
+  for (const StartState& state : states) {
+    PlanningProblem problem = paper_problem({10, 0});
+    problem.start_state = state;
+    problem.vehicle.max_steer_rate_rad_s = 90 * deg;
+    const PlanResult r = plan(problem, OptimizerSettings{});
+    ASSERT_EQ(r.status, PlanStatus::planned) << state.offset_m;
+    const AvoidancePath path = path_of(problem, r.params);
+    EXPECT_NEAR(path.first().point(0.0).y, state.offset_m, 1e-9);
+    EXPECT_NEAR(path.first().heading(0.0), state.heading_rad, 1e-9);
+    EXPECT_NEAR(path.first().curvature(0.0), state.curvature, 1e-9);
+    EXPECT_NEAR(path.second().point(1.0).y, 0.0, 1e-12);
+    expect_within_limits(r, problem, max_curvature(problem.vehicle));
   }
 }
 

@@ -183,6 +183,18 @@ TEST(ScenarioTest, SteeringRateLimitInDegreesPerSecond) {
   EXPECT_DOUBLE_EQ(*s.problem.vehicle.max_steer_rate_rad_s, 90 * deg);
 }
 
+TEST(ScenarioTest, StartStateInDegreesAndOneOverMetres) {
+  EXPECT_TRUE(parse_scenario(minimal).problem.start_state.on_global_path());
+  const Scenario s = parse_scenario(minimal + "start_state: {offset_m: -0.5, heading_deg: 10, curvature: 0.02}\n");
+  EXPECT_DOUBLE_EQ(s.problem.start_state.offset_m, -0.5);
+  EXPECT_DOUBLE_EQ(s.problem.start_state.heading_rad, 10 * deg);
+  EXPECT_DOUBLE_EQ(s.problem.start_state.curvature, 0.02);
+  EXPECT_DOUBLE_EQ(parse_scenario(minimal + "start_state: {curvature: 0.02}\n").problem.start_state.offset_m, 0.0);
+  expect_error(minimal + "start_state: {heading_deg: 90}\n", {"start_state.heading_deg = 90: must be in (-90, 90)"});
+  expect_error(minimal + "start_state: {offset: 1}\n", {"start_state", "offset"});
+  expect_error(minimal + "start_state: {offset_m: 2e6}\n", {"start_state.offset_m", "must be within"});
+}
+
 TEST(ScenarioTest, GeodeticTestVehicle) {
   const Scenario s = parse_scenario(geodetic);
   EXPECT_EQ(s.frame, Frame::geodetic);

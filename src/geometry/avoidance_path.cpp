@@ -13,8 +13,19 @@ std::array<Vec2, 11> make_control_points(const PathAnchor& a, const AvoidancePar
   const double x0 = a.x_start;
   const double x5 = a.x_mirror;
   const auto mirror = [x5](double x) { return 2.0 * x5 - x; };
-  return {{{x0, 0.0}, {p.x1, 0.0}, {p.x2, 0.0}, {p.x3, p.h}, {p.x4, p.h}, {x5, p.h},
+  const std::array<double, 3> y = a.start.on_global_path() ? std::array<double, 3>{} : start_ordinates(a, p);
+  return {{{x0, y[0]}, {p.x1, y[1]}, {p.x2, y[2]}, {p.x3, p.h}, {p.x4, p.h}, {x5, p.h},
            {mirror(p.x4), p.h}, {mirror(p.x3), p.h}, {mirror(p.x2), 0.0}, {mirror(p.x1), 0.0}, {mirror(x0), 0.0}}};
+}
+
+/// The larger of Q1's extreme and Q2's (at u + 1), or Q1's alone where Q2 mirrors it.
+template <class F>
+CurveExtremum larger_of(const AvoidancePath& path, const F& extreme) {
+  const CurveExtremum a = extreme(path.first());
+  if (path.mirror_symmetric()) return a;
+  CurveExtremum b = extreme(path.second());
+  b.u += 1.0;
+  return b.value > a.value ? b : a;
 }
 
 std::vector<Vec2> slice(const std::array<Vec2, 11>& points, int first) {
@@ -22,6 +33,15 @@ std::vector<Vec2> slice(const std::array<Vec2, 11>& points, int first) {
 }
 
 }  // namespace
+
+std::array<double, 3> start_ordinates(const PathAnchor& a, const AvoidanceParams& p) {
+  const StartState& s = a.start;
+  const double dx = p.x1 - a.x_start, dy = dx * std::tan(s.heading_rad);
+  if (!(dx > 0.0)) return {s.offset_m, s.offset_m, s.offset_m};  // P1 on P0 (out of order): no tangent
+  const double y1 = s.offset_m + dy;
+  const double leg3 = std::pow(std::hypot(dx, dy), 3);
+  return {s.offset_m, y1, y1 + (1.25 * s.curvature * leg3 + dy * (p.x2 - p.x1)) / dx};
+}
 
 AvoidancePath::AvoidancePath(const PathAnchor& anchor, const AvoidanceParams& params)
     : anchor_(anchor),
@@ -34,14 +54,20 @@ AvoidancePath::AvoidancePath(const PathAnchor& anchor, const AvoidanceParams& pa
 
 std::array<Vec2, 11> AvoidancePath::control_points() const { return make_control_points(anchor_, params_); }
 
-double AvoidancePath::length() const { return 2.0 * first_.arc_length(); }
+double AvoidancePath::length() const {
+  return mirror_symmetric() ? 2.0 * first_.arc_length() : first_.arc_length() + second_.arc_length();
+}
 
-CurveExtremum AvoidancePath::max_abs_curvature() const { return first_.max_abs_curvature(); }
+CurveExtremum AvoidancePath::max_abs_curvature() const {
+  return larger_of(*this, [](const BezierCurve& q) { return q.max_abs_curvature(); });
+}
 
-CurveExtremum AvoidancePath::max_abs_heading() const { return first_.max_abs_heading(); }
+CurveExtremum AvoidancePath::max_abs_heading() const {
+  return larger_of(*this, [](const BezierCurve& q) { return q.max_abs_heading(); });
+}
 
 CurveExtremum AvoidancePath::max_abs_steer_change(double wheelbase_m) const {
-  return first_.max_abs_steer_change(wheelbase_m);
+  return larger_of(*this, [wheelbase_m](const BezierCurve& q) { return q.max_abs_steer_change(wheelbase_m); });
 }
 
 CurveExtremum AvoidancePath::min_distance_to(Vec2 p) const {
@@ -56,9 +82,10 @@ std::vector<PathSample> AvoidancePath::sample(double spacing) const {
   const double half = first_.arc_length();
   // A bound on the output (issue #7): a long path at a fine spacing must not fill memory.
   constexpr double max_samples = 1e6;
-  if (!(2.0 * half / spacing <= max_samples)) {
+  const double total = length();
+  if (!(total / spacing <= max_samples)) {
     throw Error(fmt::format("spacing = {} m: a {:.6g} m path would need more than {:.0f} waypoints; use a larger "
-                            "spacing", spacing, 2.0 * half, max_samples));
+                            "spacing", spacing, total, max_samples));
   }
   std::vector<PathSample> out;
   const auto append = [&out](const BezierCurve& curve, const std::vector<ArcSample>& samples, double s0) {

@@ -182,7 +182,14 @@ json params_json(const AvoidanceParams& params) {
 }
 
 json context_json(const Scenario& scenario) {
-  return {{"frame", frame_json(scenario)}, {"limits", limits_json(scenario.problem.vehicle)}, {"risk", risk_json(scenario)}};
+  json out = {{"frame", frame_json(scenario)}, {"limits", limits_json(scenario.problem.vehicle)}, {"risk", risk_json(scenario)}};
+  const StartState& s = scenario.problem.start_state;
+  if (!s.on_global_path()) {
+    out["start_state"] = {{"offset_m", number_or_null(s.offset_m)},
+                          {"heading_deg", number_or_null(s.heading_rad * deg_per_rad)},
+                          {"curvature", number_or_null(s.curvature)}};
+  }
+  return out;
 }
 
 json frame_json(const Scenario& scenario) {

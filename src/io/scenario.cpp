@@ -257,6 +257,20 @@ Corridor read_corridor(const YAML::Node& node) {
   return corridor;
 }
 
+/// The vehicle's state at the start relative to the global path (docs/model.md §2.5); every key
+/// optional, default 0.
+StartState read_start_state(const YAML::Node& node) {
+  const MapReader map(node, "start_state", {"offset_m", "heading_deg", "curvature"});
+  StartState s;
+  map.number_into("offset_m", s.offset_m);
+  const double heading_deg = map.number_or("heading_deg", 0.0);
+  if (!(heading_deg > -90.0 && heading_deg < 90.0))
+    throw_field_error(map.field("heading_deg"), heading_deg, "must be in (-90, 90)");
+  s.heading_rad = deg_to_rad(heading_deg);
+  map.number_into("curvature", s.curvature);
+  return s;
+}
+
 /// An angle in degrees in (0, 90), returned in radians.
 double read_limit_angle(const MapReader& map, std::string_view key, double fallback_rad) {
   if (!map.has(key)) return fallback_rad;
@@ -478,7 +492,8 @@ Scenario read_scenario(std::string_view text) {
   if (root.IsNull()) throw Error("scenario is empty");
   static const std::vector<std::string_view> top_keys{
       "frame",     "start",     "heading_deg", "risks",        "risk_distance",
-      "corridor",  "vehicle",   "optimizer",   "sensor",       "risk_updates", "simulation"};
+      "corridor",  "vehicle",   "optimizer",   "sensor",       "risk_updates", "simulation",
+      "start_state"};
   if (!root.IsMap()) {
     throw Error(fmt::format("the top level must be a mapping with keys {}, got {}", join(top_keys), kind(root)));
   }
@@ -491,6 +506,7 @@ Scenario read_scenario(std::string_view text) {
   problem.risk_distance =
       top.enumeration_or("risk_distance", problem.risk_distance, {RiskDistance::edge, RiskDistance::center});
   if (top.has("corridor")) problem.corridor = read_corridor(top.get("corridor"));
+  if (top.has("start_state")) problem.start_state = read_start_state(top.get("start_state"));
   problem.vehicle = read_vehicle(top.required("vehicle"));
   if (top.has("optimizer")) scenario.optimizer = read_optimizer(top.get("optimizer"));
   if (top.has("sensor")) scenario.sensor = read_sensor(top.get("sensor"));

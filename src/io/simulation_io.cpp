@@ -70,7 +70,7 @@ json plan_json(const Scenario& scenario, const ReplanRecord& r) {
   out["status"] = to_string(p.status);
   out["x_start"] = number_or_null(r.x_start);
   out["params"] = params_json(p.params);
-  const AvoidancePath path({0.0, r.estimate.x - r.x_start}, p.params);
+  const AvoidancePath path({0.0, r.estimate.x - r.x_start, StartState{}}, p.params);
   json control = json::array();
   for (Vec2 c : path.control_points()) control.push_back(xy(c + Vec2{r.x_start, 0.0}));
   out["control_points"] = std::move(control);

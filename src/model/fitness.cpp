@@ -53,6 +53,7 @@ Fitness::Fitness(const PlanningProblem& problem)
           .risk_scale = field_.value(problem.risk.position),
           .wheelbase_m = problem.vehicle.wheelbase_m,
           .max_steer_change = max_steer_change_per_m(problem.vehicle),
+          .start = problem.start_state,
       })) {}
 
 PathAnchor Fitness::anchor() const { return anchor_of(problem_); }

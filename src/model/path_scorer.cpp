@@ -112,24 +112,47 @@ Expansion power_basis(double b0, double b1, double b2, double b3, double b4, dou
            5 * (b4 - 4 * b3 + 6 * b2 - 4 * b1 + b0), b5 - 5 * b4 + 10 * b3 - 10 * b2 + 5 * b1 - b0}};
 }
 
+/// A polynomial in power form and its first five derivatives at t.
+struct Derivatives {
+  double f, f1, f2, f3, f4, f5;
+};
+
+Derivatives derivatives(const double* c, double t) {
+  return {((((c[5] * t + c[4]) * t + c[3]) * t + c[2]) * t + c[1]) * t + c[0],
+          (((5 * c[5] * t + 4 * c[4]) * t + 3 * c[3]) * t + 2 * c[2]) * t + c[1],
+          ((20 * c[5] * t + 12 * c[4]) * t + 6 * c[3]) * t + 2 * c[2],
+          (60 * c[5] * t + 24 * c[4]) * t + 6 * c[3],
+          120 * c[5] * t + 24 * c[4],
+          120 * c[5]};
+}
+
 /// Q1 in Horner form, expanded about the nearer end of [0, 1] (t = u or t = 1 - u) so that
-/// derivatives near a vanishing end leg keep their relative accuracy.
+/// derivatives near a vanishing end leg keep their relative accuracy. y = h s(u), the smoothstep,
+/// on the global path; from a start state (`general`) y has expansions of its own like x.
 struct Quintic {
   Expansion front, back;
   double h;
+  bool general = false;
+  Expansion y_front{}, y_back{};
 
   Quintic(const double (&b)[6], double h_)
       : front(power_basis(b[0], b[1], b[2], b[3], b[4], b[5])), back(power_basis(b[5], b[4], b[3], b[2], b[1], b[0])), h(h_) {}
+  Quintic(const double (&b)[6], const double (&y)[6]) : Quintic(b, y[5]) {
+    general = true;
+    y_front = power_basis(y[0], y[1], y[2], y[3], y[4], y[5]);
+    y_back = power_basis(y[5], y[4], y[3], y[2], y[1], y[0]);
+  }
 
   Jet at(double u) const {
     const bool from_back = u > 0.5;
     const double t = from_back ? 1.0 - u : u;
     const double* c = from_back ? back.c : front.c;
-    const double x = ((((c[5] * t + c[4]) * t + c[3]) * t + c[2]) * t + c[1]) * t + c[0];
-    const double x1 = (((5 * c[5] * t + 4 * c[4]) * t + 3 * c[3]) * t + 2 * c[2]) * t + c[1];
-    const double x2 = ((20 * c[5] * t + 12 * c[4]) * t + 6 * c[3]) * t + 2 * c[2];
-    const double x3 = (60 * c[5] * t + 24 * c[4]) * t + 6 * c[3];
-    const double x4 = 120 * c[5] * t + 24 * c[4], x5 = 120 * c[5];
+    const auto [x, x1, x2, x3, x4, x5] = derivatives(c, t);
+    if (general) {
+      const auto [y, y1, y2, y3, y4, y5] = derivatives(from_back ? y_back.c : y_front.c, t);
+      if (!from_back) return {x, x1, x2, x3, x4, x5, y, y1, y2, y3, y4, y5};
+      return {x, -x1, x2, -x3, x4, -x5, y, -y1, y2, -y3, y4, -y5};
+    }
     // y = h s(u), s the quintic smoothstep 10u^3 - 15u^4 + 6u^5 (y0..y2 = 0, y3..y5 = h).
     const double s = t * t * t * (10 + t * (-15 + 6 * t));
     const double s1 = 30 * t * t * (1 - t) * (1 - t);
@@ -141,12 +164,26 @@ struct Quintic {
   }
 };
 
-/// The signed curvature of Q1 (> 0 turning left) at `count` points t from the end whose expansion
-/// is `c` (Quintic::front or back): x' y'' - y' x'' takes the same form from either end (both
+/// The signed curvature of Q1 (> 0 turning left) at `count` points t from one end, x from the
+/// expansion `e` about that end (Quintic::front or back) and y = h s or, where `y` is given, from
+/// its expansion about the same end: x' y'' - y' x'' takes the same form from either end (both
 /// factors of each product change sign with d/du = -d/dt). One loop without branches, vectorised.
-void signed_curvature_at(const Expansion& e, double h, const double* __restrict t, std::size_t count,
-                         double* __restrict kappa) {
+void signed_curvature_at(const Expansion& e, const Expansion* y, double h, const double* __restrict t,
+                         std::size_t count, double* __restrict kappa) {
   const double c1 = e.c[1], c2 = 2 * e.c[2], c3 = 3 * e.c[3], c4 = 4 * e.c[4], c5 = 5 * e.c[5];
+  if (y) {
+    const double g1 = y->c[1], g2 = 2 * y->c[2], g3 = 3 * y->c[3], g4 = 4 * y->c[4], g5 = 5 * y->c[5];
+    for (std::size_t i = 0; i < count; ++i) {
+      const double ti = t[i];
+      const double x1 = (((c5 * ti + c4) * ti + c3) * ti + c2) * ti + c1;
+      const double x2 = ((4 * c5 * ti + 3 * c4) * ti + 2 * c3) * ti + c2;
+      const double y1 = (((g5 * ti + g4) * ti + g3) * ti + g2) * ti + g1;
+      const double y2 = ((4 * g5 * ti + 3 * g4) * ti + 2 * g3) * ti + g2;
+      const double d = x1 * x1 + y1 * y1;
+      kappa[i] = (x1 * y2 - y1 * x2) / (d * std::sqrt(d));
+    }
+    return;
+  }
   for (std::size_t i = 0; i < count; ++i) {
     const double ti = t[i], ri = 1.0 - ti;
     const double x1 = (((c5 * ti + c4) * ti + c3) * ti + c2) * ti + c1;
@@ -373,6 +410,14 @@ struct NodeInput {
   const double (&d2)[4];
   const double (&d3)[3];
   double h, h_m, scale, rx, ry, decay;
+  /// From a start state: y's Bernstein coefficients like x's (d1..d3 at unit scale, b_m in
+  /// metres); null on the global path, where y = h s.
+  const struct GeneralY* y = nullptr;
+};
+
+/// y of Q1 from a start state (docs/model.md §2.5), as NodeInput::y.
+struct GeneralY {
+  double d1[5], d2[4], d3[3], b_m[6];
 };
 
 /// Samples at the nodes (see Nodes): at every node x', the speed and |curvature| (at unit
@@ -389,26 +434,30 @@ struct Samples {
 // Branch-free loops, so that they vectorise; where the compiler targets x86-64, also an AVX2
 // version chosen at run time. Neither uses FMA (not in the AVX2 target), so both give the same
 // bits: each lane does the scalar operations.
-#if defined(__x86_64__) && defined(__GNUC__)
-[[gnu::target_clones("avx2", "default")]]
-#endif
-void sample_nodes(const Nodes& n, const NodeInput& in, Samples& __restrict out) {
+template <bool General>
+[[gnu::always_inline]] inline void sample_nodes_of(const Nodes& n, const NodeInput& in, Samples& __restrict out) {
   const double a0 = in.d1[0], a1 = in.d1[1], a2 = in.d1[2], a3 = in.d1[3], a4 = in.d1[4];
   const double c0 = in.d2[0], c1 = in.d2[1], c2 = in.d2[2], c3 = in.d2[3];
   const double e0 = in.d3[0], e1 = in.d3[1], e2 = in.d3[2];
   const double b0 = in.b[0], b1 = in.b[1], b2 = in.b[2], b3 = in.b[3], b4 = in.b[4], b5 = in.b[5];
   const double h = in.h, h_m = in.h_m, scale = in.scale, rx = in.rx, ry = in.ry, decay = in.decay;
+  const GeneralY g = General ? *in.y : GeneralY{};
   double yd[node_count];
   for (std::size_t k = 0; k < node_count; ++k) {
     const double x1 = a0 * n.b4[0][k] + a1 * n.b4[1][k] + a2 * n.b4[2][k] + a3 * n.b4[3][k] + a4 * n.b4[4][k];
     const double x2 = c0 * n.b3[0][k] + c1 * n.b3[1][k] + c2 * n.b3[2][k] + c3 * n.b3[3][k];
-    const double y1 = h * n.s1[k], y2 = h * n.s2[k];
+    const double y1 = General ? g.d1[0] * n.b4[0][k] + g.d1[1] * n.b4[1][k] + g.d1[2] * n.b4[2][k] +
+                                    g.d1[3] * n.b4[3][k] + g.d1[4] * n.b4[4][k]
+                              : h * n.s1[k];
+    const double y2 = General ? g.d2[0] * n.b3[0][k] + g.d2[1] * n.b3[1][k] + g.d2[2] * n.b3[2][k] + g.d2[3] * n.b3[3][k]
+                              : h * n.s2[k];
     const double cross = x1 * y2 - y1 * x2;
     const double speed2 = x1 * x1 + y1 * y1, v = std::sqrt(speed2);
     out.kappa[k] = abs_curvature_of(cross, speed2, v);
     out.signed_kappa[k] = std::copysign(out.kappa[k], cross);
     // |k|' has the sign of sign(N) (N' D - 3/2 N D'), N' = x' y''' - y' x''', D' = 2 (x' x'' + y' y'').
-    const double x3 = e0 * n.b2[0][k] + e1 * n.b2[1][k] + e2 * n.b2[2][k], y3 = h * n.s3[k];
+    const double x3 = e0 * n.b2[0][k] + e1 * n.b2[1][k] + e2 * n.b2[2][k];
+    const double y3 = General ? g.d3[0] * n.b2[0][k] + g.d3[1] * n.b2[1][k] + g.d3[2] * n.b2[2][k] : h * n.s3[k];
     const double slope = (x1 * y3 - y1 * x3) * speed2 - 3.0 * cross * (x1 * x2 + y1 * y2);
     out.rising[k] = cross < 0.0 ? -slope : slope;
     out.xd[k] = x1, yd[k] = y1, out.speed[k] = v;
@@ -421,11 +470,27 @@ void sample_nodes(const Nodes& n, const NodeInput& in, Samples& __restrict out) 
     out.half_tan[j] = half_tan(x1, y1, out.speed[first_risk + j]);
     const double x = b0 * n.b5[0][j] + b1 * n.b5[1][j] + b2 * n.b5[2][j] + b3 * n.b5[3][j] + b4 * n.b5[4][j] +
                      b5 * n.b5[5][j];
-    const double dx = x * scale - rx, dy = h_m * n.s[j] - ry;
+    const double y = General ? g.b_m[0] * n.b5[0][j] + g.b_m[1] * n.b5[1][j] + g.b_m[2] * n.b5[2][j] +
+                                   g.b_m[3] * n.b5[3][j] + g.b_m[4] * n.b5[4][j] + g.b_m[5] * n.b5[5][j]
+                             : h_m * n.s[j];
+    const double dx = x * scale - rx, dy = y - ry;
     out.dist2[j] = dx * dx + dy * dy;
     exponent[j] = -decay * std::sqrt(out.dist2[j]);
   }
   batch_exp(exponent, out.decayed);
+}
+
+#if defined(__x86_64__) && defined(__GNUC__)
+[[gnu::target_clones("avx2", "default")]]
+#endif
+void sample_nodes(const Nodes& n, const NodeInput& in, Samples& __restrict out) { sample_nodes_of<false>(n, in, out); }
+
+/// sample_nodes where Q1 starts from a state (in.y set).
+#if defined(__x86_64__) && defined(__GNUC__)
+[[gnu::target_clones("avx2", "default")]]
+#endif
+void sample_nodes_general(const Nodes& n, const NodeInput& in, Samples& __restrict out) {
+  sample_nodes_of<true>(n, in, out);
 }
 
 /// One candidate's Q1 at unit scale (x and h divided by the scale): the Bernstein coefficients of x
@@ -441,6 +506,18 @@ struct UnitCurve {
         d3{3 * (d2[1] - d2[0]), 3 * (d2[2] - d2[1]), 3 * (d2[3] - d2[2])},
         h(p.h * to_unit) {}
 };
+
+/// GeneralY of Q1 from the ordinates of P0..P2 (`start`, m; start_ordinates) and h.
+GeneralY general_y(const std::array<double, 3>& start, double h_m, double to_unit) {
+  GeneralY g{};
+  const double y[6] = {start[0] * to_unit, start[1] * to_unit, start[2] * to_unit, h_m * to_unit, h_m * to_unit, h_m * to_unit};
+  for (int i = 0; i < 5; ++i) g.d1[i] = 5 * (y[i + 1] - y[i]);
+  for (int i = 0; i < 4; ++i) g.d2[i] = 4 * (g.d1[i + 1] - g.d1[i]);
+  for (int i = 0; i < 3; ++i) g.d3[i] = 3 * (g.d2[i + 1] - g.d2[i]);
+  const double b_m[6] = {start[0], start[1], start[2], h_m, h_m, h_m};
+  std::copy(b_m, b_m + 6, g.b_m);
+  return g;
+}
 
 /// The risk integral, the largest heading ratio and the smallest squared distance over the risk
 /// nodes and the ends.
@@ -489,8 +566,8 @@ Extreme max_heading(const Quintic& q, const Nodes& n, const Samples& at, double 
   const std::size_t node = first_at(at.ratio, max_ratio, 0.0);
   double found = 0.0, found_u = n.u[node];
   if (heading <= refine_past_limit * limit && heading > heading_refine_share * limit && max_ratio < INFINITY) {
-    // |heading| changes as sign(y') N / D; y' = h s' has the sign of h inside.
-    const double sign = q.h < 0 ? -1.0 : 1.0;
+    // |heading| changes as sign(y') N / D; on the global path y' = h s' has the sign of h inside.
+    const double sign = (q.general ? q.at(n.u[node]).y1 : q.h) < 0 ? -1.0 : 1.0;
     const auto curl = [&q, sign](double u) {
       const Jet j = q.at(u);
       const double nn = sign * (j.x1 * j.y2 - j.y1 * j.x2);  // |heading|' = nn / D
@@ -521,13 +598,18 @@ struct EdgeValues {
   std::array<double, window_edges> kappa, half_tan;
 };
 
-EdgeValues edge_values(const Nodes& n, const double (&d1)[5], const double (&d2)[4], double h) {
+EdgeValues edge_values(const Nodes& n, const double (&d1)[5], const double (&d2)[4], double h, const GeneralY* g) {
   EdgeValues v;
+  const auto first = [&n](const double (&c)[5], std::size_t e) {
+    return c[0] * n.edge_b4[0][e] + c[1] * n.edge_b4[1][e] + c[2] * n.edge_b4[2][e] + c[3] * n.edge_b4[3][e] +
+           c[4] * n.edge_b4[4][e];
+  };
+  const auto second = [&n](const double (&c)[4], std::size_t e) {
+    return c[0] * n.edge_b3[0][e] + c[1] * n.edge_b3[1][e] + c[2] * n.edge_b3[2][e] + c[3] * n.edge_b3[3][e];
+  };
   for (std::size_t e = 0; e < window_edges; ++e) {
-    const double x1 = d1[0] * n.edge_b4[0][e] + d1[1] * n.edge_b4[1][e] + d1[2] * n.edge_b4[2][e] +
-                      d1[3] * n.edge_b4[3][e] + d1[4] * n.edge_b4[4][e];
-    const double x2 = d2[0] * n.edge_b3[0][e] + d2[1] * n.edge_b3[1][e] + d2[2] * n.edge_b3[2][e] + d2[3] * n.edge_b3[3][e];
-    const double y1 = h * n.edge_s1[e], y2 = h * n.edge_s2[e];
+    const double x1 = first(d1, e), x2 = second(d2, e);
+    const double y1 = g ? first(g->d1, e) : h * n.edge_s1[e], y2 = g ? second(g->d2, e) : h * n.edge_s2[e];
     const double cross = x1 * y2 - y1 * x2, speed2 = x1 * x1 + y1 * y1, speed = std::sqrt(speed2);
     v.kappa[e] = abs_curvature_of(cross, speed2, speed);
     v.half_tan[e] = half_tan(x1, y1, speed);
@@ -718,8 +800,9 @@ class CurvatureSearch {
       front += grid[i] <= 0.5;
       t[i] = grid[i] <= 0.5 ? grid[i] : 1.0 - grid[i];
     }
-    signed_curvature_at(q_.front, q_.h, t, front, signed_kappa);
-    signed_curvature_at(q_.back, q_.h, t + front, intervals + 1 - front, signed_kappa + front);
+    signed_curvature_at(q_.front, q_.general ? &q_.y_front : nullptr, q_.h, t, front, signed_kappa);
+    signed_curvature_at(q_.back, q_.general ? &q_.y_back : nullptr, q_.h, t + front, intervals + 1 - front,
+                        signed_kappa + front);
     for (std::size_t i = 0; i <= intervals; ++i) values[i] = std::abs(signed_kappa[i]);
     std::size_t peaks[backtrack_samples], count = 0;
     for (std::size_t i = 1; i < intervals; ++i) {
@@ -757,6 +840,7 @@ PathScorer::PathScorer(const ScorerSetup& setup) : s_(setup) {
   scale_ = std::ldexp(1.0, exponent);
   unit_max_curvature_ = std::ldexp(s_.max_curvature, exponent);
   per_half_tan_ = 1.0 / std::tan(0.5 * s_.max_heading_rad);
+  has_start_state_ = !s_.start.on_global_path();
 }
 
 /// |d delta / ds| of Q1 at u, per unit length at unit scale (`wheelbase`: L at unit scale):
@@ -810,6 +894,73 @@ double max_steer_change(const Quintic& q, const Nodes& n, const Samples& at, boo
                             std::max(most, *std::max_element(grid_value.begin(), grid_value.end())));
 }
 
+/// One quintic's risk integral and extremes (1/m, rad, m, rad/m; the windows' |k| in 1/m and
+/// tan(heading / 2)): Q1 on the global path (`g` null; also Q2, its mirror image), or Q1 from a
+/// start state (`g`: its y).
+struct CurveValues {
+  double integral, heading, distance, k, k_left, k_right, steer;
+  std::array<double, margin_windows> window_k, headings;
+};
+
+CurveValues curve_values(const ScorerSetup& s, double scale, double unit_k_max, const AvoidanceParams& p,
+                         const UnitCurve& c, const GeneralY* g, double outer_violation) {
+  const double to_unit = 1.0 / scale, x0 = s.x_start, x5 = s.x_mirror;
+  const double rx = s.risk.x, ry = s.risk.y, k_max = unit_k_max;
+  const Nodes& n = nodes();
+  Samples at;
+  const NodeInput in{c.b, c.d1, c.d2, c.d3, c.h, p.h, scale, rx, ry, s.decay, g};
+  if (g) sample_nodes_general(n, in, at);
+  else sample_nodes(n, in, at);
+  const double start_d2 = g ? (x0 - rx) * (x0 - rx) + (g->b_m[0] - ry) * (g->b_m[0] - ry) : (x0 - rx) * (x0 - rx) + ry * ry;
+  const NodeExtremes e = reduce_nodes(n, at, start_d2, (x5 - rx) * (x5 - rx) + (p.h - ry) * (p.h - ry));
+  // x' at the risk nodes and the ends, ascending u (at n.full_u).
+  double full_x1[risk_nodes + 2];
+  full_x1[0] = at.xd[0], full_x1[risk_nodes + 1] = at.xd[node_count - 1];
+  std::copy(at.xd + first_risk, at.xd + first_risk + risk_nodes, full_x1 + 1);
+  double unit_y[6] = {};
+  if (g) std::transform(g->b_m, g->b_m + 6, unit_y, [to_unit](double y) { return y * to_unit; });
+  const Quintic quintic = g ? Quintic(c.b, unit_y) : Quintic(c.b, c.h);
+  const bool backwards = p.x3 < p.x2;
+
+  Extreme top_heading = max_heading(quintic, n, at, e.max_ratio, backwards, c.d1, s.max_heading_rad);
+  if (g && std::abs(s.start.heading_rad) > top_heading.value) top_heading = {std::abs(s.start.heading_rad), 0.0};
+  const double heading = top_heading.value;
+  const EdgeValues edges = edge_values(n, c.d1, c.d2, c.h, g);
+  const std::array<double, margin_windows> headings = window_headings(n, at, top_heading, edges);
+  double violation = outer_violation + excess(heading, s.max_heading_rad);
+  const double distance = min_distance(quintic, n, at, e, scale, s.risk, s.radius_m);
+  violation += clearance_violation(distance, s.radius_m);
+
+  // Fit1: curvature, from every sampled local maximum of |k| refined to the exact one, or from the
+  // exact search where the curve slows inside or backtracks (checked last: only if all else holds).
+  CurvatureSearch search(quintic, n, at, k_max);
+  Lobes lobes = search.sampled();
+  const bool exact = slows_inside(full_x1);
+  if (!exact && lobes.max() <= refine_past_limit * k_max) lobes = search.refined(backwards, full_x1);
+  double k = lobes.max() * to_unit, k_left = lobes.left * to_unit, k_right = lobes.right * to_unit;  // 1/m (to_unit is a power of two)
+  std::array<double, margin_windows> window_k = lobes.window;
+  add_edges(window_k, edges.kappa);
+  for (double& w : window_k) w *= to_unit;
+  if (exact && k <= s.max_curvature && violation == 0.0) {
+    // The exact maximum belongs to the lobe that turns its way (Q2 mirrors Q1 with the same sign).
+    const PathAnchor anchor{x0, x5, g ? s.start : StartState{}};
+    const CurveExtremum peak = AvoidancePath(anchor, p).first().max_abs_curvature();
+    const Jet j = quintic.at(peak.u);
+    const bool peak_left = j.x1 * j.y2 - j.y1 * j.x2 > 0.0;
+    k = peak.value;
+    (peak_left ? k_left : k_right) = k;
+    (peak_left ? k_right : k_left) = std::min(peak_left ? k_right : k_left, k);
+    for (double& w : window_k) w = std::min(w, k);
+    window_k[window_of(peak.u)] = k;
+  }
+  double steer = 0.0;
+  if (s.max_steer_change > 0.0) {
+    const double wheelbase = s.wheelbase_m * to_unit, limit = s.max_steer_change * scale;  // unit scale
+    steer = max_steer_change(quintic, n, at, backwards, wheelbase, limit) * to_unit;          // rad/m
+  }
+  return {e.integral, heading, distance, k, k_left, k_right, steer, window_k, headings};
+}
+
 Score PathScorer::score(const AvoidanceParams& p) const {
   const double x0 = s_.x_start, x5 = s_.x_mirror;
   const double gaps[] = {p.x1 - x0, p.x2 - p.x1, p.x4 - p.x3, x5 - p.x4};
@@ -825,59 +976,34 @@ Score PathScorer::score(const AvoidanceParams& p) const {
 
   const double to_unit = 1.0 / scale_, scale = scale_;
   const UnitCurve c(p, x0, x5, to_unit);
-  const double rx = s_.risk.x, ry = s_.risk.y, k_max = unit_max_curvature_;
-  const Nodes& n = nodes();
-  Samples at;
-  sample_nodes(n, {c.b, c.d1, c.d2, c.d3, c.h, p.h, scale, rx, ry, s_.decay}, at);
-  const NodeExtremes e = reduce_nodes(n, at, (x0 - rx) * (x0 - rx) + ry * ry, (x5 - rx) * (x5 - rx) + (p.h - ry) * (p.h - ry));
-  // x' at the risk nodes and the ends, ascending u (at n.full_u).
-  double full_x1[risk_nodes + 2];
-  full_x1[0] = at.xd[0], full_x1[risk_nodes + 1] = at.xd[node_count - 1];
-  std::copy(at.xd + first_risk, at.xd + first_risk + risk_nodes, full_x1 + 1);
-  const Quintic quintic(c.b, c.h);
-  const bool backwards = p.x3 < p.x2;
-
-  const Extreme top_heading = max_heading(quintic, n, at, e.max_ratio, backwards, c.d1, s_.max_heading_rad);
-  const double heading = top_heading.value;
-  const EdgeValues edges = edge_values(n, c.d1, c.d2, c.h);
-  const std::array<double, margin_windows> headings = window_headings(n, at, top_heading, edges);
-  violation += excess(heading, s_.max_heading_rad);
-  const double distance = min_distance(quintic, n, at, e, scale, s_.risk, s_.radius_m);
-  violation += clearance_violation(distance, s_.radius_m);
-
-  // Fit1: curvature, from every sampled local maximum of |k| refined to the exact one, or from the
-  // exact search where the curve slows inside or backtracks (checked last: only if all else holds).
-  CurvatureSearch search(quintic, n, at, k_max);
-  Lobes lobes = search.sampled();
-  const bool exact = slows_inside(full_x1);
-  if (!exact && lobes.max() <= refine_past_limit * k_max) lobes = search.refined(backwards, full_x1);
-  double k = lobes.max() * to_unit, k_left = lobes.left * to_unit, k_right = lobes.right * to_unit;  // 1/m (to_unit is a power of two)
-  std::array<double, margin_windows> window_k = lobes.window;
-  add_edges(window_k, edges.kappa);
-  for (double& w : window_k) w *= to_unit;
-  if (exact && k <= s_.max_curvature && violation == 0.0) {
-    // The exact maximum belongs to the lobe that turns its way (Q2 mirrors Q1 with the same sign).
-    const CurveExtremum peak = AvoidancePath({x0, x5}, p).max_abs_curvature();
-    const double peak_u = peak.u > 1.0 ? 2.0 - peak.u : peak.u;  // on Q1
-    const Jet j = quintic.at(peak_u);
-    const bool peak_left = j.x1 * j.y2 - j.y1 * j.x2 > 0.0;
-    k = peak.value;
-    (peak_left ? k_left : k_right) = k;
-    (peak_left ? k_right : k_left) = std::min(peak_left ? k_right : k_left, k);
-    for (double& w : window_k) w = std::min(w, k);
-    window_k[window_of(peak_u)] = k;
+  CurveValues v = curve_values(s_, scale, unit_max_curvature_, p, c, nullptr, violation);
+  if (has_start_state_) {  // Q2 as above; Q1 from the start state
+    const std::array<double, 3> start = start_ordinates({x0, x5, s_.start}, p);
+    const GeneralY g = general_y(start, p.h, to_unit);
+    const CurveValues q1 = curve_values(s_, scale, unit_max_curvature_, p, c, &g, violation);
+    v.integral += q1.integral;
+    v.heading = std::max(v.heading, q1.heading), v.distance = std::min(v.distance, q1.distance);
+    v.k = std::max(v.k, q1.k), v.k_left = std::max(v.k_left, q1.k_left), v.k_right = std::max(v.k_right, q1.k_right);
+    v.steer = std::max(v.steer, q1.steer);
+    for (std::size_t w = 0; w < margin_windows; ++w) {
+      v.window_k[w] = std::max(v.window_k[w], q1.window_k[w]);
+      v.headings[w] = std::max(v.headings[w], q1.headings[w]);
+    }
   }
+  violation += excess(v.heading, s_.max_heading_rad);
+  violation += clearance_violation(v.distance, s_.radius_m);
+  const double k = v.k, k_left = v.k_left, k_right = v.k_right, heading = v.heading, distance = v.distance;
+  const std::array<double, margin_windows>& window_k = v.window_k;
+  const std::array<double, margin_windows>& headings = v.headings;
   violation += excess(k, s_.max_curvature);
   double steer_margin = -1.0;  // none without a steering-rate limit
   if (s_.max_steer_change > 0.0) {
-    const double wheelbase = s_.wheelbase_m * to_unit, limit = s_.max_steer_change * scale;  // unit scale
-    const double steer = max_steer_change(quintic, n, at, backwards, wheelbase, limit) * to_unit;  // rad/m
-    violation += excess(steer, s_.max_steer_change);
-    steer_margin = steer / s_.max_steer_change - 1.0;
+    violation += excess(v.steer, s_.max_steer_change);
+    steer_margin = v.steer / s_.max_steer_change - 1.0;
   }
 
-  // Q2 mirrors Q1 about the line through the risk: twice Q1's integral.
-  const double risk = 2.0 * s_.risk_scale * e.integral * scale;
+  // On the global path Q2 mirrors Q1 about the line through the risk: twice Q1's integral.
+  const double risk = has_start_state_ ? s_.risk_scale * v.integral * scale : 2.0 * s_.risk_scale * v.integral * scale;
   const double per_k_max = 1.0 / s_.max_curvature;
   Margins margins = {k_left * per_k_max - 1.0, k_right * per_k_max - 1.0, heading / s_.max_heading_rad - 1.0,
                      1.0 - distance / s_.radius_m, order_margin(gaps, x5 - x0)};

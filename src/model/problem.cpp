@@ -58,15 +58,23 @@ void validate(const PlanningProblem& problem) {
                             "max_steer, max_lateral_accel and speed_mps) must be within [{:g}, {:g}]", k_max,
                             min_curvature_limit, max_curvature_limit));
   }
+  const StartState& s = problem.start_state;
+  require_finite("start_state.offset_m", s.offset_m);
+  at_most("start_state.offset_m", s.offset_m, max_coordinate_m, "m, path frame");
+  require_open_interval("start_state.heading_rad", s.heading_rad, -std::numbers::pi / 2, std::numbers::pi / 2);
+  require_finite("start_state.curvature", s.curvature);
+  at_most("start_state.curvature", s.curvature, max_curvature_limit, "1/m");
   const double radius = problem.vehicle.radius_m;
   if (!(r.x > 0.0)) {
     throw Error(fmt::format("risk.position = ({}, {}) m in the path frame: the risk must lie ahead of the start "
                             "along the global path (x > 0)", r.x, r.y));
   }
-  if (norm(r) <= radius) {
+  const double from_start = distance(r, {0.0, s.offset_m});
+  if (from_start <= radius) {
     throw Error(fmt::format("risk.position = ({}, {}) m: the start is {:.3f} m from the risk centre, inside the "
-                            "vehicle circle (vehicle.radius_m = {})", r.x, r.y, norm(r), radius));
+                            "vehicle circle (vehicle.radius_m = {})", r.x, r.y, from_start, radius));
   }
+  if (!s.on_global_path()) return;  // off the global path the tent below does not apply
   // Within the heading limit the path stays under the tent y <= min(x, 2 x_r - x) tan(theta_max)
   // (and over its mirror); it can pass above the circle only if the circle lies strictly below the
   // tent, and below only if strictly above its mirror.

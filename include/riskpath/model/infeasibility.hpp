@@ -18,7 +18,8 @@ double reach_m(double x_risk_m, double k_max_per_m, double max_heading_rad);
 
 /// The argument, with its numbers, that no h is left for a feasible path ("proven: ..."), or none
 /// where the three facts leave some h (the problem may still be infeasible). Claims a proof only
-/// where every h misses by more than 1e-9 m.
+/// where every h misses by more than 1e-9 m. From a start state too: Q2 runs from heading 0 at P5
+/// back to heading 0 on the global path over the same x_risk, so the reach bound holds for it.
 std::optional<std::string> infeasibility_argument(const PlanningProblem& problem);
 
 }  // namespace riskpath

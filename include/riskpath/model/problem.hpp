@@ -25,16 +25,21 @@ struct PlanningProblem {
   RiskDistance risk_distance = RiskDistance::edge;  ///< K convention; default edge
   /// Bounds on h. Default: |h| <= x_risk tan(max heading), which no feasible path can exceed.
   std::optional<Corridor> corridor;
+  /// The vehicle's offset, heading and curvature at the start, relative to the global path
+  /// (docs/model.md §2.5); default on it, the paper's case.
+  StartState start_state;
 };
 
 /// Throws Error if the problem is malformed or no path can avoid the risk (the start inside the
-/// vehicle circle, the risk behind or abreast the start, or the circle blocking every heading
-/// within the heading limit).
+/// vehicle circle, the risk behind or abreast the start, or, from the global path, the circle
+/// blocking every heading within the heading limit).
 void validate(const PlanningProblem& problem);
 
 /// Where the problem's avoidance paths start (x0 = 0, the path frame's origin) and mirror (x5, the
 /// risk centre's abscissa), m.
-inline PathAnchor anchor_of(const PlanningProblem& problem) { return {0.0, problem.risk.position.x}; }
+inline PathAnchor anchor_of(const PlanningProblem& problem) {
+  return {0.0, problem.risk.position.x, problem.start_state};
+}
 
 /// The problem's avoidance path of the free variables `params` (m, path frame).
 inline AvoidancePath path_of(const PlanningProblem& problem, const AvoidanceParams& params) {

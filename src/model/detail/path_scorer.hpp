@@ -31,6 +31,7 @@ struct ScorerSetup {
   double risk_scale = 0.0;       ///< peak, times exp(alpha R_V) for edge distance
   double wheelbase_m = 0.0;      ///< L, m (the steering-rate limit's delta = atan(L k))
   double max_steer_change = 0.0; ///< limit on |d delta / ds|, rad/m; 0 = none
+  StartState start;              ///< the state at P0 (docs/model.md §2.5); default on the global path
 };
 
 class PathScorer {
@@ -50,6 +51,7 @@ class PathScorer {
   double scale_ = 1.0;
   double unit_max_curvature_ = 0.0;  // max_curvature * scale_
   double per_half_tan_ = 0.0;        // 1 / tan(max_heading / 2), for the heading margins
+  bool has_start_state_ = false;     // Q1 starts off the global path: Q1 and Q2 are scored apart
 };
 
 }  // namespace riskpath::detail
