@@ -205,15 +205,40 @@ TEST(Loop, MovingRiskReplansTwiceOnTheGlobalPathAndKeepsTheCurveOnce) {
   EXPECT_TRUE(r.plans[1].on_global_path);
   EXPECT_EQ(r.plans[1].action, ReplanAction::planned);
   EXPECT_NEAR(r.plans[1].x_start, r.plans[1].state.position.x, 1e-12);  // starts where the vehicle is
+  EXPECT_EQ(r.plans[1].start.offset_m, r.plans[1].state.position.y);
+  // At 2.5 s, 0.79 m off the global path and heading -18.6 deg: no path within 90 deg/s of
+  // steering clears the new estimate from there (a 30x budget finds none either), and the
+  // current route does: kept.
   EXPECT_FALSE(r.plans[2].on_global_path);
+  ASSERT_TRUE(r.plans[2].plan);
+  EXPECT_EQ(r.plans[2].plan->status, PlanStatus::infeasible);
   EXPECT_EQ(r.plans[2].action, ReplanAction::kept);
-  EXPECT_FALSE(r.plans[2].plan);
-  EXPECT_EQ(r.summary.plans_made, 2);
+  EXPECT_EQ(r.summary.plans_made, 3);
   EXPECT_EQ(r.summary.outcome, Outcome::rejoined);
   EXPECT_TRUE(r.summary.within_lateral_accel_limit);
-  // The second plan is what the vehicle drives; the noise (seeded) moved each estimate.
+  // The vehicle ends back on the global path; the noise (seeded) moved each estimate.
   EXPECT_EQ(r.trace.back().plan, -1);
   EXPECT_NE(r.plans[2].estimate.x, 12.0);
+}
+
+TEST(Loop, AnEstimateThatMovesOnTheCurveIsReplannedFromTheVehiclesState) {
+  // Regression (issue #15): off the global path the loop could only keep the route or brake.
+  const SimulationResult r = simulate(simulation_setup(example("simulate-replan-on-curve.yaml")));
+  ASSERT_EQ(r.plans.size(), 2u);
+  const ReplanRecord& replan = r.plans[1];
+  EXPECT_FALSE(replan.on_global_path);
+  EXPECT_EQ(replan.action, ReplanAction::planned);
+  EXPECT_LT(replan.start.offset_m, -0.2);  // on the first curve, right of the global path
+  EXPECT_EQ(replan.start.offset_m, replan.state.position.y);
+  EXPECT_NEAR(replan.start.heading_rad, replan.state.heading, 1e-12);
+  EXPECT_NEAR(replan.start.curvature, std::tan(replan.state.steer) / 3.0, 1e-12);
+  EXPECT_EQ(r.summary.outcome, Outcome::rejoined);
+  EXPECT_TRUE(r.summary.clear);
+  EXPECT_LE(r.summary.max_cross_track_m, 0.1);
+  // The new path starts at the vehicle: P0 at its position, with its heading.
+  const AvoidancePath path(PathAnchor{0.0, replan.estimate.x - replan.x_start, replan.start}, replan.plan->params);
+  EXPECT_NEAR(path.first().point(0.0).y, replan.state.position.y, 1e-12);
+  EXPECT_NEAR(path.first().heading(0.0), replan.state.heading, 1e-12);
 }
 
 TEST(Loop, SameSeedSameRunOtherSeedOtherEstimates) {
@@ -241,6 +266,8 @@ TEST(Loop, AnEstimateOnTheCurveAheadStopsTheVehicle) {
   ASSERT_EQ(r.plans.size(), 2u);
   EXPECT_FALSE(r.plans[1].on_global_path);
   EXPECT_EQ(r.plans[1].action, ReplanAction::stop);
+  ASSERT_TRUE(r.plans[1].plan);  // it brakes only once no path from the vehicle's state clears the estimate
+  EXPECT_EQ(r.plans[1].plan->status, PlanStatus::infeasible);
   EXPECT_NE(r.plans[1].reason.find("emergency stop"), std::string::npos) << r.plans[1].reason;
   EXPECT_TRUE(r.trace.back().braking);
   EXPECT_EQ(r.trace.back().state.speed, 0.0);

@@ -76,6 +76,13 @@ def simulation_figure(plt, np, data, title, error, source):
             cp = p["control_points"]
             q = np.vstack([_bezier(cp[:6], np), _bezier(cp[5:], np)])
             ax.plot(q[:, 0], q[:, 1], linestyle="--", linewidth=1.2, label=f"plan {i} (t = {p['t_s']:.2f} s)")
+        if p.get("action") == "planned" and not p.get("on_global_path", True):
+            v = p["vehicle"]  # the state the replan started from, with its heading
+            heading = np.radians(v["heading_deg"])
+            ax.annotate("", xy=(v["x"] + 1.5 * np.cos(heading), v["y"] + 1.5 * np.sin(heading)), xytext=(v["x"], v["y"]),
+                        arrowprops=dict(arrowstyle="->", color="purple", linewidth=1.5))
+            ax.plot(v["x"], v["y"], marker="o", color="purple", linestyle="none",
+                    label=f"replanned from the curve (t = {p['t_s']:.2f} s)")
         ex, ey = p["estimate"]
         ax.plot(ex, ey, marker="+", markersize=10, color="saddlebrown", linestyle="none",
                 label="risk estimates" if i == 0 else None)

@@ -66,7 +66,10 @@ struct Track {
   ActiveRoute avoidance(double x0, const PlanningProblem& problem, const AvoidanceParams& params, int plan,
                         Vec2 position) const {
     const AvoidancePath path = path_of(problem, params);
-    std::vector<Vec2> points{{x_back, 0.0}};
+    // Behind P0 the route runs back along the start tangent (on the global path: along it).
+    const StartState& start = problem.start_state;
+    const Vec2 p0{x0, start.offset_m};
+    std::vector<Vec2> points{p0 - (x0 - x_back) * Vec2{std::cos(start.heading_rad), std::sin(start.heading_rad)}};
     for (const PathSample& p : path.sample(route_spacing_m)) points.push_back(p.position + Vec2{x0, 0.0});
     const double x_end = points.back().x;
     points.push_back({std::max(x_far, x_end + settings.run_out_m + settings.pure_pursuit.lookahead_m + 1.0), 0.0});
@@ -240,11 +243,10 @@ class Loop {
  private:
   /// What to do with a new estimate (see docs/simulation.md, "Replanning"):
   /// 1. behind the vehicle: nothing to avoid;
-  /// 2. on the global path (within the replan tolerances): plan a new double quintic from the
-  ///    vehicle's projection P0 = (x, 0), where heading and curvature are zero as the paper's
-  ///    curve requires;
-  /// 3. otherwise, or if that plan fails: keep the current route if what is left of it clears the
-  ///    estimate by R_V plus the margin;
+  /// 2. plan a new path from the vehicle's state: its offset from the global path, its heading
+  ///    and the curvature of its steering angle (start_state, docs/model.md §2.5);
+  /// 3. if no feasible path exists from there: keep the current route if what is left of it
+  ///    clears the estimate by R_V plus the margin;
   /// 4. otherwise brake to a standstill along the current route and say so.
   void decide(const Request& request, double t) {
     ReplanRecord record;
@@ -260,24 +262,24 @@ class Loop {
       record.action = ReplanAction::passed;
       record.reason = "the estimate is behind the vehicle";
     } else {
-      if (record.on_global_path) {
-        replan(record);
-      } else {
-        record.reason = fmt::format(
-            "off the global path (offset {:.3f} m, heading {:.2f} deg): the paper's double quintic must start on it",
-            state_.position.y, heading * rad_to_deg);
-      }
+      replan(record, heading);
       if (record.action != ReplanAction::planned) keep_or_stop(record);
     }
     result_.plans.push_back(std::move(record));
   }
 
-  /// Step 2: a new avoidance path from the vehicle's projection, for the estimate.
-  void replan(ReplanRecord& record) {
+  /// Step 2: a new avoidance path from the vehicle's state (`heading`: relative to the global
+  /// path, rad), for the estimate. The steering's curvature is held within k_max, which a plan
+  /// cannot start beyond (the tracker may have asked for a little more).
+  void replan(ReplanRecord& record, double heading) {
     record.x_start = state_.position.x;
     PlanningProblem problem = setup_.problem;
     problem.risk.position = record.estimate - Vec2{record.x_start, 0.0};
     problem.vehicle.radius_m = clearance_needed();
+    const double k_max = max_curvature(problem.vehicle);
+    problem.start_state = {state_.position.y, heading,
+                           std::clamp(bicycle_curvature(state_.steer, vehicle_.wheelbase_m), -k_max, k_max)};
+    record.start = problem.start_state;
     try {
       PlanResult planned = plan(problem, setup_.optimizer);
       ++result_.summary.plans_made;

@@ -98,6 +98,7 @@ struct ReplanRecord {
   bool on_global_path = false; ///< within the replan tolerances of the global path
   ReplanAction action = ReplanAction::kept;
   double x_start = 0.0;             ///< P0's abscissa, m, path frame (when the planner ran)
+  StartState start;                 ///< the vehicle's state the planner started from, relative to the global path
   std::optional<PlanResult> plan;   ///< the planner's result, in the plan frame (origin P0), when it ran
   std::string reason;               ///< why the route was kept, stopped or passed; empty when planned
 };
