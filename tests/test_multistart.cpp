@@ -42,6 +42,40 @@ TEST(MultistartTest, ConvergesToTheConstrainedOptimum) {
   EXPECT_EQ(r.generations, 3);
 }
 
+// Rosenbrock's valley in the first two genes, its floor at (1, 1): a ridge along which COBYLA
+// creeps, as along the several active limits of a far, steep field.
+Score valley(const std::vector<double>& x) {
+  Score s;
+  s.objective = 1e-3 + (1 - x[0]) * (1 - x[0]) + 100 * (x[1] - x[0] * x[0]) * (x[1] - x[0] * x[0]);
+  s.margins.fill(-1.0);
+  s.margin = -1.0;
+  return s;
+}
+
+TEST(MultistartTest, ThePolishGoesOnWhileItStillImproves) {
+  const Bounds plane{{-2, -2}, {2, 2}};
+  MultistartParams p;
+  p.first_evaluations = 10;
+  p.polish_evaluations = 30;
+  p.polish_extension_evaluations = 0;
+  const OptimizerResult stopped = run_multistart(valley, plane, {{-1.2, 1.0}}, p);
+  p.polish_extension_evaluations = 3000;
+  const OptimizerResult extended = run_multistart(valley, plane, {{-1.2, 1.0}}, p);
+  // 5.57 after the polish (measured); the extension creeps down the valley to its floor.
+  EXPECT_GT(stopped.best_score.objective, 5.0);
+  EXPECT_LT(extended.best_score.objective, 0.05);
+  EXPECT_GT(extended.evaluations, stopped.evaluations);
+  EXPECT_LE(extended.evaluations, stopped.evaluations + 3000);
+  // Where the polish has converged, nothing more is spent.
+  MultistartParams q;
+  q.first_step = 0.5;
+  q.polish_step = 0.05;
+  q.polish_extension_evaluations = 0;
+  const OptimizerResult converged = run_multistart(sphere_problem, box, starts, q);
+  q.polish_extension_evaluations = 300;
+  EXPECT_EQ(run_multistart(sphere_problem, box, starts, q).evaluations, converged.evaluations);
+}
+
 TEST(MultistartTest, SameStartsSameResult) {
   MultistartParams p;
   p.first_step = 0.5;
@@ -69,6 +103,12 @@ TEST(MultistartTest, BadParametersNameTheField) {
   p = {};
   p.polish_restarts = 0;
   expect_error(p, "optimizer.polish_restarts");
+  p = {};
+  p.polish_extension_gain = -1e-5;
+  expect_error(p, "optimizer.polish_extension_gain");
+  p = {};
+  p.round_margins.reset();
+  expect_error(p, "optimizer.round_margins");
   EXPECT_THROW(run_multistart(sphere_problem, box, {}, MultistartParams{}), Error);
 }
 

@@ -20,6 +20,8 @@ void validate(const MultistartParams& p) {
   in_range("optimizer.polish_evaluations", p.polish_evaluations, 0, 1000000);
   require_greater("optimizer.polish_step", p.polish_step, 0.0);
   in_range("optimizer.polish_restarts", p.polish_restarts, 1, 100);
+  in_range("optimizer.polish_extension_evaluations", p.polish_extension_evaluations, 0, 1000000);
+  in_range("optimizer.polish_extension_gain", p.polish_extension_gain, 0.0, 1.0);
   in_range("optimizer.time_budget_ms", p.max_time_ms, 0.0, 1e9);
   if (p.margins.none()) throw Error("optimizer.margins: none chosen; COBYLA follows at least one");
   if (p.round_margins.none()) throw Error("optimizer.round_margins: none chosen; COBYLA follows at least one");
@@ -29,6 +31,14 @@ namespace {
 
 /// Most evaluations of one COBYLA run, however many rounds grow them.
 constexpr double max_search_evaluations = 1e6;
+/// The polish's extension (MultistartParams::polish_extension_evaluations): evaluations per run,
+/// and its first step as a multiple of the polish step (a larger step moves along the ridge; the
+/// restarts' halved steps had stalled on it).
+constexpr int extension_run_evaluations = 50;
+constexpr double extension_step_factor = 5.0;
+
+/// The objective's improvement from `before` to `after`, as a share of |before|.
+double gain(double before, double after) { return (before - after) / std::abs(before); }
 
 struct Search {
   std::vector<double> genes;
@@ -101,6 +111,7 @@ OptimizerResult detail::multistart(const ScoreFunction& score, const Bounds& bou
   }
   local.initial_step = params.polish_step;
   local.margins = params.margins;
+  double before = result.best_score.objective;
   int left = params.polish_evaluations;
   for (int r = 0; r < params.polish_restarts && left > 0; ++r) {
     local.max_evaluations = std::max(1, r + 1 == params.polish_restarts ? left : params.polish_evaluations / params.polish_restarts);
@@ -108,6 +119,15 @@ OptimizerResult detail::multistart(const ScoreFunction& score, const Bounds& bou
     absorb(result, run);
     left -= static_cast<int>(run.evaluations);
     local.initial_step *= 0.5;
+  }
+  local.initial_step = extension_step_factor * params.polish_step;
+  for (int extra = params.polish_extension_evaluations;
+       extra > 0 && gain(before, result.best_score.objective) > params.polish_extension_gain;) {
+    before = result.best_score.objective;
+    local.max_evaluations = std::min(extra, extension_run_evaluations);
+    const OptimizerResult run = detail::cobyla_on_score(score, bounds, result.best, local);
+    absorb(result, run);
+    extra -= static_cast<int>(run.evaluations);
   }
   record(result, pool);
   result.converged = !out_of_time();

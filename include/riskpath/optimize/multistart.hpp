@@ -1,7 +1,8 @@
 #pragma once
 // Local searches from several starts with successive halving: every start gets a short COBYLA run,
 // the better half of them goes on with more evaluations and a smaller first step, until one is
-// left, which is polished by a few restarted runs if it is feasible. A generic optimiser over a box of genes; where
+// left, which is polished by a few restarted runs if it is feasible, and by more while they still
+// improve it. A generic optimiser over a box of genes; where
 // the starts come from is the caller's choice.
 
 #include <tuple>
@@ -19,6 +20,12 @@ struct MultistartParams {
   int polish_evaluations = 100; ///< the last start's polish, split over polish_restarts runs, [0, 1000000]; default 100
   double polish_step = 0.2;     ///< the polish's first step, gene units, > 0; halved at each restart; default 0.2
   int polish_restarts = 3;      ///< COBYLA runs of the polish, each from the best so far, [1, 100]; default 3
+  /// Where the polish still improved the objective by more than `polish_extension_gain` (a share
+  /// of it), further runs of 50 evaluations from the best so far, each with 5x the polish step,
+  /// until one improves it by less or these evaluations are spent, [0, 1000000]; default 300.
+  /// Optima on a long ridge of several active limits (far, steep fields) are still moving there.
+  int polish_extension_evaluations = 300;
+  double polish_extension_gain = 1e-5;  ///< see polish_extension_evaluations, [0, 1]; default 1e-5
   double max_time_ms = 0.0;     ///< stop after the round that passes this wall time, ms, >= 0; 0 = none
   /// The score's margins COBYLA follows in the polish, at least one; default all.
   MarginSet margins = MarginSet().set();
