@@ -117,7 +117,7 @@ struct Derivatives {
   double f, f1, f2, f3, f4, f5;
 };
 
-Derivatives derivatives(const double* c, double t) {
+[[gnu::always_inline]] inline Derivatives derivatives(const double* c, double t) {
   return {((((c[5] * t + c[4]) * t + c[3]) * t + c[2]) * t + c[1]) * t + c[0],
           (((5 * c[5] * t + 4 * c[4]) * t + 3 * c[3]) * t + 2 * c[2]) * t + c[1],
           ((20 * c[5] * t + 12 * c[4]) * t + 6 * c[3]) * t + 2 * c[2],
@@ -143,16 +143,20 @@ struct Quintic {
     y_back = power_basis(y[5], y[4], y[3], y[2], y[1], y[0]);
   }
 
+  /// at(u) where y has expansions of its own (t from the nearer end, as in at()).
+  [[gnu::noinline]] Jet general_at(bool from_back, double t) const {
+    const auto [x, x1, x2, x3, x4, x5] = derivatives(from_back ? back.c : front.c, t);
+    const auto [y, y1, y2, y3, y4, y5] = derivatives(from_back ? y_back.c : y_front.c, t);
+    if (!from_back) return {x, x1, x2, x3, x4, x5, y, y1, y2, y3, y4, y5};
+    return {x, -x1, x2, -x3, x4, -x5, y, -y1, y2, -y3, y4, -y5};
+  }
+
   Jet at(double u) const {
     const bool from_back = u > 0.5;
     const double t = from_back ? 1.0 - u : u;
     const double* c = from_back ? back.c : front.c;
+    if (general) [[unlikely]] return general_at(from_back, t);
     const auto [x, x1, x2, x3, x4, x5] = derivatives(c, t);
-    if (general) {
-      const auto [y, y1, y2, y3, y4, y5] = derivatives(from_back ? y_back.c : y_front.c, t);
-      if (!from_back) return {x, x1, x2, x3, x4, x5, y, y1, y2, y3, y4, y5};
-      return {x, -x1, x2, -x3, x4, -x5, y, -y1, y2, -y3, y4, -y5};
-    }
     // y = h s(u), s the quintic smoothstep 10u^3 - 15u^4 + 6u^5 (y0..y2 = 0, y3..y5 = h).
     const double s = t * t * t * (10 + t * (-15 + 6 * t));
     const double s1 = 30 * t * t * (1 - t) * (1 - t);
@@ -435,7 +439,10 @@ struct Samples {
 // version chosen at run time. Neither uses FMA (not in the AVX2 target), so both give the same
 // bits: each lane does the scalar operations.
 template <bool General>
-[[gnu::always_inline]] inline void sample_nodes_of(const Nodes& n, const NodeInput& in, Samples& __restrict out) {
+#if defined(__x86_64__) && defined(__GNUC__)
+[[gnu::target_clones("avx2", "default")]]
+#endif
+void sample_nodes_of(const Nodes& n, const NodeInput& in, Samples& __restrict out) {
   const double a0 = in.d1[0], a1 = in.d1[1], a2 = in.d1[2], a3 = in.d1[3], a4 = in.d1[4];
   const double c0 = in.d2[0], c1 = in.d2[1], c2 = in.d2[2], c3 = in.d2[3];
   const double e0 = in.d3[0], e1 = in.d3[1], e2 = in.d3[2];
@@ -480,15 +487,8 @@ template <bool General>
   batch_exp(exponent, out.decayed);
 }
 
-#if defined(__x86_64__) && defined(__GNUC__)
-[[gnu::target_clones("avx2", "default")]]
-#endif
+/// sample_nodes_of on the global path (y = h s) and from a start state (in.y set).
 void sample_nodes(const Nodes& n, const NodeInput& in, Samples& __restrict out) { sample_nodes_of<false>(n, in, out); }
-
-/// sample_nodes where Q1 starts from a state (in.y set).
-#if defined(__x86_64__) && defined(__GNUC__)
-[[gnu::target_clones("avx2", "default")]]
-#endif
 void sample_nodes_general(const Nodes& n, const NodeInput& in, Samples& __restrict out) {
   sample_nodes_of<true>(n, in, out);
 }
