@@ -17,7 +17,10 @@ double finite_or_large(double v) { return std::isfinite(v) ? v : large; }
 /// The exact report as COBYLA sees it, keeping the best feasible point seen.
 class ExactProblem : public detail::CobylaProblem {
  public:
-  explicit ExactProblem(const Fitness& fitness) : CobylaProblem(7), fitness_(fitness) {}
+  /// Seven constraints: the order, curvature, heading and clearance; an eighth, the steering
+  /// rate, where the vehicle has that limit.
+  explicit ExactProblem(const Fitness& fitness)
+      : CobylaProblem(fitness.problem().vehicle.max_steer_rate_rad_s ? 8 : 7), fitness_(fitness) {}
 
   double evaluate(const std::vector<double>& x, double* c) override {
     const Evaluation e = fitness_.evaluate(Fitness::to_params(x));
@@ -37,6 +40,8 @@ class ExactProblem : public detail::CobylaProblem {
     c[4] = finite_or_large(m.max_curvature / fitness_.max_curvature() - 1.0);
     c[5] = finite_or_large(m.max_heading_rad / fitness_.problem().vehicle.max_heading_rad - 1.0);
     c[6] = finite_or_large(1.0 - m.min_distance_m / fitness_.problem().vehicle.radius_m);
+    if (const auto& rate = fitness_.problem().vehicle.max_steer_rate_rad_s)
+      c[7] = finite_or_large(m.max_steer_rate_rad_s / *rate - 1.0);
     return finite_or_large(m.risk);
   }
 
