@@ -1,8 +1,10 @@
-// The CPU-time bound kept around every COBYLA run (detail::run_with_cpu_limit): a call that never
-// returns is abandoned once the thread has spent its CPU time in it; one that returns finishes.
+// The bound kept around every COBYLA run (detail::run_with_cpu_limit): a call that spins without
+// calling back is abandoned once the thread has spent the limit's CPU time so; one that returns, or
+// keeps calling back, finishes, however long it takes.
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <ctime>
 
 #include "optimize/detail/cpu_limit.hpp"
 
@@ -27,6 +29,44 @@ TEST(CpuLimitTest, AbandonsACallThatSpins) {
 }
 
 void add_one(void* count) { ++*static_cast<unsigned long*>(count); }
+
+/// 60 x (1 ms of work outside a callback, then a callback of 1 ms): 120 ms in all, six times the
+/// limit, never 20 ms without a callback.
+void work_and_call_back(void* count) {
+  const auto busy = [](double ms) {
+    const std::clock_t end = std::clock() + static_cast<std::clock_t>(ms * CLOCKS_PER_SEC / 1000.0);
+    while (std::clock() < end) {
+    }
+  };
+  for (int i = 0; i < 60; ++i) {
+    busy(1.0);
+    const detail::CallbackScope scope;
+    busy(1.0);
+    ++*static_cast<unsigned long*>(count);
+  }
+}
+
+TEST(CpuLimitTest, LetsACallThatKeepsCallingBackFinish) {
+  // Regression: a bound on the whole call cut slow (ASan) COBYLA runs short inside NLopt's own
+  // code, where the jump leaked its work arrays or deadlocked on the allocator's lock.
+  unsigned long count = 0;
+  EXPECT_TRUE(detail::run_with_cpu_limit(20.0, work_and_call_back, &count));
+  EXPECT_EQ(count, 60u);
+}
+
+void one_long_callback(void* count) {
+  const detail::CallbackScope scope;
+  const std::clock_t end = std::clock() + static_cast<std::clock_t>(0.06 * CLOCKS_PER_SEC);
+  while (std::clock() < end) {
+  }
+  ++*static_cast<unsigned long*>(count);
+}
+
+TEST(CpuLimitTest, NeverCutsACallbackShort) {
+  unsigned long count = 0;
+  EXPECT_TRUE(detail::run_with_cpu_limit(20.0, one_long_callback, &count));
+  EXPECT_EQ(count, 1u);
+}
 
 TEST(CpuLimitTest, LetsACallThatReturnsFinish) {
   unsigned long count = 0;

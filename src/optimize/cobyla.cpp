@@ -14,12 +14,12 @@ namespace riskpath {
 namespace detail {
 namespace {
 
-// A COBYLA run on the score may spin inside its step without evaluating (optimize/detail/cpu_limit.hpp): it
-// gets this much CPU time, ~90x what its evaluations need with 25 margins (~2.2 us each in a
-// release build, ~6 us under ASan: still ~30x), so that the limit only ever fires inside the loop
-// it guards, never in a normal run (an abandoned normal run could be inside NLopt's malloc: a 13x
-// margin deadlocked an ASan build on its allocator lock).
-double cpu_limit_ms(int max_evaluations) { return 10.0 + 0.2 * max_evaluations; }
+// A COBYLA run on the score may spin inside its step without evaluating (optimize/detail/cpu_limit.hpp):
+// it is abandoned after this much CPU time without an evaluation, thousands of times what COBYLA
+// spends between two (microseconds, with 26 margins), so that the limit only ever fires inside
+// the loop it guards, never in a normal run however slow its evaluations (a bound on the whole
+// run cut ASan builds short inside NLopt's malloc, which leaked or deadlocked on its lock).
+constexpr double cpu_limit_ms = 10.0;
 
 /// The box coordinate of COBYLA's y, and back (run_cobyla); measured from the nearer bound, so that
 /// y at 0 or pi gives the bound itself, never one ulp past it.
@@ -58,7 +58,6 @@ struct Session {
 double objective(unsigned, const double* x, double*, void* data) {
   const CallbackScope scope;
   auto& session = *static_cast<Session*>(data);
-  if (CallbackScope::expired()) nlopt_force_stop(session.opt);
   session.at(x);
   return session.objective;
 }
@@ -150,7 +149,7 @@ OptimizerResult cobyla_on_score(const ScoreFunction& score, const Bounds& bounds
                                 CobylaSettings settings) {
   OptimizerResult result;
   ScoreProblem problem(score, result, settings.margins);
-  settings.cpu_limit_ms = cpu_limit_ms(settings.max_evaluations);
+  settings.cpu_limit_ms = cpu_limit_ms;
   result.converged = run_cobyla(problem, bounds, start, settings);
   return result;
 }

@@ -14,17 +14,24 @@ namespace {
 struct Guard {
   sigjmp_buf* jump = nullptr;  // where the limit returns to, while armed
   volatile sig_atomic_t in_callback = 0;
-  volatile sig_atomic_t expired = 0;
+  volatile sig_atomic_t callbacks = 0;  // callbacks entered (wraps: only changes are compared)
+  volatile sig_atomic_t seen = 0;       // `callbacks` at the timer's last tick
 };
 
 thread_local Guard guard;
 
 int limit_signal() { return SIGRTMIN + 3; }
 
+/// Each tick of the timer: a call that has entered a callback since the last tick, or is in one,
+/// is making progress; one that has not is abandoned.
 void on_limit(int) {
   Guard& g = guard;
-  g.expired = 1;
-  if (g.jump != nullptr && g.in_callback == 0) siglongjmp(*g.jump, 1);
+  if (g.jump == nullptr) return;
+  if (g.in_callback != 0 || g.callbacks != g.seen) {
+    g.seen = g.callbacks;
+    return;
+  }
+  siglongjmp(*g.jump, 1);
 }
 
 void install_handler() {
@@ -52,8 +59,8 @@ bool run_with_cpu_limit(double cpu_ms, void (*body)(void*), void* data) {
   }
   Guard& g = guard;
   sigjmp_buf jump;
-  g.expired = 0;
   g.in_callback = 0;
+  g.seen = g.callbacks;
   volatile bool finished = false;  // volatile: read after a siglongjmp
   if (sigsetjmp(jump, 1) == 0) {
     g.jump = &jump;
@@ -61,6 +68,7 @@ bool run_with_cpu_limit(double cpu_ms, void (*body)(void*), void* data) {
     struct itimerspec when = {};
     when.it_value.tv_sec = static_cast<time_t>(ns / 1000000000LL);
     when.it_value.tv_nsec = static_cast<long>(ns % 1000000000LL);
+    when.it_interval = when.it_value;  // a tick every cpu_ms of the thread's CPU time
     timer_settime(timer, 0, &when, nullptr);
     body(data);
     finished = true;
@@ -70,8 +78,10 @@ bool run_with_cpu_limit(double cpu_ms, void (*body)(void*), void* data) {
   return finished;
 }
 
-CallbackScope::CallbackScope() { guard.in_callback = 1; }
+CallbackScope::CallbackScope() {
+  guard.in_callback = 1;
+  guard.callbacks = guard.callbacks + 1;
+}
 CallbackScope::~CallbackScope() { guard.in_callback = 0; }
-bool CallbackScope::expired() { return guard.expired != 0; }
 
 }  // namespace riskpath::detail

@@ -31,8 +31,8 @@ struct CobylaSettings {
   double initial_step = 0.02; ///< first trust-region radius, gene units, > 0
   double xtol_rel = 1e-9;     ///< stop when the trust region is below this share of its first radius, > 0
   double max_time_ms = 0.0;   ///< wall-time limit, ms, >= 0; 0 = none
-  /// CPU-time bound on the whole run, ms, >= 0 (run_with_cpu_limit: COBYLA can spin inside its
-  /// trust-region step); 0 = none.
+  /// CPU time without an evaluation after which the run is abandoned, ms, >= 0
+  /// (run_with_cpu_limit: COBYLA can spin inside its trust-region step); 0 = none.
   double cpu_limit_ms = 0.0;
   /// For cobyla_on_score: the score's margins that are COBYLA's constraints, at least one; its
   /// work per step grows with them. Default all.
@@ -51,8 +51,8 @@ bool run_cobyla(CobylaProblem& problem, const Bounds& bounds, const std::vector<
 /// that checked theirs): the objective (for a candidate out of order, one far worse than the
 /// start's) under one constraint per margin (each margin is smooth where their maximum is not).
 /// Returns the best candidate visited (Deb's rule), the start if none is better, and converged =
-/// run_cobyla's answer. `settings.cpu_limit_ms` is set from the evaluations (10 ms + 0.2 ms
-/// each), far above what they need.
+/// run_cobyla's answer. `settings.cpu_limit_ms` is set to 10 ms without an evaluation, far above
+/// what COBYLA needs between two.
 OptimizerResult cobyla_on_score(const ScoreFunction& score, const Bounds& bounds, const std::vector<double>& start,
                                 CobylaSettings settings);
 
