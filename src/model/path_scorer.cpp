@@ -419,9 +419,10 @@ struct NodeInput {
   const struct GeneralY* y = nullptr;
 };
 
-/// y of Q1 from a start state (docs/model.md §2.5), as NodeInput::y.
+/// y of Q1 from a start state (docs/model.md §2.5), as NodeInput::y: its Bernstein coefficients
+/// at unit scale (b) and in metres (b_m), and those of its first three derivatives.
 struct GeneralY {
-  double d1[5], d2[4], d3[3], b_m[6];
+  double b[6], d1[5], d2[4], d3[3], b_m[6];
 };
 
 /// Samples at the nodes (see Nodes): at every node x', the speed and |curvature| (at unit
@@ -509,13 +510,11 @@ struct UnitCurve {
 
 /// GeneralY of Q1 from the ordinates of P0..P2 (`start`, m; start_ordinates) and h.
 GeneralY general_y(const std::array<double, 3>& start, double h_m, double to_unit) {
-  GeneralY g{};
-  const double y[6] = {start[0] * to_unit, start[1] * to_unit, start[2] * to_unit, h_m * to_unit, h_m * to_unit, h_m * to_unit};
-  for (int i = 0; i < 5; ++i) g.d1[i] = 5 * (y[i + 1] - y[i]);
+  GeneralY g{{}, {}, {}, {}, {start[0], start[1], start[2], h_m, h_m, h_m}};
+  for (int i = 0; i < 6; ++i) g.b[i] = g.b_m[i] * to_unit;
+  for (int i = 0; i < 5; ++i) g.d1[i] = 5 * (g.b[i + 1] - g.b[i]);
   for (int i = 0; i < 4; ++i) g.d2[i] = 4 * (g.d1[i + 1] - g.d1[i]);
   for (int i = 0; i < 3; ++i) g.d3[i] = 3 * (g.d2[i + 1] - g.d2[i]);
-  const double b_m[6] = {start[0], start[1], start[2], h_m, h_m, h_m};
-  std::copy(b_m, b_m + 6, g.b_m);
   return g;
 }
 
@@ -917,9 +916,7 @@ CurveValues curve_values(const ScorerSetup& s, double scale, double unit_k_max, 
   double full_x1[risk_nodes + 2];
   full_x1[0] = at.xd[0], full_x1[risk_nodes + 1] = at.xd[node_count - 1];
   std::copy(at.xd + first_risk, at.xd + first_risk + risk_nodes, full_x1 + 1);
-  double unit_y[6] = {};
-  if (g) std::transform(g->b_m, g->b_m + 6, unit_y, [to_unit](double y) { return y * to_unit; });
-  const Quintic quintic = g ? Quintic(c.b, unit_y) : Quintic(c.b, c.h);
+  const Quintic quintic = g ? Quintic(c.b, g->b) : Quintic(c.b, c.h);
   const bool backwards = p.x3 < p.x2;
 
   Extreme top_heading = max_heading(quintic, n, at, e.max_ratio, backwards, c.d1, s.max_heading_rad);
