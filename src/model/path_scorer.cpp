@@ -439,8 +439,9 @@ struct Samples {
 // Branch-free loops, so that they vectorise; where the compiler targets x86-64, also an AVX2
 // version chosen at run time. Neither uses FMA (not in the AVX2 target), so both give the same
 // bits: each lane does the scalar operations.
+// (Clang does not clone function templates: its builds, the fuzz targets', keep the default one.)
 template <bool General>
-#if defined(__x86_64__) && defined(__GNUC__)
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
 [[gnu::target_clones("avx2", "default")]]
 #endif
 void sample_nodes_of(const Nodes& n, const NodeInput& in, Samples& __restrict out) {
