@@ -197,4 +197,24 @@ if(RISKPATH_BUILD_BENCH)
   target_include_directories(riskpath_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 endif()
 
+# The Python module (python/, pybind11 from Debian's pybind11-dev), built for Debian's
+# /usr/bin/python3 (a python3 earlier on PATH may not see Debian's numpy and pytest).
+option(RISKPATH_BUILD_PYTHON "Build the Python module (needs pybind11-dev, python3-dev)" ${PROJECT_IS_TOP_LEVEL})
+if(RISKPATH_BUILD_PYTHON)
+  if(NOT DEFINED PYTHON_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(PYTHON_EXECUTABLE /usr/bin/python3)
+  endif()
+  find_package(pybind11 CONFIG REQUIRED)
+  pybind11_add_module(riskpath_python python/riskpath_module.cpp)
+  target_link_libraries(riskpath_python PRIVATE riskpath::riskpath fmt::fmt)
+  set_target_properties(riskpath_python PROPERTIES OUTPUT_NAME riskpath
+                        LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/python)
+  if(RISKPATH_BUILD_TESTS)
+    add_test(NAME PythonModule COMMAND ${PYTHON_EXECUTABLE} -m pytest -q -p no:cacheprovider
+             ${CMAKE_CURRENT_SOURCE_DIR}/python/tests)
+    set_tests_properties(PythonModule PROPERTIES ENVIRONMENT
+      "PYTHONPATH=${CMAKE_CURRENT_BINARY_DIR}/python;RISKPATH_SOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR};RISKPATH_CLI=$<TARGET_FILE:riskpath>")
+  endif()
+endif()
+
 riskpath_add_fuzzers()

@@ -15,6 +15,7 @@ packages=(
   libnlopt-cxx-dev       # local refinement
   libboost-dev           # Boost.Math's Brent minimiser (header-only): the steering-rate extremum
   python3-matplotlib python3-numpy  # figures, run by /usr/bin/python3
+  pybind11-dev python3-dev python3-pytest  # the Python module (python/) and its tests
   clang libclang-rt-14-dev          # libFuzzer targets (scripts/reliability, docs/reliability.md)
 )
 missing=()

@@ -1,0 +1,178 @@
+// The Python module `riskpath` (pybind11): plan and evaluate a scenario (a file or a dict in the
+// scenario schema), a Result with the plan's figures, and its waypoints as a numpy structured
+// array in the path frame or the scenario's own. Bad input raises ValueError with the CLI's
+// one-line message; "no feasible path" is a status. The GIL is released while planning.
+#include <cmath>
+#include <numbers>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include <fmt/format.h>
+
+#include "riskpath/riskpath.hpp"
+
+namespace py = pybind11;
+
+namespace riskpath::python {
+namespace {
+
+/// A scenario from a path (str or os.PathLike) or a dict in the scenario schema.
+Scenario scenario_of(const py::object& scenario) {
+  if (py::isinstance<py::dict>(scenario)) {
+    const std::string text = py::module_::import("json").attr("dumps")(scenario).cast<std::string>();
+    return parse_scenario(text, "<dict>");
+  }
+  const std::string path = py::module_::import("os").attr("fspath")(scenario).cast<std::string>();
+  return load_scenario(path);
+}
+
+/// nlohmann JSON as Python objects (through the json module: one conversion, one place).
+py::object to_python(const nlohmann::json& j) { return py::module_::import("json").attr("loads")(j.dump()); }
+
+/// One plan or evaluation of a scenario.
+class Result {
+ public:
+  Result(Scenario scenario, AvoidanceParams params, Evaluation evaluation, nlohmann::json json)
+      : scenario_(std::move(scenario)), params_(params), evaluation_(std::move(evaluation)), json_(std::move(json)) {}
+
+  std::string status() const { return json_.at("status").get<std::string>(); }
+  py::object risk() const { return evaluation_.feasible() ? py::cast(evaluation_.metrics.risk) : py::none(); }
+  py::dict params() const {
+    py::dict d;
+    d["x1"] = params_.x1, d["x2"] = params_.x2, d["x3"] = params_.x3, d["x4"] = params_.x4, d["h"] = params_.h;
+    return d;
+  }
+  py::object metrics() const { return to_python(metrics_of()); }
+  py::object violations() const { return to_python(metrics_of().at("violations")); }
+  py::object closest() const { return json_.contains("closest") ? to_python(json_.at("closest")) : py::none(); }
+  py::object argument() const { return json_.contains("argument") ? to_python(json_.at("argument")) : py::none(); }
+  py::object runtime_ms() const { return json_.contains("runtime_ms") ? to_python(json_.at("runtime_ms")) : py::none(); }
+  std::string to_json() const { return json_.dump(2); }
+
+  /// Waypoints every `spacing_m` of arc: s, x, y, yaw_rad, curvature, t_s, speed_mps (and lon_deg,
+  /// lat_deg in a geodetic scenario's frame). frame "path": the path frame (x along the global
+  /// path, yaw from it); "scenario": local x, y and yaw CCW from the scenario's +X, or metres
+  /// east/north of `start` and yaw CCW from east (ENU).
+  py::array waypoints(double spacing_m, const std::string& frame) const {
+    if (frame != "path" && frame != "scenario")
+      throw Error(fmt::format("frame = \"{}\": must be \"path\" or \"scenario\"", frame));
+    const std::vector<PathSample> samples = path_of(scenario_.problem, params_).sample(spacing_m);
+    const bool geodetic = frame == "scenario" && scenario_.geo.has_value();
+    std::vector<std::string> names = {"s", "x", "y", "yaw_rad", "curvature", "t_s", "speed_mps"};
+    if (geodetic) names.insert(names.end(), {"lon_deg", "lat_deg"});
+    py::list fields;
+    for (const std::string& n : names) fields.append(py::make_tuple(n, "f8"));
+    py::array out(py::dtype::from_args(fields), std::vector<py::ssize_t>{static_cast<py::ssize_t>(samples.size())});
+    auto* row = static_cast<double*>(out.mutable_data());
+    const double speed = scenario_.problem.vehicle.speed_mps;
+    for (const PathSample& p : samples) {
+      Vec2 xy = p.position;
+      double yaw = p.heading;
+      if (frame == "scenario") {
+        if (geodetic) {
+          xy = scenario_.geo->east_north(p.position);
+          yaw += (90.0 - scenario_.geo->azimuth_deg()) * std::numbers::pi / 180.0;  // CCW from east
+        } else {
+          xy = scenario_.plane.from_path(p.position);
+          yaw += scenario_.plane.heading_rad;
+        }
+        yaw = std::remainder(yaw, 2.0 * std::numbers::pi);
+      }
+      double* r = row;
+      *r++ = p.s, *r++ = xy.x, *r++ = xy.y, *r++ = yaw, *r++ = p.curvature, *r++ = p.s / speed, *r++ = speed;
+      if (geodetic) {
+        const GeoPoint g = scenario_.geo->from_path(p.position);
+        *r++ = g.lon_deg, *r++ = g.lat_deg;
+      }
+      row = r;
+    }
+    return out;
+  }
+
+ private:
+  /// The path's metrics, or the closest candidate's where no path was planned.
+  const nlohmann::json& metrics_of() const {
+    return json_.contains("metrics") ? json_.at("metrics") : json_.at("closest").at("metrics");
+  }
+
+  Scenario scenario_;
+  AvoidanceParams params_;
+  Evaluation evaluation_;
+  nlohmann::json json_;
+};
+
+Result plan_scenario(const py::object& scenario, std::optional<std::uint64_t> seed, std::optional<std::string> algorithm,
+                     std::optional<double> time_budget_ms) {
+  Scenario s = scenario_of(scenario);
+  if (seed) s.optimizer.iga.seed = *seed;
+  if (algorithm) {
+    if (*algorithm == "fast") s.optimizer.algorithm = Algorithm::fast;
+    else if (*algorithm == "iga") s.optimizer.algorithm = Algorithm::iga;
+    else throw Error(fmt::format("algorithm = \"{}\": must be \"fast\" or \"iga\"", *algorithm));
+  }
+  if (time_budget_ms) s.optimizer.time_budget_ms = *time_budget_ms;
+  PlanResult r;
+  {
+    const py::gil_scoped_release release;
+    r = plan(s.problem, s.optimizer);
+  }
+  nlohmann::json j = plan_to_json(s, r, OutputOptions{});
+  return Result(std::move(s), r.params, r.evaluation, std::move(j));
+}
+
+AvoidanceParams params_of(const py::object& params) {
+  if (py::isinstance<py::dict>(params)) {
+    const py::dict d = params.cast<py::dict>();
+    const auto get = [&d](const char* key) {
+      if (!d.contains(key)) throw Error(fmt::format("params.{}: missing (give x1, x2, x3, x4, h)", key));
+      return d[key].cast<double>();
+    };
+    return {get("x1"), get("x2"), get("x3"), get("x4"), get("h")};
+  }
+  return Fitness::to_params(params.cast<std::vector<double>>());
+}
+
+Result evaluate_scenario(const py::object& scenario, const py::object& params) {
+  Scenario s = scenario_of(scenario);
+  const AvoidanceParams p = params_of(params);
+  const Evaluation e = Fitness(s.problem).evaluate(p);
+  nlohmann::json j = evaluation_to_json(s, p, e, OutputOptions{});
+  return Result(std::move(s), p, e, std::move(j));
+}
+
+}  // namespace
+}  // namespace riskpath::python
+
+PYBIND11_MODULE(riskpath, m) {
+  using namespace riskpath::python;
+  m.doc() = "riskpath: risk-avoidance paths for ground vehicles (Xie et al., Drones 2025)";
+  py::register_exception_translator([](std::exception_ptr p) {
+    try {
+      if (p) std::rethrow_exception(p);
+    } catch (const riskpath::Error& e) {
+      PyErr_SetString(PyExc_ValueError, e.what());
+    }
+  });
+  py::class_<Result>(m, "Result", "One plan or evaluation (riskpath.plan, riskpath.evaluate).")
+      .def_property_readonly("status", &Result::status, "\"ok\" or \"infeasible\"")
+      .def_property_readonly("risk", &Result::risk, "the path's risk; None where infeasible")
+      .def_property_readonly("params", &Result::params, "x1, x2, x3, x4, h, m (the closest candidate where infeasible)")
+      .def_property_readonly("metrics", &Result::metrics, "the exact report, as the result JSON's metrics")
+      .def_property_readonly("violations", &Result::violations, "the broken limits; empty where planned")
+      .def_property_readonly("closest", &Result::closest, "where no path was planned: the closest candidate")
+      .def_property_readonly("argument", &Result::argument, "where no path exists, proven: the proof")
+      .def_property_readonly("runtime_ms", &Result::runtime_ms, "the planner's wall time, ms (plans only)")
+      .def("to_json", &Result::to_json, "the CLI's result JSON")
+      .def("waypoints", &Result::waypoints, py::arg("spacing_m") = 0.1, py::arg("frame") = "path",
+           "numpy structured array: s, x, y, yaw_rad, curvature, t_s, speed_mps (+ lon_deg, lat_deg)");
+  m.def("plan", &plan_scenario, py::arg("scenario"), py::arg("seed") = py::none(), py::arg("algorithm") = py::none(),
+        py::arg("time_budget_ms") = py::none(),
+        "Plans the scenario (a YAML/JSON file or a dict in the same schema). The GIL is released while planning.");
+  m.def("evaluate", &evaluate_scenario, py::arg("scenario"), py::arg("params"),
+        "The exact report of one curve: params as a dict (x1, x2, x3, x4, h) or a sequence of five.");
+}
