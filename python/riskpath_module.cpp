@@ -56,40 +56,31 @@ class Result {
 
   /// Waypoints every `spacing_m` of arc: s, x, y, yaw_rad, curvature, t_s, speed_mps (and lon_deg,
   /// lat_deg in a geodetic scenario's frame). frame "path": the path frame (x along the global
-  /// path, yaw from it); "scenario": local x, y and yaw CCW from the scenario's +X, or metres
-  /// east/north of `start` and yaw CCW from east (ENU).
+  /// path, yaw from it); "scenario": as scenario_waypoints (io/result_io.hpp), the CLI's --frame.
   py::array waypoints(double spacing_m, const std::string& frame) const {
     if (frame != "path" && frame != "scenario")
       throw Error(fmt::format("frame = \"{}\": must be \"path\" or \"scenario\"", frame));
-    const std::vector<PathSample> samples = path_of(scenario_.problem, params_).sample(spacing_m);
-    const bool geodetic = frame == "scenario" && scenario_.geo.has_value();
+    const OutputOptions options{spacing_m, "spacing_m", frame == "scenario" ? WaypointFrame::scenario : WaypointFrame::path};
+    const AvoidancePath path = path_of(scenario_.problem, params_);
+    std::vector<ScenarioWaypoint> points;
+    if (options.frame == WaypointFrame::scenario) {
+      points = scenario_waypoints(scenario_, path, options);
+    } else {
+      const double speed = scenario_.problem.vehicle.speed_mps;
+      require_greater("spacing_m", spacing_m, 0.0);
+      for (const PathSample& p : path.sample(spacing_m))
+        points.push_back({p.s, p.position, p.heading, p.curvature, p.s / speed, speed, std::nullopt});
+    }
+    const bool geodetic = options.frame == WaypointFrame::scenario && scenario_.geo.has_value();
     std::vector<std::string> names = {"s", "x", "y", "yaw_rad", "curvature", "t_s", "speed_mps"};
     if (geodetic) names.insert(names.end(), {"lon_deg", "lat_deg"});
     py::list fields;
     for (const std::string& n : names) fields.append(py::make_tuple(n, "f8"));
-    py::array out(py::dtype::from_args(fields), std::vector<py::ssize_t>{static_cast<py::ssize_t>(samples.size())});
-    auto* row = static_cast<double*>(out.mutable_data());
-    const double speed = scenario_.problem.vehicle.speed_mps;
-    for (const PathSample& p : samples) {
-      Vec2 xy = p.position;
-      double yaw = p.heading;
-      if (frame == "scenario") {
-        if (geodetic) {
-          xy = scenario_.geo->east_north(p.position);
-          yaw += (90.0 - scenario_.geo->azimuth_deg()) * std::numbers::pi / 180.0;  // CCW from east
-        } else {
-          xy = scenario_.plane.from_path(p.position);
-          yaw += scenario_.plane.heading_rad;
-        }
-        yaw = std::remainder(yaw, 2.0 * std::numbers::pi);
-      }
-      double* r = row;
-      *r++ = p.s, *r++ = xy.x, *r++ = xy.y, *r++ = yaw, *r++ = p.curvature, *r++ = p.s / speed, *r++ = speed;
-      if (geodetic) {
-        const GeoPoint g = scenario_.geo->from_path(p.position);
-        *r++ = g.lon_deg, *r++ = g.lat_deg;
-      }
-      row = r;
+    py::array out(py::dtype::from_args(fields), std::vector<py::ssize_t>{static_cast<py::ssize_t>(points.size())});
+    auto* r = static_cast<double*>(out.mutable_data());
+    for (const ScenarioWaypoint& w : points) {
+      *r++ = w.s, *r++ = w.position.x, *r++ = w.position.y, *r++ = w.yaw_rad, *r++ = w.curvature, *r++ = w.t_s, *r++ = w.speed_mps;
+      if (geodetic) *r++ = w.geo->lon_deg, *r++ = w.geo->lat_deg;
     }
     return out;
   }

@@ -16,6 +16,9 @@
 
 #include <fmt/format.h>
 #include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
 #include <nlohmann/json.hpp>
 
 #include "output_checks.hpp"
@@ -274,6 +277,56 @@ TEST_F(CliTest, TestVehiclePlansWithGeoJson) {
   EXPECT_EQ(result.at("frame").at("type"), "geodetic");
   EXPECT_EQ(result.at("control_points_geodetic").size(), 11u);
   riskpath::testing::expect_valid_geojson(json::parse(read_text(geojson)));
+}
+
+TEST_F(CliTest, FrameScenarioGivesWaypointsInTheScenariosFrame) {
+  // A start at (100, 50) with the global path heading 90 deg (issue #17): the waypoints start
+  // there with yaw pi/2, carry time and speed, and the CSV says the same.
+  const fs::path scenario = dir_ / "north.yaml";
+  write_text(scenario, "start: [100, 50]\nheading_deg: 90\nrisks: [{position: [100, 60], peak: 1, decay: 0.02}]\n"
+                       "vehicle: {wheelbase_m: 3, max_lateral_accel_g: 0.4, speed_mps: 4, radius_m: 2.7}\n");
+  const fs::path csv = dir_ / "w.csv";
+  const CliRun run = run_cli(fmt::format("plan {} -q --frame scenario --spacing 1 --csv {}", quoted(scenario), quoted(csv)));
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const json result = run.out_json();
+  EXPECT_EQ(result.at("waypoints_frame"), "scenario");
+  const json& first = result.at("waypoints").at(0);
+  EXPECT_NEAR(first.at("x").get<double>(), 100.0, 1e-12);
+  EXPECT_NEAR(first.at("y").get<double>(), 50.0, 1e-12);
+  EXPECT_NEAR(first.at("yaw_rad").get<double>(), std::numbers::pi / 2, 1e-12);
+  const json& second = result.at("waypoints").at(1);
+  EXPECT_DOUBLE_EQ(second.at("t_s").get<double>(), second.at("s").get<double>() / 4.0);
+  EXPECT_EQ(second.at("speed_mps"), 4.0);
+  EXPECT_EQ(lines_of(read_text(csv)).at(0), "s,x,y,yaw_rad,curvature,t_s,speed_mps");
+  // The path frame stays the default, with its keys.
+  const json plain = run_cli(fmt::format("plan {} -q --spacing 1", quoted(scenario))).out_json();
+  EXPECT_EQ(plain.at("waypoints_frame"), "path");
+  EXPECT_TRUE(plain.at("waypoints").at(0).contains("heading_deg"));
+  EXPECT_NEAR(plain.at("waypoints").at(1).at("x").get<double>(), second.at("y").get<double>() - 50.0, 1e-9);
+}
+
+TEST_F(CliTest, RosPathHasUnitQuaternionsAndIncreasingStamps) {
+  const fs::path ros = dir_ / "path.ros.json";
+  const CliRun run = run_cli(fmt::format("plan {} -q --ros-path {} --ros-frame-id odom",
+                                         source("examples/paper-scenario-1.yaml"), quoted(ros)));
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const json path = json::parse(read_text(ros));
+  EXPECT_EQ(path.at("header").at("frame_id"), "odom");
+  const json& poses = path.at("poses");
+  ASSERT_GT(poses.size(), 100u);
+  double last = -1.0;
+  for (const json& p : poses) {
+    const json& q = p.at("pose").at("orientation");
+    double norm2 = 0.0;
+    for (const char* c : {"x", "y", "z", "w"}) norm2 += q.at(c).get<double>() * q.at(c).get<double>();
+    const double norm = std::sqrt(norm2);
+    EXPECT_NEAR(norm, 1.0, 1e-12);
+    const json& stamp = p.at("header").at("stamp");
+    const double t = stamp.at("sec").get<double>() + 1e-9 * stamp.at("nanosec").get<double>();
+    EXPECT_GT(t, last);
+    last = t;
+    EXPECT_EQ(p.at("header").at("frame_id"), "odom");
+  }
 }
 
 TEST_F(CliTest, GeoJsonNeedsAGeodeticScenario) {

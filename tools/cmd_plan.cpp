@@ -40,6 +40,9 @@ struct CommonArgs {
   std::string csv;
   std::string geojson;
   std::string plot;
+  std::string ros_path;
+  std::string ros_frame_id = "map";
+  std::string frame = "path";
   double spacing_m = OutputOptions{}.spacing_m;
   bool quiet = false;
 };
@@ -55,8 +58,21 @@ void add_common_options(CLI::App& command, CommonArgs& args) {
   command.add_option("--plot", args.plot, "Draw the figure of the result to this file (.png, .svg, .pdf)")
       ->check(file_name());
   command.add_option("--spacing", args.spacing_m, "Waypoint spacing along the path, m")->capture_default_str();
+  command.add_option("--frame", args.frame,
+                     "Waypoints (JSON, CSV) in the path frame, or in the scenario's: local x, y, or metres east/north of "
+                     "start (geodetic), with yaw_rad, t_s and speed_mps")
+      ->check(CLI::IsMember({"path", "scenario"}))
+      ->capture_default_str();
+  command.add_option("--ros-path", args.ros_path, "Write the path as JSON shaped like nav_msgs/Path (scenario frame)")
+      ->check(file_name());
+  command.add_option("--ros-frame-id", args.ros_frame_id, "header.frame_id of --ros-path")->capture_default_str();
   command.add_flag("-q,--quiet", args.quiet,
                    "No progress or summary on stderr (errors, and the one line of an exit-2 outcome, still go there)");
+}
+
+/// The output options --spacing and --frame give.
+OutputOptions frame_options(const CommonArgs& args) {
+  return {args.spacing_m, "--spacing", args.frame == "scenario" ? WaypointFrame::scenario : WaypointFrame::path};
 }
 
 /// A run's inputs after the checks that need no planning.
@@ -64,12 +80,13 @@ struct Run {
   Scenario scenario;
   OutputOptions options;
   std::string name;  ///< the scenario's file name, for messages
+  std::string ros_frame_id;  ///< --ros-path's header.frame_id
 };
 
 Run load(const CommonArgs& args) {
   require_greater("--spacing", args.spacing_m, 0.0);
-  Run run{load_scenario(args.scenario), OutputOptions{args.spacing_m, "--spacing"},
-          std::filesystem::path(args.scenario).filename().string()};
+  Run run{load_scenario(args.scenario), frame_options(args), std::filesystem::path(args.scenario).filename().string(),
+          args.ros_frame_id};
   if (!args.geojson.empty() && run.scenario.frame != Frame::geodetic) {
     throw Error(fmt::format("--geojson needs a geodetic scenario ({} has frame: {})", run.name,
                             to_string(run.scenario.frame)));
@@ -133,6 +150,7 @@ void claim_outputs(Outputs& outputs, const CommonArgs& args) {
   outputs.claim_result("--out", args.out);
   outputs.claim("--csv", args.csv);
   outputs.claim("--geojson", args.geojson);
+  outputs.claim("--ros-path", args.ros_path);
   outputs.claim("--plot", args.plot, OutputKind::figure);
 }
 
@@ -145,8 +163,10 @@ void stage_outputs(Outputs& outputs, const Run& run, const json& result, const s
     const AvoidancePath path = path_of(run.scenario.problem, *params);
     if (outputs.has("--csv")) outputs.stage("--csv", waypoints_csv(run.scenario, path, run.options));
     if (outputs.has("--geojson")) outputs.stage("--geojson", path_geojson(run.scenario, path, run.options).dump(2) + "\n");
+    if (outputs.has("--ros-path"))
+      outputs.stage("--ros-path", ros_path_json(run.scenario, path, run.options, run.ros_frame_id).dump(2) + "\n");
   } else {
-    for (const char* option : {"--csv", "--geojson"})
+    for (const char* option : {"--csv", "--geojson", "--ros-path"})
       if (outputs.has(option)) outputs.drop(option);
   }
   if (outputs.has("--plot")) outputs.stage_figure("--plot", json_text, run.name);
@@ -196,6 +216,7 @@ int run_plan(const CommonArgs& args, const PlanOverrides& overrides) {
     std::string skipped;
     if (!args.csv.empty()) skipped += " --csv";
     if (!args.geojson.empty()) skipped += " --geojson";
+    if (!args.ros_path.empty()) skipped += " --ros-path";
     std::cerr << fmt::format("riskpath: no feasible path{}; the closest candidate found misses by: {}{}\n",
                              result.argument.empty() ? "" : fmt::format(" ({})", result.argument),
                              fmt::join(result.reasons, "; "),
@@ -276,8 +297,8 @@ std::vector<std::filesystem::path> batch_results(const std::vector<std::filesyst
 /// Plans many scenarios on `threads` threads, one result JSON per file in `out_dir`.
 int run_batch(const CommonArgs& args, const PlanOverrides& overrides, const std::string& out_dir, unsigned threads) {
   if (out_dir.empty()) throw Error("--out-dir: required when planning a directory or a list of scenarios");
-  if (!args.out.empty() || !args.csv.empty() || !args.geojson.empty() || !args.plot.empty())
-    throw Error("--out, --csv, --geojson and --plot plan one scenario; a batch writes to --out-dir");
+  if (!args.out.empty() || !args.csv.empty() || !args.geojson.empty() || !args.plot.empty() || !args.ros_path.empty())
+    throw Error("--out, --csv, --geojson, --ros-path and --plot plan one scenario; a batch writes to --out-dir");
   require_greater("--spacing", args.spacing_m, 0.0);
   std::vector<std::string> skipped;
   const std::vector<std::filesystem::path> files = batch_files(args.scenario, skipped);
@@ -293,7 +314,7 @@ int run_batch(const CommonArgs& args, const PlanOverrides& overrides, const std:
       Scenario scenario = load_scenario(files[i]);
       overrides.apply(scenario.optimizer);
       const PlanResult result = plan(scenario.problem, scenario.optimizer);
-      const json j = plan_to_json(scenario, result, OutputOptions{args.spacing_m, "--spacing"});
+      const json j = plan_to_json(scenario, result, frame_options(args));
       write_file_atomic(results[i], j.dump(2) + "\n");
       codes[i] = result.status == PlanStatus::planned ? exit_ok : exit_infeasible;
       lines[i] = result.status == PlanStatus::planned

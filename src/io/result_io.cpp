@@ -82,8 +82,56 @@ std::vector<PathSample> output_samples(const AvoidancePath& path, const OutputOp
   return path.sample(options.spacing_m);
 }
 
+}  // namespace
+
+std::vector<ScenarioWaypoint> scenario_waypoints(const Scenario& scenario, const AvoidancePath& path,
+                                                 const OutputOptions& options) {
+  const double speed = scenario.problem.vehicle.speed_mps;
+  // The path frame's +X in the scenario's: the global path's heading, or (geodetic) CCW from east.
+  const double turn = scenario.geo ? (90.0 - scenario.geo->azimuth_deg()) / deg_per_rad : scenario.plane.heading_rad;
+  std::vector<ScenarioWaypoint> out;
+  for (const PathSample& p : output_samples(path, options)) {
+    ScenarioWaypoint w;
+    w.s = p.s, w.curvature = p.curvature, w.t_s = p.s / speed, w.speed_mps = speed;
+    w.position = scenario.geo ? scenario.geo->east_north(p.position) : scenario.plane.from_path(p.position);
+    w.yaw_rad = std::remainder(p.heading + turn, 2.0 * std::numbers::pi);
+    if (scenario.geo) w.geo = scenario.geo->from_path(p.position);
+    out.push_back(w);
+  }
+  return out;
+}
+
+json ros_path_json(const Scenario& scenario, const AvoidancePath& path, const OutputOptions& options,
+                   const std::string& frame_id) {
+  const auto stamp = [](double t_s) {
+    const double sec = std::floor(t_s);
+    return json{{"sec", static_cast<std::int64_t>(sec)}, {"nanosec", static_cast<std::int64_t>(std::round((t_s - sec) * 1e9))}};
+  };
+  json poses = json::array();
+  for (const ScenarioWaypoint& w : scenario_waypoints(scenario, path, options)) {
+    poses.push_back({{"header", {{"frame_id", frame_id}, {"stamp", stamp(w.t_s)}}},
+                     {"pose",
+                      {{"position", {{"x", w.position.x}, {"y", w.position.y}, {"z", 0.0}}},
+                       {"orientation", {{"x", 0.0}, {"y", 0.0}, {"z", std::sin(0.5 * w.yaw_rad)}, {"w", std::cos(0.5 * w.yaw_rad)}}}}}});
+  }
+  return {{"header", {{"frame_id", frame_id}, {"stamp", stamp(0.0)}}}, {"poses", std::move(poses)}};
+}
+
+namespace {
+
 json waypoints_json(const Scenario& scenario, const AvoidancePath& path, const OutputOptions& options) {
   json out = json::array();
+  if (options.frame == WaypointFrame::scenario) {
+    for (const ScenarioWaypoint& w : scenario_waypoints(scenario, path, options)) {
+      json j = {{"s", number_or_null(w.s)},         {"x", number_or_null(w.position.x)},
+                {"y", number_or_null(w.position.y)}, {"yaw_rad", number_or_null(w.yaw_rad)},
+                {"curvature", number_or_null(w.curvature)}, {"t_s", number_or_null(w.t_s)},
+                {"speed_mps", number_or_null(w.speed_mps)}};
+      if (w.geo) j["lon_deg"] = number_or_null(w.geo->lon_deg), j["lat_deg"] = number_or_null(w.geo->lat_deg);
+      out.push_back(std::move(j));
+    }
+    return out;
+  }
   for (const PathSample& p : output_samples(path, options)) {
     json w = {{"s", number_or_null(p.s)},
               {"x", number_or_null(p.position.x)},
@@ -115,6 +163,7 @@ void add_path(json& out, const Scenario& scenario, const AvoidanceParams& params
   }
   out["params"] = params_json(params);
   out["metrics"] = metrics_json(evaluation);
+  out["waypoints_frame"] = options.frame == WaypointFrame::scenario ? "scenario" : "path";
   out["waypoints"] = waypoints_json(scenario, path, options);
 }
 
@@ -247,6 +296,15 @@ json evaluation_to_json(const Scenario& scenario, const AvoidanceParams& params,
 
 std::string waypoints_csv(const Scenario& scenario, const AvoidancePath& path, const OutputOptions& options) {
   check_spacing(options);
+  if (options.frame == WaypointFrame::scenario) {
+    std::string out = scenario.geo ? "s,x,y,yaw_rad,curvature,t_s,speed_mps,lon_deg,lat_deg\n" : "s,x,y,yaw_rad,curvature,t_s,speed_mps\n";
+    for (const ScenarioWaypoint& w : scenario_waypoints(scenario, path, options)) {
+      out += fmt::format("{},{},{},{},{},{},{}", w.s, w.position.x, w.position.y, w.yaw_rad, w.curvature, w.t_s, w.speed_mps);
+      if (w.geo) out += fmt::format(",{},{}", w.geo->lon_deg, w.geo->lat_deg);
+      out += '\n';
+    }
+    return out;
+  }
   std::string out = scenario.geo ? "s,x,y,heading_deg,curvature,lon_deg,lat_deg\n" : "s,x,y,heading_deg,curvature\n";
   for (const PathSample& p : output_samples(path, options)) {
     out += fmt::format("{},{},{},{},{}", p.s, p.position.x, p.position.y, p.heading * deg_per_rad, p.curvature);

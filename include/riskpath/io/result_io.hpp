@@ -2,6 +2,7 @@
 // Outputs: result JSON, waypoint CSV, RFC 7946 GeoJSON (written whole or not at all: io/files.hpp).
 
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <string_view>
 
@@ -16,11 +17,39 @@ namespace riskpath {
 /// Most waypoints one path's output may hold (JSON, CSV, GeoJSON): ~20 MB of result JSON.
 inline constexpr double max_output_waypoints = 100000;
 
+/// Which frame waypoints are given in.
+enum class WaypointFrame {
+  path,      ///< the path frame: x along the global path from the start, heading from it (default)
+  scenario,  ///< the scenario's own: local x, y, or metres east/north of `start` (geodetic), yaw ENU
+};
+
 struct OutputOptions {
   /// Waypoint spacing along the path, m, > 0, and at least the path's length / max_output_waypoints; default 0.1.
   double spacing_m = 0.1;
   std::string spacing_field = "spacing_m";  ///< how messages name the spacing (the CLI: "--spacing")
+  WaypointFrame frame = WaypointFrame::path;  ///< the waypoints' frame (JSON and CSV); default path
 };
+
+/// One waypoint in the scenario's frame (WaypointFrame::scenario).
+struct ScenarioWaypoint {
+  double s = 0.0;          ///< arc length from P0, m
+  Vec2 position;           ///< local x, y, or metres east/north of `start` (geodetic), m
+  double yaw_rad = 0.0;    ///< direction of travel, rad CCW from the frame's +X (east where geodetic), (-pi, pi]
+  double curvature = 0.0;  ///< signed, 1/m (> 0 turning left)
+  double t_s = 0.0;        ///< time along the path at the planned speed, s
+  double speed_mps = 0.0;  ///< the planned speed, m/s
+  std::optional<GeoPoint> geo;  ///< lon/lat, geodetic scenarios only
+};
+
+/// The path's samples every options.spacing_m in the scenario's frame.
+std::vector<ScenarioWaypoint> scenario_waypoints(const Scenario& scenario, const AvoidancePath& path,
+                                                 const OutputOptions& options);
+
+/// The path as JSON shaped like ROS's nav_msgs/Path, in the scenario's frame: header.frame_id
+/// `frame_id`, and each pose's position, unit orientation quaternion (yaw about +z) and
+/// header.stamp, the time along the path. For a message converter; no ROS needed.
+nlohmann::json ros_path_json(const Scenario& scenario, const AvoidancePath& path, const OutputOptions& options,
+                             const std::string& frame_id);
 
 /// A number for JSON: null where it is not finite (JSON has no NaN or infinity).
 nlohmann::json number_or_null(double value);
@@ -43,7 +72,8 @@ nlohmann::json evaluation_to_json(const Scenario& scenario, const AvoidanceParam
 /// As above, with the curve's report `evaluation` (Fitness::evaluate of `params`) already made.
 nlohmann::json evaluation_to_json(const Scenario& scenario, const AvoidanceParams& params, const Evaluation& evaluation,
                                   const OutputOptions& options);
-/// Waypoints as CSV: s,x,y,heading_deg,curvature (+ lon_deg,lat_deg for geodetic scenarios).
+/// Waypoints as CSV: s,x,y,heading_deg,curvature in the path frame, s,x,y,yaw_rad,curvature,t_s,
+/// speed_mps in the scenario's (options.frame); + lon_deg,lat_deg for geodetic scenarios.
 std::string waypoints_csv(const Scenario& scenario, const AvoidancePath& path, const OutputOptions& options);
 /// GeoJSON FeatureCollection: the path LineString ([lon, lat]), the global path, the risk points.
 /// Coordinates to 6 decimals (~0.1 m, RFC 7946 §11.2); a line crossing the antimeridian is cut
