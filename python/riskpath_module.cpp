@@ -55,7 +55,7 @@ class Result {
   std::string to_json() const { return json_.dump(2); }
 
   /// Waypoints every `spacing_m` of arc: s, x, y, yaw_rad, curvature, t_s, speed_mps (and lon_deg,
-  /// lat_deg in a geodetic scenario's frame). frame "path": the path frame (x along the global
+  /// lat_deg in a geodetic scenario). frame "path": the path frame (x along the global
   /// path, yaw from it); "scenario": as scenario_waypoints (io/result_io.hpp), the CLI's --frame.
   py::array waypoints(double spacing_m, const std::string& frame) const {
     if (frame != "path" && frame != "scenario")
@@ -68,10 +68,12 @@ class Result {
     } else {
       const double speed = scenario_.problem.vehicle.speed_mps;
       require_greater("spacing_m", spacing_m, 0.0);
-      for (const PathSample& p : path.sample(spacing_m))
-        points.push_back({p.s, p.position, p.heading, p.curvature, p.s / speed, speed, std::nullopt});
+      for (const PathSample& p : path.sample(spacing_m)) {
+        const std::optional<GeoPoint> geo = scenario_.geo ? std::optional(scenario_.geo->from_path(p.position)) : std::nullopt;
+        points.push_back({p.s, p.position, p.heading, p.curvature, p.s / speed, speed, geo});
+      }
     }
-    const bool geodetic = options.frame == WaypointFrame::scenario && scenario_.geo.has_value();
+    const bool geodetic = scenario_.geo.has_value();
     std::vector<std::string> names = {"s", "x", "y", "yaw_rad", "curvature", "t_s", "speed_mps"};
     if (geodetic) names.insert(names.end(), {"lon_deg", "lat_deg"});
     py::list fields;

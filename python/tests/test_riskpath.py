@@ -106,10 +106,12 @@ def test_yaw_follows_the_tangent():
 
 
 def test_geodetic_waypoints_carry_lon_lat():
-    w = riskpath.plan(os.path.join(SOURCE, "examples", "test-vehicle.yaml")).waypoints(1.0, "scenario")
+    r = riskpath.plan(os.path.join(SOURCE, "examples", "test-vehicle.yaml"))
+    w, p = r.waypoints(1.0, "scenario"), r.waypoints(1.0)
     assert "lon_deg" in w.dtype.names and "lat_deg" in w.dtype.names
     assert w[0]["lon_deg"] == pytest.approx(108 + 16 / 60 + 8.02 / 3600, abs=1e-9)
     assert w[0]["x"] == pytest.approx(0.0, abs=1e-9) and w[0]["yaw_rad"] == pytest.approx(math.pi / 2, abs=1e-9)
+    np.testing.assert_array_equal(p["lon_deg"], w["lon_deg"])  # the same points in either frame
 
 
 def test_two_threads_plan_at_once_as_one_after_the_other():
