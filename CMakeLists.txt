@@ -199,12 +199,17 @@ endif()
 
 # The Python module (python/, pybind11 from Debian's pybind11-dev), built for Debian's
 # /usr/bin/python3 (a python3 earlier on PATH may not see Debian's numpy and pytest).
-option(RISKPATH_BUILD_PYTHON "Build the Python module (needs pybind11-dev, python3-dev)" ${PROJECT_IS_TOP_LEVEL})
+option(RISKPATH_BUILD_PYTHON "Build the Python module where pybind11-dev and python3-dev are present" ${PROJECT_IS_TOP_LEVEL})
 if(RISKPATH_BUILD_PYTHON)
   if(NOT DEFINED PYTHON_EXECUTABLE AND EXISTS /usr/bin/python3)
     set(PYTHON_EXECUTABLE /usr/bin/python3)
   endif()
-  find_package(pybind11 CONFIG REQUIRED)
+  find_package(pybind11 CONFIG QUIET)
+  if(NOT pybind11_FOUND)
+    message(STATUS "riskpath: no pybind11 (apt-get install pybind11-dev python3-dev): the Python module is not built")
+  endif()
+endif()
+if(RISKPATH_BUILD_PYTHON AND pybind11_FOUND)
   pybind11_add_module(riskpath_python python/riskpath_module.cpp)
   target_link_libraries(riskpath_python PRIVATE riskpath::riskpath fmt::fmt)
   set_target_properties(riskpath_python PROPERTIES OUTPUT_NAME riskpath
