@@ -14,13 +14,6 @@ namespace riskpath {
 namespace detail {
 namespace {
 
-// A COBYLA run on the score may spin inside its step without evaluating (optimize/detail/cpu_limit.hpp):
-// it is abandoned after this much CPU time without an evaluation, thousands of times what COBYLA
-// spends between two (microseconds, with 26 margins), so that the limit only ever fires inside
-// the loop it guards, never in a normal run however slow its evaluations (a bound on the whole
-// run cut ASan builds short inside NLopt's malloc, which leaked or deadlocked on its lock).
-constexpr double cpu_limit_ms = 10.0;
-
 /// The box coordinate of COBYLA's y, and back (run_cobyla); measured from the nearer bound, so that
 /// y at 0 or pi gives the bound itself, never one ulp past it.
 double to_box(double y, double lower, double upper) {
@@ -40,7 +33,6 @@ struct Session {
   std::vector<double> x;            // the same in the box
   double objective = 0.0;           // its objective
   std::vector<double> constraints;  // its constraint values
-  nlopt_opt opt = nullptr;
 
   bool started = false;  // COBYLA's first call is at the start, which run_cobyla evaluated
 
@@ -129,7 +121,6 @@ bool run_cobyla(CobylaProblem& problem, const Bounds& bounds, const std::vector<
   session.objective = problem.evaluate(start, session.constraints.data());
   // NLopt's C interface: one callback for all the constraints, no vector copies per call.
   const std::unique_ptr<nlopt_opt_s, decltype(&nlopt_destroy)> opt(nlopt_create(NLOPT_LN_COBYLA, n), nlopt_destroy);
-  session.opt = opt.get();
   nlopt_set_min_objective(opt.get(), objective, &session);
   const std::vector<double> tolerance(m, 0.0);
   nlopt_add_inequality_mconstraint(opt.get(), m, constraints, &session, tolerance.data());
@@ -146,10 +137,9 @@ bool run_cobyla(CobylaProblem& problem, const Bounds& bounds, const std::vector<
 }
 
 OptimizerResult cobyla_on_score(const ScoreFunction& score, const Bounds& bounds, const std::vector<double>& start,
-                                CobylaSettings settings) {
+                                const CobylaSettings& settings) {
   OptimizerResult result;
   ScoreProblem problem(score, result, settings.margins);
-  settings.cpu_limit_ms = cpu_limit_ms;
   result.converged = run_cobyla(problem, bounds, start, settings);
   return result;
 }

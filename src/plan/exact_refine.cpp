@@ -62,9 +62,6 @@ AvoidanceParams refine_exact(const Fitness& fitness, const AvoidanceParams& star
   settings.max_evaluations = max_evaluations;
   settings.initial_step = 0.05;
   settings.xtol_rel = 1e-12;
-  // 10 ms without an evaluation, far above what COBYLA needs between two, abandons a run that
-  // spins inside its step (optimize/detail/cpu_limit.hpp).
-  settings.cpu_limit_ms = 10.0;
   detail::run_cobyla(problem, fitness.bounds(), Fitness::to_genes(start), settings);
   evaluations += problem.evaluations;
   return problem.best;

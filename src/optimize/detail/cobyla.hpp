@@ -32,8 +32,12 @@ struct CobylaSettings {
   double xtol_rel = 1e-9;     ///< stop when the trust region is below this share of its first radius, > 0
   double max_time_ms = 0.0;   ///< wall-time limit, ms, >= 0; 0 = none
   /// CPU time without an evaluation after which the run is abandoned, ms, >= 0
-  /// (run_with_cpu_limit: COBYLA can spin inside its trust-region step); 0 = none.
-  double cpu_limit_ms = 0.0;
+  /// (run_with_cpu_limit: COBYLA can spin inside its trust-region step); 0 = none. Default 10 ms,
+  /// thousands of times what COBYLA spends between two evaluations (microseconds, with 26
+  /// margins), so that the limit fires only inside the loop it guards, never in a normal run
+  /// however slow its evaluations (a bound on the whole run cut ASan builds short inside NLopt's
+  /// malloc, which leaked or deadlocked on its lock).
+  double cpu_limit_ms = 10.0;
   /// For cobyla_on_score: the score's margins that are COBYLA's constraints, at least one; its
   /// work per step grows with them. Default all.
   MarginSet margins = MarginSet().set();
@@ -51,9 +55,8 @@ bool run_cobyla(CobylaProblem& problem, const Bounds& bounds, const std::vector<
 /// that checked theirs): the objective (for a candidate out of order, one far worse than the
 /// start's) under one constraint per margin (each margin is smooth where their maximum is not).
 /// Returns the best candidate visited (Deb's rule), the start if none is better, and converged =
-/// run_cobyla's answer. `settings.cpu_limit_ms` is set to 10 ms without an evaluation, far above
-/// what COBYLA needs between two.
+/// run_cobyla's answer.
 OptimizerResult cobyla_on_score(const ScoreFunction& score, const Bounds& bounds, const std::vector<double>& start,
-                                CobylaSettings settings);
+                                const CobylaSettings& settings);
 
 }  // namespace riskpath::detail
