@@ -14,7 +14,7 @@ namespace {
 struct Guard {
   sigjmp_buf* jump = nullptr;  // where the limit returns to, while armed
   volatile sig_atomic_t in_callback = 0;
-  volatile sig_atomic_t callbacks = 0;  // callbacks entered (wraps: only changes are compared)
+  volatile sig_atomic_t callbacks = 0;  // callbacks entered since the limit was armed
   volatile sig_atomic_t seen = 0;       // `callbacks` at the timer's last tick
 };
 
@@ -60,7 +60,8 @@ bool run_with_cpu_limit(double cpu_ms, void (*body)(void*), void* data) {
   Guard& g = guard;
   sigjmp_buf jump;
   g.in_callback = 0;
-  g.seen = g.callbacks;
+  g.callbacks = 0;  // one run's count: bounded by its evaluations, never overflows
+  g.seen = 0;
   volatile bool finished = false;  // volatile: read after a siglongjmp
   if (sigsetjmp(jump, 1) == 0) {
     g.jump = &jump;
