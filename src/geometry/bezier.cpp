@@ -299,8 +299,7 @@ CurveExtremum BezierCurve::max_abs_steer_change(double wheelbase_m) const {
                                                                     grid[i + 1], std::numeric_limits<double>::digits / 2);
     candidates.push_back(-negated > values[i] ? u : grid[i]);
   }
-  candidates.push_back(0.0);
-  return best_of(candidates, value, true);
+  return best_of(candidates, value, true);  // (the ends too)
 }
 
 CurveExtremum BezierCurve::min_distance_to(Vec2 p) const {
