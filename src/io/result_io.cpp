@@ -103,9 +103,9 @@ std::vector<ScenarioWaypoint> scenario_waypoints(const Scenario& scenario, const
 
 json ros_path_json(const Scenario& scenario, const AvoidancePath& path, const OutputOptions& options,
                    const std::string& frame_id) {
-  const auto stamp = [](double t_s) {
-    const double sec = std::floor(t_s);
-    return json{{"sec", static_cast<std::int64_t>(sec)}, {"nanosec", static_cast<std::int64_t>(std::round((t_s - sec) * 1e9))}};
+  const auto stamp = [](double t_s) {  // nanosec in [0, 1e9), as builtin_interfaces/Time
+    const std::int64_t ns = std::llround(t_s * 1e9);
+    return json{{"sec", ns / 1'000'000'000}, {"nanosec", ns % 1'000'000'000}};
   };
   json poses = json::array();
   for (const ScenarioWaypoint& w : scenario_waypoints(scenario, path, options)) {
@@ -232,13 +232,14 @@ json params_json(const AvoidanceParams& params) {
 
 json context_json(const Scenario& scenario) {
   json out = {{"frame", frame_json(scenario)}, {"limits", limits_json(scenario.problem.vehicle)}, {"risk", risk_json(scenario)}};
-  const StartState& s = scenario.problem.start_state;
-  if (!s.on_global_path()) {
-    out["start_state"] = {{"offset_m", number_or_null(s.offset_m)},
-                          {"heading_deg", number_or_null(s.heading_rad * deg_per_rad)},
-                          {"curvature", number_or_null(s.curvature)}};
-  }
+  if (!scenario.problem.start_state.on_global_path()) out["start_state"] = start_state_json(scenario.problem.start_state);
   return out;
+}
+
+json start_state_json(const StartState& state) {
+  return {{"offset_m", number_or_null(state.offset_m)},
+          {"heading_deg", number_or_null(state.heading_rad * deg_per_rad)},
+          {"curvature", number_or_null(state.curvature)}};
 }
 
 json frame_json(const Scenario& scenario) {

@@ -69,9 +69,7 @@ json plan_json(const Scenario& scenario, const ReplanRecord& r) {
   const PathMetrics& m = p.evaluation.metrics;
   out["status"] = to_string(p.status);
   out["x_start"] = number_or_null(r.x_start);
-  out["start_state"] = {{"offset_m", number_or_null(r.start.offset_m)},
-                        {"heading_deg", number_or_null(r.start.heading_rad * deg_per_rad)},
-                        {"curvature", number_or_null(r.start.curvature)}};
+  out["start_state"] = start_state_json(r.start);
   out["params"] = params_json(p.params);
   const AvoidancePath path({0.0, r.estimate.x - r.x_start, r.start}, p.params);
   json control = json::array();

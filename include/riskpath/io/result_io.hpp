@@ -61,6 +61,8 @@ nlohmann::json limits_json(const Vehicle& vehicle);
 /// The keys every result of a scenario has, path or not (plan, evaluate, compare): `frame`,
 /// `limits` and `risk` (its position, peak, decay and distance convention).
 nlohmann::json context_json(const Scenario& scenario);
+/// A start state {offset_m, heading_deg, curvature}, as the scenario key `start_state` gives it.
+nlohmann::json start_state_json(const StartState& state);
 /// A curve's free variables {x1, x2, x3, x4, h}, m.
 nlohmann::json params_json(const AvoidanceParams& params);
 
