@@ -104,9 +104,9 @@ Result plan_scenario(const py::object& scenario, std::optional<std::uint64_t> se
   Scenario s = scenario_of(scenario);
   if (seed) s.optimizer.iga.seed = *seed;
   if (algorithm) {
-    if (*algorithm == "fast") s.optimizer.algorithm = Algorithm::fast;
-    else if (*algorithm == "iga") s.optimizer.algorithm = Algorithm::iga;
-    else throw Error(fmt::format("algorithm = \"{}\": must be \"fast\" or \"iga\"", *algorithm));
+    if (*algorithm != "fast" && *algorithm != "iga")
+      throw Error(fmt::format("algorithm = \"{}\": must be \"fast\" or \"iga\"", *algorithm));
+    switch_algorithm(s.optimizer, *algorithm == "fast" ? Algorithm::fast : Algorithm::iga);  // as the CLI's --algorithm
   }
   if (time_budget_ms) s.optimizer.time_budget_ms = *time_budget_ms;
   PlanResult r;

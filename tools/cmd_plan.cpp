@@ -182,13 +182,7 @@ struct PlanOverrides {
   void apply(OptimizerSettings& settings) const {
     if (seed) settings.iga.seed = *seed;
     if (time_budget_ms) settings.time_budget_ms = *time_budget_ms;
-    if (algorithm && *algorithm != settings.algorithm) {
-      const IgaParams defaults;
-      settings.iga.population = defaults.population;
-      settings.iga.generations = defaults.generations;
-      settings.fast = FastParams{};
-      settings.algorithm = *algorithm;
-    }
+    if (algorithm) switch_algorithm(settings, *algorithm);
   }
 };
 

@@ -34,6 +34,11 @@ def test_plan_from_a_file_gives_the_cli_s_risk_to_the_last_bit():
     if cli:
         out = subprocess.run([cli, "plan", SCENARIO_1, "--seed", "1", "-q"], capture_output=True, check=True, text=True)
         assert json.loads(out.stdout)["metrics"]["risk"] == r.risk
+        # An algorithm override as the CLI's --algorithm (the other algorithm's sizes to defaults).
+        fast = riskpath.plan(SCENARIO_1, seed=1, algorithm="fast")
+        out = subprocess.run([cli, "plan", SCENARIO_1, "--seed", "1", "--algorithm", "fast", "-q"], capture_output=True,
+                             check=True, text=True)
+        assert json.loads(out.stdout)["metrics"]["risk"] == fast.risk
     assert r.risk == r.metrics["risk"]
     assert r.violations == []
     assert r.closest is None

@@ -4,6 +4,15 @@
 
 namespace riskpath {
 
+void switch_algorithm(OptimizerSettings& settings, Algorithm algorithm) {
+  if (algorithm == settings.algorithm) return;
+  const IgaParams defaults;
+  settings.iga.population = defaults.population;
+  settings.iga.generations = defaults.generations;
+  settings.fast = FastParams{};
+  settings.algorithm = algorithm;
+}
+
 const char* to_string(Algorithm algorithm) {
   switch (algorithm) {
     case Algorithm::fast: return "fast";

@@ -43,6 +43,12 @@ struct OptimizerSettings {
 /// Throws Error naming the first setting out of range (as its scenario key, optimizer.*).
 void validate(const OptimizerSettings& settings);
 
+/// Switches `settings` to `algorithm` (a command-line or Python override of the scenario's). Where
+/// that is the other algorithm, its sizes go back to their defaults (the IGA's population and
+/// generations, the fast planner's parameters): a scenario's keys belong to the algorithm it
+/// names. The seed and the time budget stay.
+void switch_algorithm(OptimizerSettings& settings, Algorithm algorithm);
+
 const char* to_string(Algorithm algorithm);
 
 }  // namespace riskpath
