@@ -92,6 +92,28 @@ TEST(FitnessTest, BoundaryCasesCountAsBroken) {
   EXPECT_GT(e.violation, 0.0);
 }
 
+TEST(FitnessTest, ANearlyOrderedCandidateIsScoredAsItsCurve) {
+  // Regression (issue #12): a candidate with x2 a hair below x1 scored as "out of order" with no
+  // objective, a cliff beside the optimal paths that lie on x1 = x2, where COBYLA stalled. Within
+  // the tolerance it has its curve's risk and margins, and the order as a small violation.
+  const Fitness f(paper_problem({10, 0}));
+  const double span = 10.0;
+  const std::vector<double> edge = {2.0, 2.0 + 1e-6, 6.0, 8.0, 4.0};
+  std::vector<double> crossed = edge;
+  crossed[1] = crossed[0] - 1e-4 * span;
+  const Score on = f.score(edge), past = f.score(crossed);
+  EXPECT_GT(past.violation, on.violation);
+  EXPECT_LT(past.violation, on.violation + 1e-3);
+  EXPECT_GT(past.margins[4], 0.0);
+  EXPECT_NEAR(past.objective / on.objective, 1.0, 1e-3);
+  for (std::size_t m = 0; m < 4; ++m) EXPECT_NEAR(past.margins[m], on.margins[m], 1e-2) << "margin " << m;
+  // Farther out of order, behind every ordered candidate as before.
+  crossed[1] = crossed[0] - 1e-2 * span;
+  EXPECT_GE(f.score(crossed).violation, 1.0);
+  // The end legs stay strict: x1 at or before x0 is a cusp.
+  EXPECT_GE(f.score({-1e-6, 2.0, 6.0, 8.0, 4.0}).violation, 1.0);
+}
+
 TEST(FitnessTest, ScoreAgreesWithTheFullReport) {
   const Fitness f(paper_problem({8, -6}));
   std::mt19937_64 rng(99);

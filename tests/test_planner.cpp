@@ -160,6 +160,28 @@ TEST(PlannerTest, Scenario1InA15MetreCorridorPlansOnEverySeed) {
   }
 }
 
+TEST(PlannerTest, ReachesAnOptimumOnTheEdgeWhereX1MeetsX2) {
+  // Regression (issue #12): suite scenario speed-003, a slow vehicle whose best path runs at its
+  // heading limit with x1 = x2 (Fit4's order active). COBYLA stalled short of the edge, where the
+  // score fell off a cliff as x2 crossed x1: 0.65% over the best known at the median of seeds
+  // 1..10, 2.2% at worst.
+  PlanningProblem problem;
+  problem.risk = {{61.838962, -3.455362}, 2.910523, 0.237215};
+  problem.vehicle.wheelbase_m = 1.120664;
+  problem.vehicle.max_lateral_accel_mps2 = 0.601325 * 9.80665;
+  problem.vehicle.speed_mps = 1.85749;
+  problem.vehicle.radius_m = 2.714887;
+  problem.vehicle.max_heading_rad = 46.728033 * deg;
+  const double best_known = 0.006698903399724972;  // bench/suite/best_known.json
+  for (std::uint64_t seed = 1; seed <= 10; ++seed) {
+    OptimizerSettings s;
+    s.iga.seed = seed;
+    const PlanResult r = plan(problem, s);
+    ASSERT_EQ(r.status, PlanStatus::planned) << "seed " << seed;
+    EXPECT_LE(r.evaluation.metrics.risk / best_known - 1.0, 1e-3) << "seed " << seed;
+  }
+}
+
 TEST(PlannerTest, ASteeringRateLimitHoldsOnDenseWaypoints) {
   // Regression (issue #15): the optimal path of scenario 1 asks for ~1e5 deg/s of steering at its
   // start. With 90 deg/s, the rate from the waypoints' curvature, by differences of

@@ -3,17 +3,12 @@
 // own settings. A scenario feasible per bench/suite/best_known.json must be planned on every seed
 // (no false infeasible) within 1% of its best-known risk; one proven infeasible must not be planned
 // (one infeasible without proof may yet have a path, so it asserts nothing).
-//
-// One of the 72 misses the 1% today (issue #12 is open for it): envelope-166, a slow vehicle at a
-// steep field whose best path runs at its heading limit along most of its length, with Fit4's
-// order active (docs/performance.md). It is held to its own worst gap of today over seeds 1..3,
-// rounded up, so that it gets no worse unseen; the entry goes when the planner brings it under 1%.
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
-#include <map>
 #include <string>
 #include <vector>
 
@@ -31,14 +26,6 @@ using nlohmann::json;
 constexpr std::size_t subset_stride = 5;
 constexpr int seeds = 3;
 constexpr double max_gap_percent = 1.0;
-
-/// The known misses: scenario, its worst gap today (%, seeds 1..3), rounded up.
-const std::map<std::string, double> known_misses = {{"envelope-166.yaml", 2.1}};
-
-double gap_bound(const std::string& name) {
-  const auto known = known_misses.find(name);
-  return known == known_misses.end() ? max_gap_percent : known->second;
-}
 
 fs::path suite_dir() { return fs::path(RISKPATH_SOURCE_DIR) / "bench" / "suite"; }
 
@@ -66,10 +53,6 @@ TEST(SuiteRegression, SubsetCoversAtLeast60ScenariosWithBestKnownValues) {
   const std::vector<std::string> names = subset();
   EXPECT_GE(names.size(), 60u);
   for (const std::string& name : names) EXPECT_TRUE(best_known().contains(name)) << name << " has no best-known entry";
-  // The known misses are few, and all in the subset.
-  EXPECT_LE(known_misses.size(), names.size() / 10);
-  for (const auto& [name, bound] : known_misses)
-    EXPECT_NE(std::find(names.begin(), names.end(), name), names.end()) << name << " is not in the subset";
 }
 
 class SuiteScenario : public ::testing::TestWithParam<std::string> {};
@@ -91,7 +74,7 @@ TEST_P(SuiteScenario, NoFalseInfeasibleAndGapWithinOnePercent) {
       ASSERT_EQ(r.status, PlanStatus::planned)
           << name << " seed " << seed << ": false infeasible (best known " << best << "); "
           << (r.reasons.empty() ? "" : r.reasons.front());
-      EXPECT_LE(100.0 * (r.evaluation.metrics.risk / best - 1.0), gap_bound(name))
+      EXPECT_LE(100.0 * (r.evaluation.metrics.risk / best - 1.0), max_gap_percent)
           << name << " seed " << seed << ": risk " << r.evaluation.metrics.risk << ", best known " << best;
     } else if (proven) {
       EXPECT_EQ(r.status, PlanStatus::infeasible) << name << " seed " << seed << ": planned a proven-infeasible scenario";

@@ -963,10 +963,10 @@ Score PathScorer::score(const AvoidanceParams& p) const {
   const double x0 = s_.x_start, x5 = s_.x_mirror;
   const double gaps[] = {p.x1 - x0, p.x2 - p.x1, p.x4 - p.x3, x5 - p.x4};
   const double ordering = ordering_violation(gaps, x5 - x0);
-  if (ordering > 0.0) {  // behind every ordered candidate
+  if (ordering > 0.0 && !nearly_ordered(gaps, x5 - x0)) {  // behind every ordered candidate
     return {0.0, 1.0 + ordering, 1.0 + ordering, {0.0, 0.0, 0.0, 0.0, order_margin(gaps, x5 - x0)}};
   }
-  double violation = 0.0;
+  double violation = ordering;
   if (p.h > s_.h_upper || p.h < s_.h_lower) {
     const double bound = p.h > 0 ? s_.h_upper : -s_.h_lower;
     violation += std::max(excess(std::abs(p.h), std::max(bound, 1e-9)), boundary_violation);

@@ -35,6 +35,19 @@ inline double ordering_violation(const double (&gaps)[4], double scale) {
   return v;
 }
 
+/// How far Fit4's inner gaps (x2 - x1, x4 - x3) may close or cross, as a share of x5 - x0, and the
+/// fast scorer still scores the candidate as its curve, with the order as its graded violation.
+/// Optimal paths often lie on x1 = x2 or x3 = x4: COBYLA slides along that edge only where the
+/// order is a constraint it can follow, and stalled up to 2% short of the optimum where crossing it
+/// fell off a cliff. The end gaps stay strict (a closed end leg is a cusp).
+constexpr double inner_gap_tolerance_share = 1e-3;
+
+/// Whether a candidate out of order is within inner_gap_tolerance_share (end gaps in order).
+inline bool nearly_ordered(const double (&gaps)[4], double scale) {
+  const double least = min_gap_share * scale, tolerance = -inner_gap_tolerance_share * scale;
+  return gaps[0] > least && gaps[3] > least && gaps[1] > tolerance && gaps[2] > tolerance;
+}
+
 /// Clearance (every point farther than R_V from the risk centre) as a graded violation.
 inline double clearance_violation(double min_distance, double radius) {
   if (min_distance > radius) return 0.0;
