@@ -58,6 +58,7 @@ TEST(MultistartTest, ThePolishGoesOnWhileItStillImproves) {
   p.first_evaluations = 10;
   p.polish_evaluations = 30;
   p.polish_extension_evaluations = 0;
+  p.pattern_moves = 0;
   const OptimizerResult stopped = run_multistart(valley, plane, {{-1.2, 1.0}}, p);
   p.polish_extension_evaluations = 3000;
   const OptimizerResult extended = run_multistart(valley, plane, {{-1.2, 1.0}}, p);
@@ -74,6 +75,44 @@ TEST(MultistartTest, ThePolishGoesOnWhileItStillImproves) {
   const OptimizerResult converged = run_multistart(sphere_problem, box, starts, q);
   q.polish_extension_evaluations = 300;
   EXPECT_EQ(run_multistart(sphere_problem, box, starts, q).evaluations, converged.evaluations);
+}
+
+// A straight, narrow valley along x0 = x1, its floor at (1, 1): a polish that starts across it
+// creeps along it.
+Score straight_valley(const std::vector<double>& x) {
+  Score s;
+  const double across = x[0] - x[1], along = x[0] + x[1] - 2.0;
+  s.objective = 1e-3 + 1000.0 * across * across + along * along;
+  s.margins.fill(-1.0);
+  s.margin = -1.0;
+  return s;
+}
+
+TEST(MultistartTest, PatternMovesGoOnDownTheValley) {
+  const Bounds plane{{-2, -2}, {2, 2}};
+  MultistartParams p;
+  p.first_evaluations = 10;
+  p.polish_evaluations = 30;
+  p.polish_extension_evaluations = 0;
+  p.pattern_moves = 0;
+  const OptimizerResult polished = run_multistart(straight_valley, plane, {{-1.5, -1.0}}, p);
+  p.pattern_moves = 10;
+  const OptimizerResult moved = run_multistart(straight_valley, plane, {{-1.5, -1.0}}, p);
+  // 9.71 after the polish, 0.0029 after the moves (measured): near the floor's 0.001.
+  EXPECT_GT(polished.best_score.objective, 5.0);
+  EXPECT_LT(moved.best_score.objective, 0.01);
+  EXPECT_GT(moved.evaluations, polished.evaluations);
+  EXPECT_LE(moved.evaluations, polished.evaluations + 10 * p.pattern_move_evaluations);
+  // At an optimum the polish reached, the one move finds nothing and the moves stop.
+  MultistartParams q;
+  q.first_step = 0.5;
+  q.polish_step = 0.05;
+  q.pattern_moves = 0;
+  const OptimizerResult converged = run_multistart(sphere_problem, box, starts, q);
+  q.pattern_moves = 10;
+  const OptimizerResult after = run_multistart(sphere_problem, box, starts, q);
+  EXPECT_LE(after.evaluations, converged.evaluations + q.pattern_move_evaluations);
+  EXPECT_LE(after.best_score.objective, converged.best_score.objective);
 }
 
 TEST(MultistartTest, SameStartsSameResult) {
@@ -106,6 +145,12 @@ TEST(MultistartTest, BadParametersNameTheField) {
   p = {};
   p.polish_extension_gain = -1e-5;
   expect_error(p, "optimizer.polish_extension_gain");
+  p = {};
+  p.pattern_moves = -1;
+  expect_error(p, "optimizer.pattern_moves");
+  p = {};
+  p.pattern_move_evaluations = 0;
+  expect_error(p, "optimizer.pattern_move_evaluations");
   p = {};
   p.round_margins.reset();
   expect_error(p, "optimizer.round_margins");

@@ -22,6 +22,8 @@ void validate(const MultistartParams& p) {
   in_range("optimizer.polish_restarts", p.polish_restarts, 1, 100);
   in_range("optimizer.polish_extension_evaluations", p.polish_extension_evaluations, 0, 1000000);
   in_range("optimizer.polish_extension_gain", p.polish_extension_gain, 0.0, 1.0);
+  in_range("optimizer.pattern_moves", p.pattern_moves, 0, 1000);
+  in_range("optimizer.pattern_move_evaluations", p.pattern_move_evaluations, 1, 1000000);
   in_range("optimizer.time_budget_ms", p.max_time_ms, 0.0, 1e9);
   if (p.margins.none()) throw Error("optimizer.margins: none chosen; COBYLA follows at least one");
   if (p.round_margins.none()) throw Error("optimizer.round_margins: none chosen; COBYLA follows at least one");
@@ -46,6 +48,13 @@ struct Search {
 };
 
 bool by_score(const Search& a, const Search& b) { return better(a.score, b.score); }
+
+/// `to` + (`to` - `from`), within `bounds`: where a step from `from` to `to` goes on.
+std::vector<double> extrapolated(const std::vector<double>& from, const std::vector<double>& to, const Bounds& bounds) {
+  std::vector<double> x(to.size());
+  for (std::size_t i = 0; i < x.size(); ++i) x[i] = std::clamp(2.0 * to[i] - from[i], bounds.lower[i], bounds.upper[i]);
+  return x;
+}
 
 void absorb(OptimizerResult& into, const OptimizerResult& run) {
   into.evaluations += run.evaluations;
@@ -109,6 +118,7 @@ OptimizerResult detail::multistart(const ScoreFunction& score, const Bounds& bou
     result.converged = !out_of_time();
     return result;
   }
+  std::vector<double> step_from = result.best;
   local.initial_step = params.polish_step;
   local.margins = params.margins;
   double before = result.best_score.objective;
@@ -128,6 +138,15 @@ OptimizerResult detail::multistart(const ScoreFunction& score, const Bounds& bou
     const OptimizerResult run = detail::cobyla_on_score(score, bounds, result.best, local);
     absorb(result, run);
     extra -= static_cast<int>(run.evaluations);
+  }
+  local.initial_step = params.polish_step;
+  local.max_evaluations = params.pattern_move_evaluations;
+  for (int move = 0; move < params.pattern_moves && result.best != step_from; ++move) {
+    const double objective = result.best_score.objective;
+    std::vector<double> from = result.best;
+    absorb(result, detail::cobyla_on_score(score, bounds, extrapolated(step_from, result.best, bounds), local));
+    if (!(result.best_score.objective < objective)) break;
+    step_from = std::move(from);
   }
   record(result, pool);
   result.converged = !out_of_time();

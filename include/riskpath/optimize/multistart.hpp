@@ -26,6 +26,11 @@ struct MultistartParams {
   /// Optima on a long ridge of several active limits (far, steep fields) are still moving there.
   int polish_extension_evaluations = 300;
   double polish_extension_gain = 1e-5;  ///< see polish_extension_evaluations, [0, 1]; default 1e-5
+  /// Then, along a valley the polish crept down, at most this many pattern moves (Hooke and
+  /// Jeeves): a COBYLA run of pattern_move_evaluations from the best extrapolated by its last
+  /// step (the best minus where that step began), kept while each improves, [0, 1000]; default 10.
+  int pattern_moves = 10;
+  int pattern_move_evaluations = 30;  ///< see pattern_moves, [1, 1000000]; default 30
   double max_time_ms = 0.0;     ///< stop after the round that passes this wall time, ms, >= 0; 0 = none
   /// The score's margins COBYLA follows in the polish, at least one; default all.
   MarginSet margins = MarginSet().set();
