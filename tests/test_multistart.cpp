@@ -42,23 +42,49 @@ TEST(MultistartTest, ConvergesToTheConstrainedOptimum) {
   EXPECT_EQ(r.generations, 3);
 }
 
-// Rosenbrock's valley in the first two genes, its floor at (1, 1): a ridge along which COBYLA
-// creeps, as along the several active limits of a far, steep field.
-Score valley(const std::vector<double>& x) {
+Score unconstrained(double objective) {
   Score s;
-  s.objective = 1e-3 + (1 - x[0]) * (1 - x[0]) + 100 * (x[1] - x[0] * x[0]) * (x[1] - x[0] * x[0]);
+  s.objective = objective;
   s.margins.fill(-1.0);
   s.margin = -1.0;
   return s;
 }
 
-TEST(MultistartTest, ThePolishGoesOnWhileItStillImproves) {
-  const Bounds plane{{-2, -2}, {2, 2}};
+// Rosenbrock's valley in the first two genes, its floor at (1, 1): a ridge along which COBYLA
+// creeps, as along the several active limits of a far, steep field.
+Score valley(const std::vector<double>& x) {
+  return unconstrained(1e-3 + (1 - x[0]) * (1 - x[0]) + 100 * (x[1] - x[0] * x[0]) * (x[1] - x[0] * x[0]));
+}
+
+// A straight, narrow valley along x0 = x1, its floor at (1, 1): a polish that starts across it
+// creeps along it.
+Score straight_valley(const std::vector<double>& x) {
+  const double across = x[0] - x[1], along = x[0] + x[1] - 2.0;
+  return unconstrained(1e-3 + 1000.0 * across * across + along * along);
+}
+
+const Bounds plane{{-2, -2}, {2, 2}};
+
+/// Steps for sphere_problem's unit circle.
+MultistartParams sphere_steps() {
+  MultistartParams p;
+  p.first_step = 0.5;
+  p.polish_step = 0.05;
+  return p;
+}
+
+/// A polish too short for either valley, with neither its extension nor pattern moves.
+MultistartParams short_polish() {
   MultistartParams p;
   p.first_evaluations = 10;
   p.polish_evaluations = 30;
   p.polish_extension_evaluations = 0;
   p.pattern_moves = 0;
+  return p;
+}
+
+TEST(MultistartTest, ThePolishGoesOnWhileItStillImproves) {
+  MultistartParams p = short_polish();
   const OptimizerResult stopped = run_multistart(valley, plane, {{-1.2, 1.0}}, p);
   p.polish_extension_evaluations = 3000;
   const OptimizerResult extended = run_multistart(valley, plane, {{-1.2, 1.0}}, p);
@@ -68,33 +94,15 @@ TEST(MultistartTest, ThePolishGoesOnWhileItStillImproves) {
   EXPECT_GT(extended.evaluations, stopped.evaluations);
   EXPECT_LE(extended.evaluations, stopped.evaluations + 3000);
   // Where the polish has converged, nothing more is spent.
-  MultistartParams q;
-  q.first_step = 0.5;
-  q.polish_step = 0.05;
+  MultistartParams q = sphere_steps();
   q.polish_extension_evaluations = 0;
   const OptimizerResult converged = run_multistart(sphere_problem, box, starts, q);
   q.polish_extension_evaluations = 300;
   EXPECT_EQ(run_multistart(sphere_problem, box, starts, q).evaluations, converged.evaluations);
 }
 
-// A straight, narrow valley along x0 = x1, its floor at (1, 1): a polish that starts across it
-// creeps along it.
-Score straight_valley(const std::vector<double>& x) {
-  Score s;
-  const double across = x[0] - x[1], along = x[0] + x[1] - 2.0;
-  s.objective = 1e-3 + 1000.0 * across * across + along * along;
-  s.margins.fill(-1.0);
-  s.margin = -1.0;
-  return s;
-}
-
 TEST(MultistartTest, PatternMovesGoOnDownTheValley) {
-  const Bounds plane{{-2, -2}, {2, 2}};
-  MultistartParams p;
-  p.first_evaluations = 10;
-  p.polish_evaluations = 30;
-  p.polish_extension_evaluations = 0;
-  p.pattern_moves = 0;
+  MultistartParams p = short_polish();
   const OptimizerResult polished = run_multistart(straight_valley, plane, {{-1.5, -1.0}}, p);
   p.pattern_moves = 10;
   const OptimizerResult moved = run_multistart(straight_valley, plane, {{-1.5, -1.0}}, p);
@@ -104,9 +112,7 @@ TEST(MultistartTest, PatternMovesGoOnDownTheValley) {
   EXPECT_GT(moved.evaluations, polished.evaluations);
   EXPECT_LE(moved.evaluations, polished.evaluations + 10 * p.pattern_move_evaluations);
   // At an optimum the polish reached, the one move finds nothing and the moves stop.
-  MultistartParams q;
-  q.first_step = 0.5;
-  q.polish_step = 0.05;
+  MultistartParams q = sphere_steps();
   q.pattern_moves = 0;
   const OptimizerResult converged = run_multistart(sphere_problem, box, starts, q);
   q.pattern_moves = 10;
