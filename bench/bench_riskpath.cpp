@@ -13,7 +13,7 @@ using namespace riskpath;
 
 PlanningProblem scenario1() {
   PlanningProblem p;
-  p.risk = {{10, 0}, 1.0, 0.02};
+  p.risks = {{{10, 0}, 1.0, 0.02}};
   p.vehicle.max_lateral_accel_mps2 = 4.0;  // 0.4 g with g = 10 (the paper's k_max 0.31)
   p.vehicle.curvature_model = CurvatureModel::paper;
   return p;

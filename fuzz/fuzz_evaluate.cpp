@@ -35,7 +35,7 @@ void print(const char* what, const PlanningProblem& p, const AvoidanceParams& a)
                "fuzz_evaluate: %s\n  risk (%.17g, %.17g) peak %.17g decay %.17g distance %d\n"
                "  vehicle L %.17g a %.17g v %.17g R %.17g heading %.17g steer %.17g model %d k_max %s%.17g\n"
                "  corridor %d (%.17g, %.17g)\n  params x1 %.17g x2 %.17g x3 %.17g x4 %.17g h %.17g\n",
-               what, p.risk.position.x, p.risk.position.y, p.risk.peak, p.risk.decay, static_cast<int>(p.risk_distance),
+               what, p.risks.front().position.x, p.risks.front().position.y, p.risks.front().peak, p.risks.front().decay, static_cast<int>(p.risk_distance),
                p.vehicle.wheelbase_m, p.vehicle.max_lateral_accel_mps2, p.vehicle.speed_mps, p.vehicle.radius_m,
                p.vehicle.max_heading_rad, p.vehicle.max_steer_rad, static_cast<int>(p.vehicle.curvature_model),
                p.vehicle.max_curvature ? "given " : "", p.vehicle.max_curvature.value_or(0.0),
@@ -71,9 +71,9 @@ bool finite_metrics(const PathMetrics& m) {
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   FuzzedDataProvider in(data, size);
   PlanningProblem p;
-  p.risk.position = {number(in, 0.1, 60.0), number(in, -20.0, 20.0)};
-  p.risk.peak = number(in, 0.01, 10.0);
-  p.risk.decay = number(in, 0.001, 1.0);
+  p.risks.front().position = {number(in, 0.1, 60.0), number(in, -20.0, 20.0)};
+  p.risks.front().peak = number(in, 0.01, 10.0);
+  p.risks.front().decay = number(in, 0.001, 1.0);
   p.risk_distance = in.ConsumeBool() ? RiskDistance::edge : RiskDistance::center;
   p.vehicle.wheelbase_m = number(in, 0.5, 6.0);
   p.vehicle.max_lateral_accel_mps2 = number(in, 0.5, 10.0);
@@ -84,7 +84,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   p.vehicle.curvature_model = in.ConsumeBool() ? CurvatureModel::paper : CurvatureModel::lateral_accel;
   if (in.ConsumeIntegralInRange<int>(0, 3) == 0) p.vehicle.max_curvature = number(in, 0.01, 2.0);
   if (in.ConsumeBool()) p.corridor = Corridor{number(in, 0.0, 20.0), number(in, 0.0, 20.0)};
-  const double xr = std::isfinite(p.risk.position.x) ? p.risk.position.x : 10.0;
+  const double xr = std::isfinite(p.risks.front().position.x) ? p.risks.front().position.x : 10.0;
   // The free variables as shares of [0, x_risk] (ordered more often than not), or raw.
   AvoidanceParams a;
   a.x1 = number(in, 0.0, 1.0) * xr;
@@ -153,7 +153,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       if (!(k <= k_max * (1 + 1e-9))) fail("feasible by evaluate, but the dense |k| exceeds k_max", p, a);
       if (!(std::abs(q->heading(u)) <= heading_limit * (1 + 1e-9)))
         fail("feasible by evaluate, but the dense heading exceeds its limit", p, a);
-      if (!(distance(q->point(u), p.risk.position) >= p.vehicle.radius_m * (1 - 1e-9)))
+      if (!(distance(q->point(u), p.risks.front().position) >= p.vehicle.radius_m * (1 - 1e-9)))
         fail("feasible by evaluate, but a dense sample is inside the vehicle circle", p, a);
     }
   }

@@ -25,7 +25,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   if (!parsed) return 0;  // the one documented failure
   const riskpath::Scenario& s = *parsed;
   const riskpath::PlanningProblem& p = s.problem;
-  for (double v : {p.risk.position.x, p.risk.position.y, p.risk.peak, p.risk.decay, p.vehicle.wheelbase_m,
+  for (double v : {p.risks.front().position.x, p.risks.front().position.y, p.risks.front().peak, p.risks.front().decay, p.vehicle.wheelbase_m,
                    p.vehicle.speed_mps, p.vehicle.radius_m, p.vehicle.max_heading_rad, p.vehicle.max_lateral_accel_mps2})
     require(std::isfinite(v), "a parsed scenario holds a non-finite number");
   try {

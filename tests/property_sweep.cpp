@@ -115,9 +115,9 @@ std::string random_scenario(std::uint64_t seed, std::uint64_t i, double iga_shar
 /// Composite Simpson over u of P_risk(B(u)) |B'(u)| for one quintic.
 double simpson_risk(const BezierCurve& q, const PlanningProblem& p) {
   const double scale =
-      p.risk.peak * (p.risk_distance == RiskDistance::edge ? std::exp(p.risk.decay * p.vehicle.radius_m) : 1.0);
+      p.risks.front().peak * (p.risk_distance == RiskDistance::edge ? std::exp(p.risks.front().decay * p.vehicle.radius_m) : 1.0);
   const auto f = [&](double u) {
-    return scale * std::exp(-p.risk.decay * distance(q.point(u), p.risk.position)) * q.speed(u);
+    return scale * std::exp(-p.risks.front().decay * distance(q.point(u), p.risks.front().position)) * q.speed(u);
   };
   double sum = f(0.0) + f(1.0);
   for (int i = 1; i < samples; ++i) sum += (i % 2 ? 4.0 : 2.0) * f(static_cast<double>(i) / samples);
@@ -159,7 +159,7 @@ std::vector<std::string> check_plan(const Scenario& sc, const PlanResult& r) {
                      m.min_distance_m})
       if (!std::isfinite(x)) bad.push_back("planned, with a non-finite metric");
     const AvoidanceParams& a = r.params;
-    const double x5 = p.risk.position.x;
+    const double x5 = p.risks.front().position.x;
     const AvoidancePath path = path_of(p, a);
     const StartState& state = p.start_state;
     const Vec2 p0 = path.first().point(0.0);
@@ -177,7 +177,7 @@ std::vector<std::string> check_plan(const Scenario& sc, const PlanResult& r) {
         const double u = static_cast<double>(i) / samples;
         dense_k = std::max(dense_k, std::abs(q->curvature(u)));
         dense_heading = std::max(dense_heading, std::abs(q->heading(u)));
-        dense_d = std::min(dense_d, distance(q->point(u), p.risk.position));
+        dense_d = std::min(dense_d, distance(q->point(u), p.risks.front().position));
         if (v.max_steer_rate_rad_s) dense_steer = std::max(dense_steer, v.speed_mps * std::abs(q->steer_change(u, v.wheelbase_m)));
       }
       risk += simpson_risk(*q, p);

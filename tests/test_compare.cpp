@@ -129,7 +129,7 @@ TEST(CubicBaseline, PiecesMeetWithContinuousTangents) {
       ASSERT_EQ(path.size(), static_cast<std::size_t>(pieces));
       EXPECT_EQ(path.front().point(0.0).x, 0.0);
       EXPECT_EQ(path.front().point(0.0).y, 0.0);
-      EXPECT_NEAR(path.back().point(1.0).x, 2.0 * problem.risk.position.x, 1e-12);
+      EXPECT_NEAR(path.back().point(1.0).x, 2.0 * problem.risks.front().position.x, 1e-12);
       EXPECT_NEAR(path.back().point(1.0).y, 0.0, 1e-12);
       EXPECT_NEAR(path.front().derivative(0.0).y, 0.0, 1e-12);  // leaves the global path tangentially
       EXPECT_NEAR(path.back().derivative(1.0).y, 0.0, 1e-12);
@@ -160,7 +160,7 @@ TEST(CubicBaseline, GaIsDeterministicPerSeedAndFindsACollisionFreePath) {
   EXPECT_EQ(a.evaluations, cubic_ga_evaluations(p));
   EXPECT_TRUE(a.metrics.collision_free);
   EXPECT_GT(a.metrics.min_distance_m, problem.vehicle.radius_m);
-  EXPECT_GT(a.metrics.length_m, 2.0 * problem.risk.position.x);
+  EXPECT_GT(a.metrics.length_m, 2.0 * problem.risks.front().position.x);
   p.seed = 5;
   EXPECT_NE(run_cubic_ga(problem, p).genes, a.genes);
   p.elite = p.population - 1;

@@ -22,7 +22,7 @@ constexpr double deg = 180.0 / std::numbers::pi;
 
 PlanningProblem paper_problem(Vec2 risk) {
   PlanningProblem p;
-  p.risk = {risk, 1.0, 0.02};
+  p.risks = {{risk, 1.0, 0.02}};
   p.vehicle.max_lateral_accel_mps2 = 4.0;  // 0.4 g with g = 10
   p.vehicle.curvature_model = CurvatureModel::paper;
   return p;
@@ -155,7 +155,7 @@ TEST(FitnessTest, ScoreNeverPassesWhatTheExactReportRejects) {
   int feasible = 0, backtracking = 0;
   for (int pi = 0; pi < problems; ++pi) {
     PlanningProblem p;
-    p.risk = {{uniform(5, 40), uniform(-8, 8)}, uniform(0.1, 5), uniform(0.005, 0.3)};
+    p.risks = {{{uniform(5, 40), uniform(-8, 8)}, uniform(0.1, 5), uniform(0.005, 0.3)}};
     p.vehicle.wheelbase_m = uniform(1, 5);
     p.vehicle.radius_m = uniform(0.5, 3);
     p.vehicle.max_lateral_accel_mps2 = uniform(1, 8);
@@ -301,14 +301,14 @@ TEST(FitnessTest, CurvatureSampledJustPastTheLimitIsRefined) {
   // while the true peak was 5% past it. Unrefined past the limit, the score reported 1.6e-5 of
   // violation, and a local optimiser that follows the margins was drawn there (a 2% worse plan).
   PlanningProblem p;
-  p.risk = {{45.572467776724004, 0.0}, 6.4381637147640385, 0.21506563226105552};
+  p.risks = {{{45.572467776724004, 0.0}, 6.4381637147640385, 0.21506563226105552}};
   p.vehicle.wheelbase_m = 2.5903900357510792;
   p.vehicle.speed_mps = 5.979879578308176;
   p.vehicle.radius_m = 3.0446072020471684;
   p.vehicle.max_heading_rad = 0.60180576860303281;
   p.vehicle.max_curvature = 0.059465978454487485;
   const Fitness f(p);
-  const double x5 = p.risk.position.x;
+  const double x5 = p.risks.front().position.x;
   const std::vector<double> genes = {0.11938 * x5, 0.31158 * x5, 0.68841 * x5, 0.88062 * x5, 21.06079 * (1 - 1e-5)};
   const Score s = f.score(genes);
   const Evaluation e = f.evaluate(Fitness::to_params(genes));

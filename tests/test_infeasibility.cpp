@@ -64,7 +64,7 @@ TEST(InfeasibilityTest, NoCurveGetsFartherAsideThanItsOwnLimitsAllow) {
 
 PlanningProblem risk_ahead(double x_m, double y_m) {
   PlanningProblem p;
-  p.risk = {{x_m, y_m}, 1.0, 0.02};
+  p.risks = {{{x_m, y_m}, 1.0, 0.02}};
   return p;
 }
 

@@ -20,7 +20,7 @@ TEST(LocalRefineTest, StartThatMadeCobylaSpinOnABoundEnds) {
   // away the run ends, within its evaluations, and keeps the best point it saw (infeasible: the
   // problem has no feasible path). 20 000 random starts on this problem spun none.
   PlanningProblem p;
-  p.risk = {{36.556358, -2.28099}, 0.138626, 0.0454433};
+  p.risks = {{{36.556358, -2.28099}, 0.138626, 0.0454433}};
   p.corridor = Corridor{0.676873, 0.0};
   p.vehicle.wheelbase_m = 2.134417;
   p.vehicle.max_lateral_accel_mps2 = 0.73814 * standard_gravity_mps2;

@@ -15,7 +15,7 @@ constexpr double deg = std::numbers::pi / 180.0;
 
 PlanningProblem paper_problem(Vec2 risk) {
   PlanningProblem p;
-  p.risk = {risk, 1.0, 0.02};
+  p.risks = {{risk, 1.0, 0.02}};
   p.vehicle.max_lateral_accel_mps2 = 4.0;  // 0.4 g with g = 10, as the paper's 0.31
   p.vehicle.curvature_model = CurvatureModel::paper;
   return p;
@@ -29,7 +29,7 @@ void expect_within_limits(const PlanResult& r, const PlanningProblem& problem, d
       const double u = i / 20000.0;
       ASSERT_LE(std::abs(q->curvature(u)), k_max * (1 + 1e-12)) << "u " << u;
       ASSERT_LE(std::abs(q->heading(u)), problem.vehicle.max_heading_rad * (1 + 1e-12)) << "u " << u;
-      ASSERT_GT(distance(q->point(u), problem.risk.position), problem.vehicle.radius_m) << "u " << u;
+      ASSERT_GT(distance(q->point(u), problem.risks.front().position), problem.vehicle.radius_m) << "u " << u;
     }
   }
 }
@@ -128,7 +128,7 @@ TEST(PlannerTest, TimeBudgetReturnsTheBestFeasiblePathInTime) {
 /// 10 m ahead on the global path, no corridor.
 PlanningProblem readme_vehicle(double speed_mps) {
   PlanningProblem p;
-  p.risk = {{10, 0}, 1.0, 0.02};
+  p.risks = {{{10, 0}, 1.0, 0.02}};
   p.vehicle.speed_mps = speed_mps;
   return p;
 }
@@ -166,7 +166,7 @@ TEST(PlannerTest, ReachesAnOptimumOnTheEdgeWhereX1MeetsX2) {
   // score fell off a cliff as x2 crossed x1: 0.65% over the best known at the median of seeds
   // 1..10, 2.2% at worst.
   PlanningProblem problem;
-  problem.risk = {{61.838962, -3.455362}, 2.910523, 0.237215};
+  problem.risks = {{{61.838962, -3.455362}, 2.910523, 0.237215}};
   problem.vehicle.wheelbase_m = 1.120664;
   problem.vehicle.max_lateral_accel_mps2 = 0.601325 * 9.80665;
   problem.vehicle.speed_mps = 1.85749;

@@ -34,7 +34,7 @@ const auto expect_error = testing::expect_parse_error;
 // and the integrand inf * 0 = NaN, on which the adaptive quadrature bisected 2^30 times (a hang).
 TEST(ReliabilityTest, FuzzTimeoutHugeRadiusIsRejected) {
   PlanningProblem p;
-  p.risk = {{59.64614259685959, -9.5272457962536129e+251}, 0.26812890753533691, 0.40151584458299799};
+  p.risks = {{{59.64614259685959, -9.5272457962536129e+251}, 0.26812890753533691, 0.40151584458299799}};
   p.vehicle.wheelbase_m = 4.2570760723410341;
   p.vehicle.max_lateral_accel_mps2 = 6.9442199490482857;
   p.vehicle.speed_mps = 6.712950301214879;
@@ -52,7 +52,7 @@ TEST(ReliabilityTest, FuzzTimeoutHugeRadiusIsRejected) {
 // at unit scale.
 TEST(ReliabilityTest, TinyPathIsCheckedAtUnitScale) {
   PlanningProblem p;
-  p.risk = {{7.2911220195563967e-304, 20}, 10.0, 0.5};
+  p.risks = {{{7.2911220195563967e-304, 20}, 10.0, 0.5}};
   p.vehicle.wheelbase_m = 1.1561246100097691;
   p.vehicle.radius_m = 0.2;
   p.vehicle.max_heading_rad = 0.88967863377495515;
@@ -63,10 +63,10 @@ TEST(ReliabilityTest, TinyPathIsCheckedAtUnitScale) {
   const Evaluation e = fitness.evaluate(a);
   EXPECT_FALSE(e.feasible());
   // The same shape 1 m long: heading and curvature x length agree.
-  const double to_metre = 1.0 / p.risk.position.x;
+  const double to_metre = 1.0 / p.risks.front().position.x;
   const AvoidancePath unit({0.0, 1.0}, {a.x1 * to_metre, a.x2 * to_metre, a.x3 * to_metre, a.x4 * to_metre, a.h * to_metre});
   EXPECT_NEAR(e.metrics.max_heading_rad, unit.max_abs_heading().value, 1e-12);
-  EXPECT_NEAR(e.metrics.max_curvature * p.risk.position.x, unit.max_abs_curvature().value,
+  EXPECT_NEAR(e.metrics.max_curvature * p.risks.front().position.x, unit.max_abs_curvature().value,
               1e-9 * unit.max_abs_curvature().value);
   const Score score = fitness.score(Fitness::to_genes(a));
   EXPECT_GT(score.violation, 0.0);
@@ -78,7 +78,7 @@ TEST(ReliabilityTest, TinyPathIsCheckedAtUnitScale) {
 // scorer's nodes runs backwards there (heading 180 deg), yet the scorer called it feasible.
 TEST(ReliabilityTest, ScorerSeesABackwardsDipBetweenItsNodes) {
   PlanningProblem p;
-  p.risk = {{10.0, 5.0}, 1.0, 0.1};
+  p.risks = {{{10.0, 5.0}, 1.0, 0.1}};
   p.vehicle.radius_m = 0.8;
   p.vehicle.max_heading_rad = 0.338;
   const double share = 10.0 / 7.2911220195563967e-304;
@@ -124,7 +124,7 @@ TEST(ReliabilityTest, ProblemNumbersAreBounded) {
 
 TEST(ReliabilityTest, EvaluateOnHugeParametersReturnsQuickly) {
   PlanningProblem p;
-  p.risk = {{10, 0}, 1.0, 0.02};
+  p.risks = {{{10, 0}, 1.0, 0.02}};
   const Fitness f(p);
   const auto t0 = Clock::now();
   for (const AvoidanceParams& a : {AvoidanceParams{1e300, -1e300, 1e300, -1e300, 1e300},
@@ -178,7 +178,7 @@ TEST(ReliabilityTest, LargestSettingsAreRejected) {
 
 TEST(ReliabilityTest, LargeAllowedSettingsStopOnTheTimeBudget) {
   PlanningProblem problem;
-  problem.risk = {{10, 0}, 1.0, 0.02};
+  problem.risks = {{{10, 0}, 1.0, 0.02}};
   OptimizerSettings s;
   s.algorithm = Algorithm::iga;
   s.iga.population = max_iga_population;

@@ -28,7 +28,7 @@ constexpr AvoidanceParams published_1{0.967, 4.281, 4.055, 8.420, 5.227};
 Scenario scenario_1() {
   Scenario s;
   s.source = "scenario-1";
-  s.problem.risk = RiskPoint{{10.0, 0.0}, 1.0, 0.02};
+  s.problem.risks = {RiskPoint{{10.0, 0.0}, 1.0, 0.02}};
   s.problem.vehicle.max_lateral_accel_mps2 = 4.0;
   s.problem.vehicle.curvature_model = CurvatureModel::paper;
   s.optimizer.algorithm = Algorithm::iga;  // planned_result() below fakes an IGA run

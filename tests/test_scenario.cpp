@@ -68,10 +68,10 @@ TEST(ScenarioTest, MinimalLocalScenarioGetsDefaults) {
   EXPECT_EQ(s.source, "<string>");
   EXPECT_FALSE(s.geo.has_value());
   EXPECT_DOUBLE_EQ(s.heading_deg, 0.0);
-  EXPECT_DOUBLE_EQ(s.problem.risk.position.x, 10.0);
-  EXPECT_DOUBLE_EQ(s.problem.risk.position.y, 0.0);
-  EXPECT_DOUBLE_EQ(s.problem.risk.peak, 1.0);
-  EXPECT_DOUBLE_EQ(s.problem.risk.decay, 0.02);
+  EXPECT_DOUBLE_EQ(s.problem.risks.front().position.x, 10.0);
+  EXPECT_DOUBLE_EQ(s.problem.risks.front().position.y, 0.0);
+  EXPECT_DOUBLE_EQ(s.problem.risks.front().peak, 1.0);
+  EXPECT_DOUBLE_EQ(s.problem.risks.front().decay, 0.02);
   EXPECT_EQ(s.problem.risk_distance, RiskDistance::edge);
   EXPECT_FALSE(s.problem.corridor.has_value());
   const Vehicle& v = s.problem.vehicle;
@@ -140,10 +140,10 @@ optimizer:
   EXPECT_DOUBLE_EQ(s.plane.origin.x, 5.0);
   EXPECT_DOUBLE_EQ(s.plane.origin.y, 5.0);
   EXPECT_DOUBLE_EQ(s.plane.heading_rad, 90 * deg);
-  EXPECT_NEAR(s.problem.risk.position.x, 12.0, 1e-12);
-  EXPECT_NEAR(s.problem.risk.position.y, 2.0, 1e-12);
-  EXPECT_DOUBLE_EQ(s.problem.risk.peak, 2.5);
-  EXPECT_DOUBLE_EQ(s.problem.risk.decay, 0.05);
+  EXPECT_NEAR(s.problem.risks.front().position.x, 12.0, 1e-12);
+  EXPECT_NEAR(s.problem.risks.front().position.y, 2.0, 1e-12);
+  EXPECT_DOUBLE_EQ(s.problem.risks.front().peak, 2.5);
+  EXPECT_DOUBLE_EQ(s.problem.risks.front().decay, 0.05);
   EXPECT_EQ(s.problem.risk_distance, RiskDistance::center);
   ASSERT_TRUE(s.problem.corridor.has_value());
   EXPECT_DOUBLE_EQ(s.problem.corridor->left_m, 6.0);
@@ -202,9 +202,9 @@ TEST(ScenarioTest, GeodeticTestVehicle) {
   EXPECT_NEAR(s.geo->origin().lon_deg, 108.0 + 16.0 / 60 + 8.02 / 3600, 1e-12);
   EXPECT_NEAR(s.geo->origin().lat_deg, 34.0 + 31.0 / 60 + 47.02 / 3600, 1e-12);
   EXPECT_DOUBLE_EQ(s.geo->azimuth_deg(), 0.0);
-  EXPECT_NEAR(s.problem.risk.position.x, 13.558, 1e-3);  // 0.44" of latitude, straight ahead
-  EXPECT_NEAR(s.problem.risk.position.y, 0.0, 1e-3);
-  EXPECT_DOUBLE_EQ(s.problem.risk.decay, 0.03);
+  EXPECT_NEAR(s.problem.risks.front().position.x, 13.558, 1e-3);  // 0.44" of latitude, straight ahead
+  EXPECT_NEAR(s.problem.risks.front().position.y, 0.0, 1e-3);
+  EXPECT_DOUBLE_EQ(s.problem.risks.front().decay, 0.03);
   EXPECT_DOUBLE_EQ(s.problem.vehicle.max_lateral_accel_mps2, 4.0);
   EXPECT_DOUBLE_EQ(s.problem.vehicle.max_steer_rad, 50 * deg);
   EXPECT_DOUBLE_EQ(s.optimizer.iga.local_radius_m, 0.1);
@@ -219,8 +219,8 @@ heading_deg: 90
 risks: [{position: {lon_deg: -3.6999, lat_deg: 40.4}, peak: 1, decay: 0.02}]
 vehicle: {wheelbase_m: 3, max_lateral_accel_g: 0.4, speed_mps: 4, radius_m: 2.7}
 )yaml");
-  EXPECT_NEAR(s.problem.risk.position.x, 0.0001 * deg * 6378137.0 * std::cos(40.4 * deg), 0.05);
-  EXPECT_NEAR(s.problem.risk.position.y, 0.0, 1e-3);
+  EXPECT_NEAR(s.problem.risks.front().position.x, 0.0001 * deg * 6378137.0 * std::cos(40.4 * deg), 0.05);
+  EXPECT_NEAR(s.problem.risks.front().position.y, 0.0, 1e-3);
 }
 
 TEST(ScenarioTest, JsonParsesLikeYaml) {
@@ -237,9 +237,9 @@ TEST(ScenarioTest, JsonParsesLikeYaml) {
   EXPECT_EQ(json.frame, yaml.frame);
   EXPECT_EQ(json.geo->origin().lon_deg, yaml.geo->origin().lon_deg);
   EXPECT_EQ(json.geo->origin().lat_deg, yaml.geo->origin().lat_deg);
-  EXPECT_EQ(json.problem.risk.position.x, yaml.problem.risk.position.x);
-  EXPECT_EQ(json.problem.risk.position.y, yaml.problem.risk.position.y);
-  EXPECT_EQ(json.problem.risk.decay, yaml.problem.risk.decay);
+  EXPECT_EQ(json.problem.risks.front().position.x, yaml.problem.risks.front().position.x);
+  EXPECT_EQ(json.problem.risks.front().position.y, yaml.problem.risks.front().position.y);
+  EXPECT_EQ(json.problem.risks.front().decay, yaml.problem.risks.front().decay);
   EXPECT_EQ(json.problem.vehicle.max_lateral_accel_mps2, yaml.problem.vehicle.max_lateral_accel_mps2);
   EXPECT_EQ(json.problem.vehicle.curvature_model, yaml.problem.vehicle.curvature_model);
   EXPECT_EQ(json.problem.vehicle.max_steer_rad, yaml.problem.vehicle.max_steer_rad);
@@ -250,16 +250,16 @@ TEST(ScenarioTest, JsonParsesLikeYaml) {
 TEST(ScenarioTest, LoadsGoodFiles) {
   const Scenario yaml = load_scenario(data_dir / "good/paper-scenario-1.yaml");
   EXPECT_EQ(yaml.source, (data_dir / "good/paper-scenario-1.yaml").string());
-  EXPECT_DOUBLE_EQ(yaml.problem.risk.position.x, 10.0);
+  EXPECT_DOUBLE_EQ(yaml.problem.risks.front().position.x, 10.0);
   EXPECT_EQ(yaml.problem.vehicle.curvature_model, CurvatureModel::paper);
   const Scenario json = load_scenario(data_dir / "good/paper-scenario-1.json");
-  EXPECT_EQ(json.problem.risk.position.x, yaml.problem.risk.position.x);
+  EXPECT_EQ(json.problem.risks.front().position.x, yaml.problem.risks.front().position.x);
   EXPECT_EQ(json.problem.vehicle.max_lateral_accel_mps2, yaml.problem.vehicle.max_lateral_accel_mps2);
   EXPECT_EQ(json.problem.vehicle.curvature_model, yaml.problem.vehicle.curvature_model);
   EXPECT_EQ(json.optimizer.iga.seed, yaml.optimizer.iga.seed);
   const Scenario geo = load_scenario(data_dir / "good/test-vehicle.yaml");
-  EXPECT_NEAR(geo.problem.risk.position.x, 13.558, 1e-3);
-  EXPECT_NEAR(geo.problem.risk.position.y, 0.0, 1e-3);
+  EXPECT_NEAR(geo.problem.risks.front().position.x, 13.558, 1e-3);
+  EXPECT_NEAR(geo.problem.risks.front().position.y, 0.0, 1e-3);
 }
 
 TEST(ScenarioTest, BadFilesNameTheFileAndKey) {

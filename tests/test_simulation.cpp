@@ -349,7 +349,7 @@ risk_updates: [{t_s: 1, position: {lon_deg: 108.2689, lat_deg: 34.5298}}]
 )";
   s = parse_scenario(text);
   ASSERT_EQ(s.risk_updates.size(), 1u);
-  EXPECT_NEAR(s.risk_updates[0].position.x, s.problem.risk.position.x, 1e-9);
+  EXPECT_NEAR(s.risk_updates[0].position.x, s.problem.risks.front().position.x, 1e-9);
   EXPECT_NEAR(s.risk_updates[0].position.y, 0.0, 1e-9);
 }
 

@@ -15,7 +15,7 @@ PagmoProblem::PagmoProblem(const PlanningProblem& problem, ConstraintHandling ha
   const Bounds& b = fitness_->bounds();
   const double span = b.upper[0] - b.lower[0];
   const double h_max = std::max(std::abs(b.lower[4]), std::abs(b.upper[4]));
-  offset_ = problem.risk.peak * 2.0 * 5.0 * std::hypot(span, h_max);
+  offset_ = single_risk(problem).peak * 2.0 * 5.0 * std::hypot(span, h_max);
 }
 
 std::vector<double> PagmoProblem::fitness(const std::vector<double>& genes) const {

@@ -32,7 +32,7 @@ const GeoFrame& require_geo(const Scenario& scenario) {
 }
 
 json risk_json(const Scenario& scenario) {
-  const RiskPoint& risk = scenario.problem.risk;
+  const RiskPoint& risk = single_risk(scenario.problem);
   json out = {{"position", xy(risk.position)},
               {"peak", number_or_null(risk.peak)},
               {"decay", number_or_null(risk.decay)},
@@ -324,7 +324,7 @@ json path_geojson(const Scenario& scenario, const AvoidancePath& path, const Out
   for (const PathSample& p : output_samples(path, options)) line.push_back(geo.from_path(p.position));
   const PlanningProblem& problem = scenario.problem;
   const std::array<Vec2, 11> points = path.control_points();
-  const double risk = RiskField(problem.risk, problem.vehicle.radius_m, problem.risk_distance).path_risk(path);
+  const double risk = RiskField(single_risk(problem), problem.vehicle.radius_m, problem.risk_distance).path_risk(path);
 
   auto feature = [](json geometry, json properties) {
     return json{{"type", "Feature"}, {"geometry", std::move(geometry)}, {"properties", std::move(properties)}};
@@ -336,10 +336,10 @@ json path_geojson(const Scenario& scenario, const AvoidancePath& path, const Out
                                                   {"risk_distance", to_string(problem.risk_distance)}}));
   features.push_back(feature(geojson_line({geo.from_path(points.front()), geo.from_path(points.back())}),
                              {{"name", "global_path"}}));
-  features.push_back(feature({{"type", "Point"}, {"coordinates", geojson_position(geo.from_path(problem.risk.position))}},
+  features.push_back(feature({{"type", "Point"}, {"coordinates", geojson_position(geo.from_path(single_risk(problem).position))}},
                              {{"name", "risk"},
-                              {"peak", number_or_null(problem.risk.peak)},
-                              {"decay", number_or_null(problem.risk.decay)},
+                              {"peak", number_or_null(single_risk(problem).peak)},
+                              {"decay", number_or_null(single_risk(problem).decay)},
                               {"radius_m", number_or_null(problem.vehicle.radius_m)}}));
   return {{"type", "FeatureCollection"}, {"features", std::move(features)}};
 }

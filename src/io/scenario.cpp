@@ -502,7 +502,7 @@ Scenario read_scenario(std::string_view text) {
   Scenario scenario;
   read_frame(top, scenario);
   PlanningProblem& problem = scenario.problem;
-  problem.risk = read_risk(top.required("risks"), scenario);
+  problem.risks = {read_risk(top.required("risks"), scenario)};
   problem.risk_distance =
       top.enumeration_or("risk_distance", problem.risk_distance, {RiskDistance::edge, RiskDistance::center});
   if (top.has("corridor")) problem.corridor = read_corridor(top.get("corridor"));

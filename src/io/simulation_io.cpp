@@ -116,7 +116,7 @@ json summary_json(const SimulationSummary& s, double radius_m) {
 }  // namespace
 
 json simulation_to_json(const Scenario& scenario, const SimulationResult& result) {
-  const RiskPoint& risk = scenario.problem.risk;
+  const RiskPoint& risk = single_risk(scenario.problem);
   json risk_out = {{"position", xy(risk.position)}, {"peak", number_or_null(risk.peak)}, {"decay", number_or_null(risk.decay)}};
   if (scenario.geo) {
     const GeoPoint g = scenario.geo->from_path(risk.position);

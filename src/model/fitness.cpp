@@ -37,20 +37,20 @@ std::string Violation::describe() const {
 
 Fitness::Fitness(const PlanningProblem& problem)
     : problem_(problem),
-      field_((validate(problem), problem.risk), problem.vehicle.radius_m, problem.risk_distance),
+      field_((validate(problem), single_risk(problem)), problem.vehicle.radius_m, problem.risk_distance),
       k_max_(riskpath::max_curvature(problem.vehicle)),
       bounds_(gene_bounds(problem)),
       scorer_(std::make_shared<const detail::PathScorer>(detail::ScorerSetup{
           .x_start = 0.0,
-          .x_mirror = problem.risk.position.x,
+          .x_mirror = single_risk(problem).position.x,
           .h_lower = bounds_.lower[4],
           .h_upper = bounds_.upper[4],
           .max_curvature = k_max_,
           .max_heading_rad = problem.vehicle.max_heading_rad,
           .radius_m = problem.vehicle.radius_m,
-          .risk = problem.risk.position,
-          .decay = problem.risk.decay,
-          .risk_scale = field_.value(problem.risk.position),
+          .risk = single_risk(problem).position,
+          .decay = single_risk(problem).decay,
+          .risk_scale = field_.value(single_risk(problem).position),
           .wheelbase_m = problem.vehicle.wheelbase_m,
           .max_steer_change = max_steer_change_per_m(problem.vehicle),
           .start = problem.start_state,
@@ -90,7 +90,7 @@ double check_limits(const Fitness& fitness, const AvoidancePath& path, PathMetri
   m.max_curvature = path.max_abs_curvature().value;
   m.max_lateral_accel_mps2 = lateral_accel(vehicle, m.max_curvature);
   m.max_heading_rad = path.max_abs_heading().value;
-  m.min_distance_m = path.min_distance_to(problem.risk.position).value;
+  m.min_distance_m = path.min_distance_to(single_risk(problem).position).value;
   m.max_steer_rate_rad_s = vehicle.speed_mps * path.max_abs_steer_change(vehicle.wheelbase_m).value;
 
   // Fit1: max |k| <= k_max.

@@ -16,7 +16,7 @@ double reach_m(double x_risk_m, double k_max_per_m, double max_heading_rad) {
 }
 
 std::optional<std::string> infeasibility_argument(const PlanningProblem& problem) {
-  const double x = problem.risk.position.x, y = problem.risk.position.y;
+  const double x = single_risk(problem).position.x, y = single_risk(problem).position.y;
   const double radius = problem.vehicle.radius_m, theta = problem.vehicle.max_heading_rad;
   const double k_max = max_curvature(problem.vehicle);
   const double reach = reach_m(x, k_max, theta);

@@ -24,11 +24,12 @@ constexpr double min_curvature_limit = 1.0 / max_coordinate_m;
 
 void validate(const PlanningProblem& problem) {
   validate(problem.vehicle);
-  const Vec2 r = problem.risk.position;
+  const RiskPoint& risk = single_risk(problem);
+  const Vec2 r = risk.position;
   require_finite("risk.position.x", r.x);
   require_finite("risk.position.y", r.y);
-  require_greater("risk.peak", problem.risk.peak, 0.0);
-  require_greater("risk.decay", problem.risk.decay, 0.0);
+  require_greater("risk.peak", risk.peak, 0.0);
+  require_greater("risk.decay", risk.decay, 0.0);
   if (problem.corridor) {
     require_at_least("corridor.left_m", problem.corridor->left_m, 0.0);
     require_at_least("corridor.right_m", problem.corridor->right_m, 0.0);
@@ -42,15 +43,15 @@ void validate(const PlanningProblem& problem) {
   at_most("risk.position.y", r.y, max_coordinate_m, "m, path frame");
   at_most("vehicle.radius_m", problem.vehicle.radius_m, max_coordinate_m, "m");
   at_most("vehicle.wheelbase_m", problem.vehicle.wheelbase_m, max_coordinate_m, "m");
-  at_most("risk.peak", problem.risk.peak, max_risk_peak, "the field's amplitude");
+  at_most("risk.peak", risk.peak, max_risk_peak, "the field's amplitude");
   if (problem.corridor) {
     at_most("corridor.left_m", problem.corridor->left_m, max_coordinate_m, "m");
     at_most("corridor.right_m", problem.corridor->right_m, max_coordinate_m, "m");
   }
-  if (!(problem.risk.decay * problem.vehicle.radius_m <= max_decay_radius)) {
+  if (!(risk.decay * problem.vehicle.radius_m <= max_decay_radius)) {
     throw Error(fmt::format("risk.decay = {} with vehicle.radius_m = {}: decay x radius = {:g} must be <= {:g} (the "
-                            "field would overflow)", problem.risk.decay, problem.vehicle.radius_m,
-                            problem.risk.decay * problem.vehicle.radius_m, max_decay_radius));
+                            "field would overflow)", risk.decay, problem.vehicle.radius_m,
+                            risk.decay * problem.vehicle.radius_m, max_decay_radius));
   }
   const double k_max = max_curvature(problem.vehicle);
   if (!(k_max >= min_curvature_limit && k_max <= max_curvature_limit)) {
@@ -87,6 +88,12 @@ void validate(const PlanningProblem& problem) {
   }
 }
 
+
+const RiskPoint& single_risk(const PlanningProblem& problem) {
+  if (problem.risks.size() != 1)
+    throw Error(fmt::format("risks: {} given; the planner avoids exactly one risk", problem.risks.size()));
+  return problem.risks.front();
+}
 
 Bounds gene_bounds(const PlanningProblem& problem) {
   const PathAnchor a = anchor_of(problem);

@@ -22,7 +22,7 @@ struct Individual {
   double cost = 0.0;
 };
 
-double end_x(const PlanningProblem& problem) { return 2.0 * problem.risk.position.x; }
+double end_x(const PlanningProblem& problem) { return 2.0 * single_risk(problem).position.x; }
 
 }  // namespace
 
@@ -84,7 +84,7 @@ std::vector<BezierCurve> cubic_path(const PlanningProblem& problem, const std::v
 }
 
 CubicPathMetrics cubic_metrics(const PlanningProblem& problem, const std::vector<BezierCurve>& pieces) {
-  const RiskField field(problem.risk, problem.vehicle.radius_m, problem.risk_distance);
+  const RiskField field(single_risk(problem), problem.vehicle.radius_m, problem.risk_distance);
   CubicPathMetrics m;
   m.min_distance_m = std::numeric_limits<double>::infinity();
   for (const BezierCurve& q : pieces) {
@@ -92,7 +92,7 @@ CubicPathMetrics cubic_metrics(const PlanningProblem& problem, const std::vector
     m.length_m += q.arc_length();
     m.max_curvature = std::max(m.max_curvature, q.max_abs_curvature().value);
     m.max_heading_rad = std::max(m.max_heading_rad, q.max_abs_heading().value);
-    m.min_distance_m = std::min(m.min_distance_m, q.min_distance_to(problem.risk.position).value);
+    m.min_distance_m = std::min(m.min_distance_m, q.min_distance_to(single_risk(problem).position).value);
   }
   m.collision_free = m.min_distance_m > problem.vehicle.radius_m;
   m.within_limits = m.collision_free && m.max_curvature <= max_curvature(problem.vehicle) &&
@@ -117,7 +117,7 @@ CubicGaResult run_cubic_ga(const PlanningProblem& problem, const CubicGaParams& 
     double min_distance = std::numeric_limits<double>::infinity();
     for (const BezierCurve& q : cubic_path(problem, ind.genes, params.pieces)) {
       length += q.arc_length();
-      min_distance = std::min(min_distance, q.min_distance_to(problem.risk.position).value);
+      min_distance = std::min(min_distance, q.min_distance_to(single_risk(problem).position).value);
     }
     // A path touching the circle collides too: its depth gets a minimal positive share.
     const double depth = min_distance > radius ? 0.0 : (radius - min_distance) / radius + 1e-12;

@@ -145,7 +145,7 @@ std::vector<std::vector<double>> distinct_best(std::vector<Sample>& samples, std
 }
 
 bool mirror_symmetric(const PlanningProblem& problem) {
-  return problem.risk.position.y == 0.0 && (!problem.corridor || problem.corridor->left_m == problem.corridor->right_m) &&
+  return single_risk(problem).position.y == 0.0 && (!problem.corridor || problem.corridor->left_m == problem.corridor->right_m) &&
          problem.start_state.on_global_path();
 }
 

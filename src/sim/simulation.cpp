@@ -91,7 +91,7 @@ struct Request {
 class Reports {
  public:
   Reports(const SimulationSetup& setup, double range_m)
-      : updates_(setup.risk_updates), noise_(setup.sensor.seed, setup.sensor.noise_m), truth_(setup.problem.risk.position),
+      : updates_(setup.risk_updates), noise_(setup.sensor.seed, setup.sensor.noise_m), truth_(single_risk(setup.problem).position),
         range_m_(range_m), latency_s_(setup.settings.planning_latency_s) {
     std::stable_sort(updates_.begin(), updates_.end(),
                      [](const RiskUpdate& a, const RiskUpdate& b) { return a.t_s < b.t_s; });
@@ -208,7 +208,7 @@ class Loop {
       : setup_(setup),
         settings_(setup.settings),
         vehicle_(setup.problem.vehicle),
-        truth_(setup.problem.risk.position),
+        truth_(single_risk(setup.problem).position),
         limits_{vehicle_.wheelbase_m, vehicle_.max_steer_rad, settings_.max_steer_rate_rad_s},
         track_(settings_, vehicle_),
         reports_(setup, setup.sensor.range_m.value_or(norm(truth_))),
@@ -274,7 +274,7 @@ class Loop {
   void replan(ReplanRecord& record, double heading) {
     record.x_start = state_.position.x;
     PlanningProblem problem = setup_.problem;
-    problem.risk.position = record.estimate - Vec2{record.x_start, 0.0};
+    problem.risks.front().position = record.estimate - Vec2{record.x_start, 0.0};
     problem.vehicle.radius_m = clearance_needed();
     const double k_max = max_curvature(problem.vehicle);
     problem.start_state = {state_.position.y, heading,

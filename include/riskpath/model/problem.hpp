@@ -4,6 +4,7 @@
 // (paper §5.2.2, docs/model.md §5).
 
 #include <optional>
+#include <vector>
 
 #include "riskpath/geometry/avoidance_path.hpp"
 #include "riskpath/model/risk_field.hpp"
@@ -20,7 +21,9 @@ struct Corridor {
 
 /// One risk-avoidance problem in the path frame (origin at the start, +X along the global path).
 struct PlanningProblem {
-  RiskPoint risk;                                 ///< risk centre in the path frame; x > 0
+  /// The risks (paper §4: one), each centre in the path frame with x > 0; the paper's planner
+  /// takes exactly one (single_risk).
+  std::vector<RiskPoint> risks;
   Vehicle vehicle;                                ///< limits (paper §3)
   RiskDistance risk_distance = RiskDistance::edge;  ///< K convention; default edge
   /// Bounds on h. Default: |h| <= x_risk tan(max heading), which no feasible path can exceed.
@@ -35,10 +38,14 @@ struct PlanningProblem {
 /// blocking every heading within the heading limit).
 void validate(const PlanningProblem& problem);
 
+/// The problem's one risk, which the paper's two mirrored quintics avoid. Throws Error naming
+/// `risks` where there is none or more than one.
+const RiskPoint& single_risk(const PlanningProblem& problem);
+
 /// Where the problem's avoidance paths start (x0 = 0, the path frame's origin) and mirror (x5, the
 /// risk centre's abscissa), m.
 inline PathAnchor anchor_of(const PlanningProblem& problem) {
-  return {0.0, problem.risk.position.x, problem.start_state};
+  return {0.0, single_risk(problem).position.x, problem.start_state};
 }
 
 /// The problem's avoidance path of the free variables `params` (m, path frame).
