@@ -4,6 +4,7 @@
 
 #include <fmt/format.h>
 
+#include "geometry/detail/segment_sampling.hpp"
 #include "riskpath/error.hpp"
 
 namespace riskpath {
@@ -78,26 +79,39 @@ CurveExtremum AvoidancePath::min_distance_to(Vec2 p) const {
 }
 
 std::vector<PathSample> AvoidancePath::sample(double spacing) const {
-  require_greater("spacing", spacing, 0.0);
   const double half = first_.arc_length();
+  return detail::sample_segments({&first_, &second_}, {half, mirror_symmetric() ? half : second_.arc_length()}, spacing);
+}
+
+namespace detail {
+
+std::vector<PathSample> sample_segments(const std::vector<const BezierCurve*>& segments,
+                                        const std::vector<double>& lengths, double spacing) {
+  require_greater("spacing", spacing, 0.0);
   // A bound on the output (issue #7): a long path at a fine spacing must not fill memory.
   constexpr double max_samples = 1e6;
-  const double total = length();
+  double total = 0.0;
+  for (double l : lengths) total += l;
   if (!(total / spacing <= max_samples)) {
     throw Error(fmt::format("spacing = {} m: a {:.6g} m path would need more than {:.0f} waypoints; use a larger "
                             "spacing", spacing, total, max_samples));
   }
   std::vector<PathSample> out;
-  const auto append = [&out](const BezierCurve& curve, const std::vector<ArcSample>& samples, double s0) {
-    for (const ArcSample& a : samples)
+  double s0 = 0.0;  // arc length at the segment's start
+  for (std::size_t i = 0; i < segments.size(); ++i) {
+    const BezierCurve& curve = *segments[i];
+    double next = 0.0;  // the segment's first sample, m from its start
+    if (i > 0) {        // the join itself is the previous segment's last sample
+      next = std::ceil(s0 / spacing) * spacing - s0;
+      if (next <= 1e-9 * spacing) next += spacing;
+    }
+    for (const ArcSample& a : curve.sample_by_arc_length(spacing, next))
       out.push_back({s0 + a.s, curve.point(a.u), curve.heading(a.u), curve.curvature(a.u)});
-  };
-  append(first_, first_.sample_by_arc_length(spacing), 0.0);
-  // Q2 continues the spacing of Q1 (P5 itself is Q1's last sample).
-  double next = std::ceil(half / spacing) * spacing - half;
-  if (next <= 1e-9 * spacing) next += spacing;
-  append(second_, second_.sample_by_arc_length(spacing, next), half);
+    s0 += lengths[i];
+  }
   return out;
 }
+
+}  // namespace detail
 
 }  // namespace riskpath

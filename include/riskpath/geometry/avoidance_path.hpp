@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "riskpath/geometry/bezier.hpp"
+#include "riskpath/geometry/path_sample.hpp"
 #include "riskpath/geometry/vec2.hpp"
 
 namespace riskpath {
@@ -43,14 +44,6 @@ struct PathAnchor {
 /// state's curvature; all 0 on the global path. With p.x1 at a.x_start (out of order) all three
 /// are the offset.
 std::array<double, 3> start_ordinates(const PathAnchor& a, const AvoidanceParams& p);
-
-/// One point of a sampled path.
-struct PathSample {
-  double s = 0.0;          ///< arc length from P0, m
-  Vec2 position;           ///< m, path frame
-  double heading = 0.0;    ///< rad, relative to the global path (+X)
-  double curvature = 0.0;  ///< signed, 1/m (> 0 turning left)
-};
 
 class AvoidancePath {
  public:
