@@ -57,6 +57,7 @@ add_library(riskpath_lib
   src/model/risk_field.cpp
   src/model/problem.cpp
   src/model/fitness.cpp
+  src/model/chain_fitness.cpp
   src/model/path_scorer.cpp
   src/model/infeasibility.cpp
   src/plan/settings.cpp
@@ -65,6 +66,7 @@ add_library(riskpath_lib
   src/plan/cubic_baseline.cpp
   src/plan/compare_settings.cpp
   src/plan/planner.cpp
+  src/plan/chain_planner.cpp
   src/plan/exact_refine.cpp
   src/sim/bicycle.cpp
   src/sim/tracker.cpp

@@ -6,6 +6,8 @@
 #include <cmath>
 
 #include "detail/random.hpp"
+#include "plan/detail/archive.hpp"
+#include "plan/detail/tighten.hpp"
 #include "optimize/detail/iga.hpp"
 #include "optimize/detail/multistart.hpp"
 #include "riskpath/error.hpp"
@@ -27,29 +29,6 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-
-/// The best few distinct feasible candidates an optimiser has scored, best first. The optimiser's
-/// score is a fast sampled check; the planner confirms its answer with the exact report and falls
-/// back along this list should the fast check have passed a curve the exact one rejects.
-class Archive {
- public:
-  static constexpr std::size_t capacity = 8;
-
-  void offer(const std::vector<double>& genes, const Score& s) {
-    if (!s.feasible()) return;
-    if (entries_.size() == capacity && !(s.objective < entries_.back().second)) return;
-    for (const auto& e : entries_)
-      if (e.first == genes) return;
-    const auto at = std::upper_bound(entries_.begin(), entries_.end(), s.objective,
-                                     [](double v, const auto& e) { return v < e.second; });
-    entries_.insert(at, {genes, s.objective});
-    if (entries_.size() > capacity) entries_.pop_back();
-  }
-  const std::vector<std::pair<std::vector<double>, double>>& entries() const { return entries_; }
-
- private:
-  std::vector<std::pair<std::vector<double>, double>> entries_;
-};
 
 double elapsed_ms(Clock::time_point start) {
   return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
@@ -224,15 +203,9 @@ namespace {
 PlanningProblem tightened(const PlanningProblem& problem, const PlanningProblem& original, const Evaluation& e) {
   PlanningProblem p = problem;
   const PathMetrics& m = e.metrics;
-  const double k_max = max_curvature(original.vehicle);
-  if (m.max_curvature > k_max)
-    p.vehicle.max_curvature = max_curvature(p.vehicle) * std::min(1.0 - 1e-9, k_max / m.max_curvature * (1.0 - 1e-6));
-  if (m.max_heading_rad > original.vehicle.max_heading_rad)
-    p.vehicle.max_heading_rad *= std::min(1.0 - 1e-9, original.vehicle.max_heading_rad / m.max_heading_rad * (1.0 - 1e-6));
+  detail::tighten_vehicle(p.vehicle, original.vehicle, m);
   if (!(m.min_distance_m > original.vehicle.radius_m))
     p.vehicle.radius_m *= std::max(1.0 + 1e-9, original.vehicle.radius_m / m.min_distance_m * (1.0 + 1e-6));
-  if (const auto& rate = original.vehicle.max_steer_rate_rad_s; rate && m.max_steer_rate_rad_s > *rate)
-    *p.vehicle.max_steer_rate_rad_s *= std::min(1.0 - 1e-9, *rate / m.max_steer_rate_rad_s * (1.0 - 1e-6));
   return p;
 }
 
@@ -279,7 +252,7 @@ PlanResult plan(const PlanningProblem& problem, const OptimizerSettings& setting
   const Fitness fitness(problem);
   const std::optional<std::string> argument = infeasibility_argument(problem);
   const auto start = Clock::now();
-  Archive archive;
+  detail::Archive archive;
   const ScoreFunction score = [&fitness, &archive](const std::vector<double>& genes) {
     const Score s = fitness.score(genes);
     archive.offer(genes, s);

@@ -1,6 +1,8 @@
 #pragma once
 // The risk point's artificial potential field and the path risk integral (paper §4).
 
+#include <optional>
+
 #include "riskpath/geometry/vec2.hpp"
 
 namespace riskpath {
@@ -22,6 +24,9 @@ struct RiskPoint {
   Vec2 position;       ///< risk centre, m, path frame
   double peak = 1.0;   ///< A, > 0; default 1 (paper)
   double decay = 0.02; ///< alpha, 1/m, > 0; default 0.02 (paper §6)
+  /// Keep-out radius, m, > 0: the path keeps farther than this from the centre, and K of the edge
+  /// convention is measured from it. Default: the vehicle's radius_m (R_V, paper §3).
+  std::optional<double> radius_m;
 };
 
 class RiskField {

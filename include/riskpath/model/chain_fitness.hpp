@@ -1,0 +1,63 @@
+#pragma once
+// The fitness of a knot chain past several risks on a straight global path (docs/model.md §12):
+// the summed field of every risk, every limit over the whole chain, and clearance from every
+// risk's keep-out circle.
+
+#include <vector>
+
+#include "riskpath/geometry/knot_chain.hpp"
+#include "riskpath/model/fitness.hpp"
+#include "riskpath/model/problem.hpp"
+#include "riskpath/optimize/optimizer.hpp"
+
+namespace riskpath {
+
+/// The chain's free variables: one offset per inner knot, one shape per segment, the exit's length.
+struct ChainParams {
+  std::vector<double> offsets_m;      ///< lateral offset at each inner knot, m (> 0 left)
+  std::vector<SegmentShape> shapes;   ///< one per segment: offsets_m.size() + 1
+  double exit_length_m = 0.0;         ///< from the last inner knot back to the global path, m, > 0
+};
+
+/// Wires a problem with one or more risks into a fitness over ChainParams: an inner knot at each
+/// risk's abscissa (risks within 1e-9 of the span of each other share one), the chain from the
+/// start on the global path through them and back onto it `exit_length_m` past the last.
+class ChainFitness {
+ public:
+  /// Validates the problem's vehicle, corridor and every risk (ahead of the start, keep-out
+  /// radius > 0). The start state must be on the global path.
+  explicit ChainFitness(const PlanningProblem& problem);
+
+  const PlanningProblem& problem() const { return problem_; }
+  double max_curvature() const { return k_max_; }         ///< the vehicle's k_max, 1/m
+  const std::vector<double>& knot_x_m() const { return knot_x_; }  ///< inner knots' abscissae, m
+  /// The chain of `params`; Throws Error where their sizes do not match the knots.
+  KnotChain chain(const ChainParams& params) const;
+  /// Complete report: exact extremes, the summed risk integral, every broken limit.
+  Evaluation evaluate(const ChainParams& params) const;
+  /// The optimiser's view of genes (to_genes): risk and graded violation from samples of each
+  /// segment (Gauss-Legendre nodes for the risk, a uniform grid refined at its extremes for the
+  /// limits). Margins: [0, 8) the curvature and [8, 16) the heading of the segments, grouped into
+  /// at most 8 runs of neighbours; [16, 24) the clearance of the risks, grouped likewise; [24]
+  /// the order of the shares; [25] the steering rate (-1 where the vehicle has no limit).
+  Score score(const std::vector<double>& genes) const;
+  /// Offsets within the corridor (default |h| <= x tan(max heading) at each knot), shares in
+  /// [0, 1], the exit within (0, the last inner knot's abscissa].
+  const Bounds& bounds() const { return bounds_; }
+  ChainParams to_params(const std::vector<double>& genes) const;
+  /// Genes: the offsets, then each shape's four shares, then the exit length.
+  std::vector<double> to_genes(const ChainParams& params) const;
+
+ private:
+  PlanningProblem problem_;
+  double k_max_;
+  std::vector<double> knot_x_;
+  std::vector<double> radius_;       // each risk's keep-out radius, m
+  std::vector<double> field_scale_;  // each risk's field at its centre: A, times exp(alpha R) for the edge convention
+  Bounds bounds_;
+};
+
+/// The keep-out radius of a risk: its own radius_m, else the vehicle's, m.
+double keep_out_m(const RiskPoint& risk, const Vehicle& vehicle);
+
+}  // namespace riskpath

@@ -1,0 +1,29 @@
+#pragma once
+// The planner past several risks (docs/model.md §12): a knot chain found by the default
+// planner's search (samples, then successive-halving COBYLA and its polish) on ChainFitness,
+// confirmed by the exact report.
+
+#include <string>
+#include <vector>
+
+#include "riskpath/model/chain_fitness.hpp"
+#include "riskpath/plan/planner.hpp"
+#include "riskpath/plan/settings.hpp"
+
+namespace riskpath {
+
+struct ChainPlanResult {
+  PlanStatus status = PlanStatus::infeasible;
+  /// The best candidate: the path when planned, else the closest one found (least violation).
+  ChainParams params;
+  Evaluation evaluation;      ///< its exact report
+  OptimizerResult optimizer;  ///< evaluations, rounds
+  double runtime_ms = 0.0;    ///< wall time, ms
+  std::vector<std::string> reasons;  ///< the broken limits, one line each; empty when planned
+};
+
+/// Plans a chain past the problem's risks with the fast planner's settings (samples x the knots
+/// + 1, starts, rounds, polish, seed). Throws Error on a malformed problem or settings.
+ChainPlanResult plan_chain(const PlanningProblem& problem, const OptimizerSettings& settings);
+
+}  // namespace riskpath

@@ -1,0 +1,334 @@
+#include "riskpath/model/chain_fitness.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include <fmt/format.h>
+
+#include "geometry/detail/gauss_legendre.hpp"
+#include "model/detail/violation.hpp"
+#include "riskpath/error.hpp"
+
+namespace riskpath {
+namespace {
+
+constexpr double rad_to_deg = 180.0 / std::numbers::pi;
+constexpr double max_decay_radius = 300.0;  // as validate(PlanningProblem): A exp(alpha R) stays finite
+// The score's margin layout (ChainFitness::score).
+constexpr std::size_t margin_groups = 8;
+constexpr std::size_t first_curvature = 0, first_heading = 8, first_clearance = 16, order_slot = 24, steer_slot = 25;
+constexpr int grid_intervals = 64;  // uniform samples of each segment for its limits
+constexpr int risk_nodes = 24;      // Gauss-Legendre nodes of each segment for the risk
+constexpr double knot_merge_share = 1e-9;  // risks this close in x (share of the span) share a knot
+// A segment whose speed |B'| dips below this share of its largest on the grid slows inside: its
+// curvature can spike between grid points, which a grid of fine_intervals samples.
+constexpr double speed_dip_share = 0.05;
+constexpr int fine_intervals = 1024;
+constexpr double ladder_end = 1e-6;  // the ladders' last step towards an end, in u
+constexpr double margin_buffer = 1e-7;  // added to every margin COBYLA follows (a share of its limit)
+
+/// A quintic's x or y in the power basis, c[0] + c[1] u + ... + c[5] u^5, from its Bernstein
+/// coefficients.
+struct Poly5 {
+  double c[6];
+  explicit Poly5(const double (&b)[6]) {
+    constexpr double binomial[6][6] = {{1}, {1, 1}, {1, 2, 1}, {1, 3, 3, 1}, {1, 4, 6, 4, 1}, {1, 5, 10, 10, 5, 1}};
+    for (int k = 0; k <= 5; ++k) {
+      double sum = 0.0;
+      for (int i = 0; i <= k; ++i) sum += ((k - i) % 2 ? -1.0 : 1.0) * binomial[k][i] * b[i];
+      c[k] = binomial[5][k] * sum;
+    }
+  }
+  /// Value and first three derivatives at u.
+  void at(double u, double (&v)[4]) const {
+    v[0] = ((((c[5] * u + c[4]) * u + c[3]) * u + c[2]) * u + c[1]) * u + c[0];
+    v[1] = (((5 * c[5] * u + 4 * c[4]) * u + 3 * c[3]) * u + 2 * c[2]) * u + c[1];
+    v[2] = ((20 * c[5] * u + 12 * c[4]) * u + 6 * c[3]) * u + 2 * c[2];
+    v[3] = (60 * c[5] * u + 24 * c[4]) * u + 6 * c[3];
+  }
+};
+
+/// One segment's limits at u: |k|, tan(|heading| / 2) and |d delta / ds| (0 without a wheelbase).
+struct Local {
+  double k, half_tan, steer, speed2;
+};
+
+struct Segment {
+  Poly5 x, y;
+  Local local(double u, double wheelbase) const {
+    double a[4], b[4];
+    x.at(u, a), y.at(u, b);
+    const double d = a[1] * a[1] + b[1] * b[1], n = a[1] * b[2] - b[1] * a[2];
+    const double speed = std::sqrt(d);
+    Local l{std::abs(n) / (d * speed), 0.0, 0.0, d};
+    const double den = speed + a[1];
+    l.half_tan = den > 0.0 ? std::abs(b[1]) / den : (b[1] == 0.0 && a[1] == 0.0 ? 0.0 : 1e300);
+    if (wheelbase > 0.0) {  // docs/model.md §3.4
+      const double dn = a[1] * b[3] - b[1] * a[3], dd = 2.0 * (a[1] * a[2] + b[1] * b[2]);
+      const double m = dn * d - 1.5 * n * dd;
+      l.steer = std::abs(wheelbase * m / (d * d * d + wheelbase * wheelbase * n * n));
+    }
+    if (!(l.k == l.k)) l.k = 1e300;  // a stop (B' = 0): a cusp
+    if (!(l.steer == l.steer)) l.steer = 1e300;
+    return l;
+  }
+  Vec2 point(double u) const {
+    double a[4], b[4];
+    x.at(u, a), y.at(u, b);
+    return {a[0], b[0]};
+  }
+};
+
+Segment segment_of(const std::vector<Vec2>& p) {
+  double bx[6], by[6];
+  for (int i = 0; i < 6; ++i) bx[i] = p[i].x, by[i] = p[i].y;
+  return {Poly5(bx), Poly5(by)};
+}
+
+/// The peak of f near grid sample j (of `values` on the uniform grid): a golden-section search
+/// between its neighbours (to ~1e-9 of a grid step in u), or the sample where that is no better.
+template <class F>
+double refined_peak(const std::vector<double>& values, int j, const F& f) {
+  constexpr double inv_phi = 0.6180339887498949;
+  constexpr int steps = 40;
+  const double h = 1.0 / grid_intervals;
+  double a = std::max(0, j - 1) * h, b = std::min(grid_intervals, j + 1) * h;
+  double c = b - inv_phi * (b - a), d = a + inv_phi * (b - a), fc = f(c), fd = f(d);
+  for (int i = 0; i < steps; ++i) {
+    if (fc > fd) {
+      b = d, d = c, fd = fc, c = b - inv_phi * (b - a), fc = f(c);
+    } else {
+      a = c, c = d, fc = fd, d = a + inv_phi * (b - a), fd = f(d);
+    }
+  }
+  return std::max({values[j], fc, fd});
+}
+
+std::size_t group_of(std::size_t i, std::size_t count) { return count <= margin_groups ? i : i * margin_groups / count; }
+
+void validate_risks(const PlanningProblem& problem) {
+  if (problem.risks.empty()) throw Error("risks: none given; at least one is needed");
+  for (std::size_t i = 0; i < problem.risks.size(); ++i) {
+    const RiskPoint& r = problem.risks[i];
+    const std::string at = fmt::format("risks[{}]", i);
+    require_finite(at + ".position.x", r.position.x);
+    require_finite(at + ".position.y", r.position.y);
+    require_greater(at + ".peak", r.peak, 0.0);
+    require_greater(at + ".decay", r.decay, 0.0);
+    const double radius = keep_out_m(r, problem.vehicle);
+    require_greater(at + ".radius_m", radius, 0.0);
+    if (!(r.decay * radius <= max_decay_radius))
+      throw Error(fmt::format("{}.decay = {} with keep-out radius {} m: decay x radius must be <= {:g} (the field would "
+                              "overflow)", at, r.decay, radius, max_decay_radius));
+    if (!(r.position.x > 0.0))
+      throw_field_error(at + ".position.x", r.position.x, "must be > 0 (ahead of the start along the global path)");
+    if (!(norm(r.position) > radius))
+      throw Error(fmt::format("{}.position = ({}, {}) m: the start is inside its keep-out circle ({} m)", at,
+                              r.position.x, r.position.y, radius));
+  }
+}
+
+}  // namespace
+
+double keep_out_m(const RiskPoint& risk, const Vehicle& vehicle) { return risk.radius_m.value_or(vehicle.radius_m); }
+
+ChainFitness::ChainFitness(const PlanningProblem& problem) : problem_(problem), k_max_(0.0) {
+  validate(problem.vehicle);
+  validate_risks(problem);
+  if (!problem.start_state.on_global_path())
+    throw Error("start_state: a path past several risks starts on the global path (offset, heading and curvature 0)");
+  if (problem.corridor) {
+    require_at_least("corridor.left_m", problem.corridor->left_m, 0.0);
+    require_at_least("corridor.right_m", problem.corridor->right_m, 0.0);
+  }
+  k_max_ = riskpath::max_curvature(problem.vehicle);
+  for (const RiskPoint& r : problem.risks) {
+    radius_.push_back(keep_out_m(r, problem.vehicle));
+    field_scale_.push_back(RiskField(r, radius_.back(), problem.risk_distance).value(r.position));
+  }
+  std::vector<double> xs;
+  for (const RiskPoint& r : problem.risks) xs.push_back(r.position.x);
+  std::sort(xs.begin(), xs.end());
+  const double merge = knot_merge_share * xs.back();
+  for (double x : xs)
+    if (knot_x_.empty() || x - knot_x_.back() > merge) knot_x_.push_back(x);
+  const double tan_heading = std::tan(problem.vehicle.max_heading_rad);
+  for (double x : knot_x_) {
+    bounds_.lower.push_back(problem.corridor ? -problem.corridor->right_m : -x * tan_heading);
+    bounds_.upper.push_back(problem.corridor ? problem.corridor->left_m : x * tan_heading);
+  }
+  for (std::size_t s = 0; s <= knot_x_.size(); ++s)
+    for (int i = 0; i < 4; ++i) bounds_.lower.push_back(0.0), bounds_.upper.push_back(1.0);
+  bounds_.lower.push_back(detail::min_gap_share * knot_x_.back());
+  bounds_.upper.push_back(knot_x_.back());
+}
+
+ChainParams ChainFitness::to_params(const std::vector<double>& g) const {
+  const std::size_t k = knot_x_.size();
+  if (g.size() != bounds_.dimension())
+    throw Error(fmt::format("genes: {} values given, the chain past {} knots has {}", g.size(), k, bounds_.dimension()));
+  ChainParams p;
+  p.offsets_m.assign(g.begin(), g.begin() + static_cast<std::ptrdiff_t>(k));
+  for (std::size_t s = 0; s <= k; ++s) {
+    const double* q = g.data() + k + 4 * s;
+    p.shapes.push_back({q[0], q[1], q[2], q[3]});
+  }
+  p.exit_length_m = g.back();
+  return p;
+}
+
+std::vector<double> ChainFitness::to_genes(const ChainParams& p) const {
+  std::vector<double> g = p.offsets_m;
+  for (const SegmentShape& s : p.shapes) g.insert(g.end(), {s.p1, s.p2, s.p3, s.p4});
+  g.push_back(p.exit_length_m);
+  return g;
+}
+
+KnotChain ChainFitness::chain(const ChainParams& p) const {
+  if (p.offsets_m.size() != knot_x_.size() || p.shapes.size() != knot_x_.size() + 1)
+    throw Error(fmt::format("chain: {} offsets and {} shapes given; the problem has {} knots (one offset each) and {} "
+                            "segments", p.offsets_m.size(), p.shapes.size(), knot_x_.size(), knot_x_.size() + 1));
+  std::vector<Knot> knots{{0.0, 0.0}};
+  for (std::size_t i = 0; i < knot_x_.size(); ++i) knots.push_back({knot_x_[i], p.offsets_m[i]});
+  knots.push_back({knot_x_.back() + p.exit_length_m, 0.0});
+  return KnotChain(std::move(knots), p.shapes);
+}
+
+Evaluation ChainFitness::evaluate(const ChainParams& params) const {
+  Evaluation e;
+  const KnotChain c = chain(params);
+  const Vehicle& vehicle = problem_.vehicle;
+  PathMetrics& m = e.metrics;
+  const auto broken = [&](const char* limit, double value, double bound, double graded) {
+    e.violations.push_back({limit, value, bound});
+    e.violation += graded;
+  };
+  // Fit4 per segment, on its shares.
+  for (std::size_t s = 0; s < params.shapes.size(); ++s) {
+    const SegmentShape& q = params.shapes[s];
+    const double gaps[] = {q.p1, q.p2 - q.p1, q.p4 - q.p3, 1.0 - q.p4};
+    const double ordering = detail::ordering_violation(gaps, 1.0);
+    const double span = c.knots()[s + 1].x_m - c.knots()[s].x_m;
+    if (ordering > 0.0) broken("ordering", *std::min_element(std::begin(gaps), std::end(gaps)) * span, detail::min_gap_share * span, ordering);
+  }
+  for (std::size_t i = 0; i < params.offsets_m.size(); ++i) {
+    const double h = params.offsets_m[i], bound = h > 0 ? bounds_.upper[i] : -bounds_.lower[i];
+    if (h > bounds_.upper[i] || h < bounds_.lower[i])
+      broken("corridor", std::abs(h), bound, std::max(detail::excess(std::abs(h), std::max(bound, 1e-9)), detail::boundary_violation));
+  }
+  m.length_m = c.length();
+  m.travel_time_s = m.length_m / vehicle.speed_mps;
+  m.max_curvature = c.max_abs_curvature().value;
+  m.max_lateral_accel_mps2 = lateral_accel(vehicle, m.max_curvature);
+  m.max_heading_rad = c.max_abs_heading().value;
+  m.max_steer_rate_rad_s = vehicle.speed_mps * c.max_abs_steer_change(vehicle.wheelbase_m).value;
+  if (!(m.max_curvature <= k_max_)) broken("max_curvature", m.max_curvature, k_max_, detail::excess(m.max_curvature, k_max_));
+  if (!(m.max_heading_rad <= vehicle.max_heading_rad))
+    broken("max_heading", m.max_heading_rad * rad_to_deg, vehicle.max_heading_rad * rad_to_deg,
+           detail::excess(m.max_heading_rad, vehicle.max_heading_rad));
+  if (vehicle.max_steer_rate_rad_s && !(m.max_steer_rate_rad_s <= *vehicle.max_steer_rate_rad_s))
+    broken("max_steer_rate", m.max_steer_rate_rad_s * rad_to_deg, *vehicle.max_steer_rate_rad_s * rad_to_deg,
+           detail::excess(m.max_steer_rate_rad_s, *vehicle.max_steer_rate_rad_s));
+  // Fit3 for every risk; min_distance_m is the distance to the risk whose circle is nearest.
+  double least_room = INFINITY;
+  m.risk = 0.0;
+  for (const RiskPoint& r : problem_.risks) {
+    const double radius = keep_out_m(r, vehicle), d = c.min_distance_to(r.position).value;
+    if (!(d - radius >= least_room)) least_room = d - radius, m.min_distance_m = d;
+    if (!(d > radius)) broken("min_distance", d, radius, detail::clearance_violation(d, radius));
+    const RiskField field(r, radius, problem_.risk_distance);
+    for (const BezierCurve& q : c.segments()) m.risk += field.path_risk(q);
+  }
+  return e;
+}
+
+Score ChainFitness::score(const std::vector<double>& genes) const {
+  static const detail::GaussLegendreRule rule = detail::gauss_legendre(risk_nodes);
+  const ChainParams p = to_params(genes);
+  const Vehicle& vehicle = problem_.vehicle;
+  Score s;
+  s.margins.fill(-1.0);
+  double violation = 0.0;
+  // Order: the least share gap of any segment, as a margin and a graded violation.
+  double order = -INFINITY;
+  for (const SegmentShape& q : p.shapes) {
+    const double gaps[] = {q.p1, q.p2 - q.p1, q.p4 - q.p3, 1.0 - q.p4};
+    order = std::max(order, detail::min_gap_share - *std::min_element(std::begin(gaps), std::end(gaps)));
+    violation += detail::ordering_violation(gaps, 1.0);
+  }
+  s.margins[order_slot] = order;
+  for (std::size_t i = 0; i < p.offsets_m.size(); ++i)
+    if (p.offsets_m[i] > bounds_.upper[i] || p.offsets_m[i] < bounds_.lower[i]) violation += 1.0;
+
+  std::vector<Knot> knots{{0.0, 0.0}};
+  for (std::size_t i = 0; i < knot_x_.size(); ++i) knots.push_back({knot_x_[i], p.offsets_m[i]});
+  knots.push_back({knot_x_.back() + p.exit_length_m, 0.0});
+  const double half_tan_limit = std::tan(0.5 * vehicle.max_heading_rad);
+  const double wheelbase = vehicle.max_steer_rate_rad_s ? vehicle.wheelbase_m : 0.0;
+  const double steer_limit = vehicle.max_steer_rate_rad_s ? *vehicle.max_steer_rate_rad_s / vehicle.speed_mps : 0.0;
+  std::vector<double> room2(problem_.risks.size(), INFINITY);  // least squared distance, per risk
+  double k_all = 0.0, heading_all = 0.0, steer_all = 0.0, risk = 0.0;
+  std::vector<double> k(grid_intervals + 1), t(grid_intervals + 1), st(grid_intervals + 1);
+  const std::size_t segments = p.shapes.size();
+  for (std::size_t g = 0; g < segments; ++g) {
+    const std::vector<Vec2> points = segment_control_points(knots[g], knots[g + 1], p.shapes[g]);
+    const Segment seg = segment_of(points);
+    double min_speed2 = INFINITY, max_speed2 = 0.0;
+    for (int j = 0; j <= grid_intervals; ++j) {
+      const Local l = seg.local(static_cast<double>(j) / grid_intervals, wheelbase);
+      k[j] = l.k, t[j] = l.half_tan, st[j] = l.steer;
+      min_speed2 = std::min(min_speed2, l.speed2), max_speed2 = std::max(max_speed2, l.speed2);
+      const Vec2 at = seg.point(static_cast<double>(j) / grid_intervals);
+      for (std::size_t r = 0; r < room2.size(); ++r) {
+        const Vec2 d = at - problem_.risks[r].position;
+        room2[r] = std::min(room2[r], d.x * d.x + d.y * d.y);
+      }
+    }
+    const auto top = [](const std::vector<double>& v) { return static_cast<int>(std::max_element(v.begin(), v.end()) - v.begin()); };
+    double seg_k = refined_peak(k, top(k), [&](double u) { return seg.local(u, wheelbase).k; });
+    double seg_t = refined_peak(t, top(t), [&](double u) { return seg.local(u, wheelbase).half_tan; });
+    double seg_s = wheelbase > 0.0 ? refined_peak(st, top(st), [&](double u) { return seg.local(u, wheelbase).steer; }) : 0.0;
+    const auto take = [&](const Local& l) { seg_k = std::max(seg_k, l.k), seg_t = std::max(seg_t, l.half_tan), seg_s = std::max(seg_s, l.steer); };
+    // Ladders towards both ends, where a short end leg turns the curve within a grid step; and a
+    // fine grid where the curve slows inside, where it turns sharply between grid points.
+    for (double u = 0.5 / grid_intervals; u > ladder_end; u *= 0.5) take(seg.local(u, wheelbase)), take(seg.local(1.0 - u, wheelbase));
+    if (!(min_speed2 > speed_dip_share * speed_dip_share * max_speed2))
+      for (int j = 0; j < fine_intervals; ++j) take(seg.local((j + 0.5) / fine_intervals, wheelbase));
+    const std::size_t slot = group_of(g, segments);
+    s.margins[first_curvature + slot] = std::max(s.margins[first_curvature + slot], seg_k / k_max_ - 1.0);
+    s.margins[first_heading + slot] = std::max(s.margins[first_heading + slot], seg_t / half_tan_limit - 1.0);
+    k_all = std::max(k_all, seg_k), heading_all = std::max(heading_all, seg_t), steer_all = std::max(steer_all, seg_s);
+    for (std::size_t n = 0; n < rule.nodes.size(); ++n) {
+      double a[4], b[4];
+      seg.x.at(rule.nodes[n], a), seg.y.at(rule.nodes[n], b);
+      const Vec2 at{a[0], b[0]};
+      double field = 0.0;
+      for (std::size_t r = 0; r < problem_.risks.size(); ++r) {
+        const Vec2 d = at - problem_.risks[r].position;
+        field += field_scale_[r] * std::exp(-problem_.risks[r].decay * std::sqrt(d.x * d.x + d.y * d.y));
+      }
+      risk += rule.weights[n] * field * std::sqrt(a[1] * a[1] + b[1] * b[1]);
+    }
+  }
+  for (std::size_t r = 0; r < room2.size(); ++r) {
+    const double radius = radius_[r], d = std::sqrt(room2[r]);
+    const std::size_t slot = first_clearance + group_of(r, room2.size());
+    s.margins[slot] = std::max(s.margins[slot], 1.0 - d / radius);
+    violation += detail::clearance_violation(d, radius);
+  }
+  violation += detail::excess(k_all, k_max_) + detail::excess(heading_all, half_tan_limit);
+  if (wheelbase > 0.0) {
+    s.margins[steer_slot] = steer_all / steer_limit - 1.0;
+    violation += detail::excess(steer_all, steer_limit);
+  }
+  s.objective = risk;
+  s.violation = violation;
+  // COBYLA approaches a limit from either side; margin_buffer inside, its answer stays within
+  // what the exact report checks (the limits themselves decide the violation).
+  for (double& m : s.margins) m += margin_buffer;
+  s.margin = violation > 0.0 ? violation : *std::max_element(s.margins.begin(), s.margins.end());
+  return s;
+}
+
+}  // namespace riskpath

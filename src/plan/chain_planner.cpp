@@ -1,0 +1,158 @@
+#include "riskpath/plan/chain_planner.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+#include "detail/random.hpp"
+#include "optimize/detail/multistart.hpp"
+#include "plan/detail/archive.hpp"
+#include "plan/detail/tighten.hpp"
+#include "riskpath/error.hpp"
+
+namespace riskpath {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+/// The chain's genes on the unit cube: u in [0, 1]^n for lower + u (upper - lower), so that one
+/// COBYLA step is the same share of every gene's range (offsets, shares and the exit differ in
+/// scale by orders of magnitude).
+struct UnitBox {
+  const Bounds& genes;
+  std::vector<double> to_genes(const std::vector<double>& u) const {
+    std::vector<double> g(u.size());
+    for (std::size_t i = 0; i < u.size(); ++i) g[i] = genes.lower[i] + u[i] * (genes.upper[i] - genes.lower[i]);
+    return g;
+  }
+  Bounds unit() const { return {std::vector<double>(genes.dimension(), 0.0), std::vector<double>(genes.dimension(), 1.0)}; }
+};
+
+/// A random point of the unit cube whose shares are in Fit4's order (p1 < p2, p3 < p4).
+std::vector<double> draw(detail::Random& random, std::size_t knots, std::size_t dimension) {
+  std::vector<double> u(dimension);
+  for (double& v : u) v = random.uniform();
+  for (std::size_t s = 0; s <= knots; ++s) {
+    double* q = u.data() + knots + 4 * s;
+    if (q[0] > q[1]) std::swap(q[0], q[1]);
+    if (q[2] > q[3]) std::swap(q[2], q[3]);
+  }
+  return u;
+}
+
+/// The sides the inner knots pass on (the signs of their offsets), as bits.
+std::uint64_t sides(const std::vector<double>& genes, std::size_t knots) {
+  std::uint64_t bits = 0;
+  for (std::size_t i = 0; i < knots && i < 64; ++i) bits |= std::uint64_t{genes[i] > 0.0} << i;
+  return bits;
+}
+
+/// `problem` with each limit the exact report says `chain` breaks (`e`) tightened by the excess
+/// (1e-6 more); each risk's keep-out radius by its own.
+PlanningProblem tightened(const PlanningProblem& problem, const PlanningProblem& original, const KnotChain& chain,
+                          const Evaluation& e) {
+  PlanningProblem p = problem;
+  detail::tighten_vehicle(p.vehicle, original.vehicle, e.metrics);
+  for (std::size_t i = 0; i < p.risks.size(); ++i) {
+    const double needed = keep_out_m(original.risks[i], original.vehicle);
+    const double d = chain.min_distance_to(original.risks[i].position).value;
+    if (!(d > needed)) p.risks[i].radius_m = keep_out_m(p.risks[i], p.vehicle) * std::max(1.0 + 1e-9, needed / d * (1.0 + 1e-6));
+  }
+  return p;
+}
+
+}  // namespace
+
+ChainPlanResult plan_chain(const PlanningProblem& problem, const OptimizerSettings& settings) {
+  validate(settings);
+  const ChainFitness fitness(problem);
+  const auto start = Clock::now();
+  const UnitBox box{fitness.bounds()};
+  const Bounds unit = box.unit();
+  const std::size_t knots = fitness.knot_x_m().size(), n = unit.dimension();
+  const FastParams& fast = settings.fast;
+  std::int64_t used = 0;
+  detail::Archive archive;  // of the original problem's score only
+  const auto unit_score = [&](const ChainFitness& f) {
+    return ScoreFunction([&f, &box, &used, &archive, &fitness](const std::vector<double>& u) {
+      ++used;
+      const Score s = f.score(box.to_genes(u));
+      if (&f == &fitness) archive.offer(u, s);
+      return s;
+    });
+  };
+  const ScoreFunction score = unit_score(fitness);
+
+  // Samples, then starts from the best of each side pattern first, then the best others.
+  detail::Random random(settings.iga.seed);
+  std::vector<std::pair<std::vector<double>, Score>> samples;
+  const int count = fast.samples * static_cast<int>(knots + 1);
+  for (int i = 0; i < count; ++i) {
+    std::vector<double> u = draw(random, knots, n);
+    const Score s = score(u);
+    samples.push_back({std::move(u), s});
+  }
+  std::stable_sort(samples.begin(), samples.end(), [](const auto& a, const auto& b) { return better(a.second, b.second); });
+  std::vector<std::vector<double>> starts;
+  std::vector<std::uint64_t> patterns;
+  for (const auto& [u, s] : samples) {
+    if (starts.size() == static_cast<std::size_t>(fast.starts)) break;
+    const std::uint64_t side = sides(box.to_genes(u), knots);
+    if (std::find(patterns.begin(), patterns.end(), side) != patterns.end()) continue;
+    patterns.push_back(side), starts.push_back(u);
+  }
+  for (const auto& [u, s] : samples) {
+    if (starts.size() == static_cast<std::size_t>(fast.starts)) break;
+    if (std::find(starts.begin(), starts.end(), u) == starts.end()) starts.push_back(u);
+  }
+  // COBYLA spends n + 1 evaluations on its first linear model: the budgets, set for the paper's
+  // five genes, grow with the chain's.
+  MultistartParams local = fast.local;
+  const double per_gene = static_cast<double>(n + 1) / 6.0;
+  local.first_evaluations = static_cast<int>(std::ceil(local.first_evaluations * per_gene));
+  local.polish_evaluations = static_cast<int>(std::ceil(local.polish_evaluations * per_gene));
+  local.first_step = fast.local_step_share;
+  local.polish_step = fast.polish_step_share;
+  const OptimizerResult run = detail::multistart(score, unit, starts, local);
+
+  ChainPlanResult result;
+  result.optimizer = run;
+  result.params = fitness.to_params(box.to_genes(run.best));
+  result.evaluation = fitness.evaluate(result.params);
+  // Where the exact report rejects what the sampled score passed, polish again against limits
+  // tightened by the excess, up to four times (each round from the last round's answer).
+  PlanningProblem tight = problem;
+  std::vector<double> from = run.best;
+  Evaluation last = result.evaluation;
+  MultistartParams polish = local;
+  polish.first_evaluations = std::max(6, polish.polish_evaluations);
+  polish.first_step = polish.polish_step;
+  for (int round = 0; round < 4 && !result.evaluation.feasible() && run.best_score.feasible(); ++round) {
+    try {
+      tight = tightened(tight, problem, fitness.chain(fitness.to_params(box.to_genes(from))), last);
+      const ChainFitness strict(tight);
+      const OptimizerResult again = detail::multistart(unit_score(strict), unit, {from}, polish);
+      if (!again.best_score.feasible()) break;
+      from = again.best;
+    } catch (const Error&) {
+      break;  // the tightened problem is no longer valid: leave it there
+    }
+    const ChainParams p = fitness.to_params(box.to_genes(from));
+    last = fitness.evaluate(p);
+    if (last.feasible()) result.params = p, result.evaluation = last;
+  }
+  // Failing that, the best archived candidate the exact report accepts.
+  for (const auto& [u, risk] : archive.entries()) {
+    if (result.evaluation.feasible()) break;
+    const ChainParams p = fitness.to_params(box.to_genes(u));
+    const Evaluation e = fitness.evaluate(p);
+    if (e.feasible()) result.params = p, result.evaluation = e;
+  }
+  result.optimizer.evaluations = used;
+  result.runtime_ms = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+  result.status = result.evaluation.feasible() ? PlanStatus::planned : PlanStatus::infeasible;
+  for (const Violation& v : result.evaluation.violations) result.reasons.push_back(v.describe());
+  return result;
+}
+
+}  // namespace riskpath

@@ -1,0 +1,74 @@
+// The planner past several risks (docs/model.md §12): planned chains re-checked densely against
+// every limit and every risk's keep-out circle, and the sides it passes on.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "riskpath/plan/chain_planner.hpp"
+
+namespace riskpath {
+namespace {
+
+PlanningProblem two_risks_on_opposite_sides() {
+  PlanningProblem p;
+  p.vehicle.max_lateral_accel_mps2 = 4.0;  // 0.4 g with g = 10, the paper's k_max 0.31
+  p.vehicle.curvature_model = CurvatureModel::paper;
+  p.risks = {{{10, 1.0}, 1.0, 0.05}, {{25, -1.0}, 1.0, 0.05}};
+  return p;
+}
+
+// Dense, independent re-check: 20001 samples per segment.
+void expect_within_limits(const ChainPlanResult& r, const PlanningProblem& problem) {
+  const KnotChain chain = ChainFitness(problem).chain(r.params);
+  const double k_max = max_curvature(problem.vehicle);
+  for (const BezierCurve& q : chain.segments()) {
+    for (int i = 0; i <= 20000; ++i) {
+      const double u = i / 20000.0;
+      ASSERT_LE(std::abs(q.curvature(u)), k_max * (1 + 1e-12)) << "u " << u;
+      ASSERT_LE(std::abs(q.heading(u)), problem.vehicle.max_heading_rad * (1 + 1e-12)) << "u " << u;
+      for (const RiskPoint& risk : problem.risks)
+        ASSERT_GT(distance(q.point(u), risk.position), keep_out_m(risk, problem.vehicle)) << "u " << u;
+    }
+  }
+  EXPECT_DOUBLE_EQ(chain.segments().back().point(1.0).y, 0.0);  // back on the global path
+}
+
+TEST(ChainPlannerTest, TwoRisksOnOppositeSidesPlanOnEverySeed) {
+  const PlanningProblem problem = two_risks_on_opposite_sides();
+  for (std::uint64_t seed = 1; seed <= 5; ++seed) {
+    OptimizerSettings s;
+    s.iga.seed = seed;
+    const ChainPlanResult r = plan_chain(problem, s);
+    ASSERT_EQ(r.status, PlanStatus::planned) << "seed " << seed << ": " << (r.reasons.empty() ? "" : r.reasons[0]);
+    EXPECT_TRUE(r.reasons.empty());
+    expect_within_limits(r, problem);
+  }
+}
+
+TEST(ChainPlannerTest, SameSeedSameResult) {
+  const PlanningProblem problem = two_risks_on_opposite_sides();
+  OptimizerSettings s;
+  s.iga.seed = 7;
+  const ChainPlanResult a = plan_chain(problem, s), b = plan_chain(problem, s);
+  EXPECT_EQ(a.params.offsets_m, b.params.offsets_m);
+  EXPECT_EQ(a.params.exit_length_m, b.params.exit_length_m);
+  EXPECT_EQ(a.evaluation.metrics.risk, b.evaluation.metrics.risk);
+  EXPECT_EQ(a.optimizer.evaluations, b.optimizer.evaluations);
+}
+
+TEST(ChainPlannerTest, ARiskFarAsideCostsLessThanOneOnThePath) {
+  // The same two risks, the second moved 20 m aside: the chain need not swing around it, and the
+  // summed risk is lower.
+  PlanningProblem near = two_risks_on_opposite_sides(), far = near;
+  far.risks[1].position.y = -20.0;
+  OptimizerSettings s;
+  const ChainPlanResult a = plan_chain(near, s), b = plan_chain(far, s);
+  ASSERT_EQ(a.status, PlanStatus::planned);
+  ASSERT_EQ(b.status, PlanStatus::planned);
+  expect_within_limits(b, far);
+  EXPECT_LT(b.evaluation.metrics.risk, a.evaluation.metrics.risk);
+}
+
+}  // namespace
+}  // namespace riskpath
