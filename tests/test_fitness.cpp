@@ -513,6 +513,18 @@ TEST(FitnessTest, DefaultBoundsFollowTheHeadingLimit) {
   EXPECT_NEAR(b.lower[4], -10.0, 1e-12);
 }
 
+TEST(FitnessTest, OneRiskTakesTheVehiclesRadiusAsItsKeepOut) {
+  // Regression: a keep-out radius on the one risk of the paper's planner would be ignored.
+  PlanningProblem p = paper_problem({10, 0});
+  p.risks[0].radius_m = 4.0;
+  try {
+    const Fitness f(p);
+    FAIL() << "no error";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("risks[0].radius_m"), std::string::npos) << e.what();
+  }
+}
+
 TEST(FitnessTest, ValidationRejectsUnavoidableRisks) {
   const auto message = [](Vec2 risk) {
     try {

@@ -30,6 +30,8 @@ void validate(const PlanningProblem& problem) {
   require_finite("risk.position.y", r.y);
   require_greater("risk.peak", risk.peak, 0.0);
   require_greater("risk.decay", risk.decay, 0.0);
+  if (risk.radius_m)  // the keep-out of one risk is R_V (paper §3); per-risk radii are the chain's (§12)
+    throw_field_error("risks[0].radius_m", *risk.radius_m, "is for several risks; with one, set vehicle.radius_m");
   if (problem.corridor) {
     require_at_least("corridor.left_m", problem.corridor->left_m, 0.0);
     require_at_least("corridor.right_m", problem.corridor->right_m, 0.0);
