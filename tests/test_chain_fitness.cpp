@@ -114,7 +114,7 @@ TEST(ChainFitnessTest, BadRisksNameTheField) {
   PlanningProblem p = paper_vehicle();
   expect_error(p, "risks");
   p.risks = {{{10, 0}, 1.0, 0.02}, {{-5, 0}, 1.0, 0.02}};
-  expect_error(p, "risks[1].position.x");
+  expect_error(p, "risks[1].position");
   p.risks[1] = {{20, 0}, 1.0, 0.02, 0.0};
   expect_error(p, "risks[1].radius_m");
   p.risks[1] = {{20, 0}, -1.0, 0.02};

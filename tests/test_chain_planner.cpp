@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "riskpath/io/scenario.hpp"
 #include "riskpath/plan/chain_planner.hpp"
 
 namespace riskpath {
@@ -68,6 +69,24 @@ TEST(ChainPlannerTest, ARiskFarAsideCostsLessThanOneOnThePath) {
   ASSERT_EQ(b.status, PlanStatus::planned);
   expect_within_limits(b, far);
   EXPECT_LT(b.evaluation.metrics.risk, a.evaluation.metrics.risk);
+}
+
+TEST(ChainPlannerTest, PlansAScenarioWithRiskClasses) {
+  // A mine (its own 3.5 m keep-out) and a fire from risk_classes, read as a library user would.
+  const Scenario s = parse_scenario(R"yaml(
+start: [0, 0]
+risk_classes:
+  mine: {peak: 2.0, decay: 0.1, radius_m: 3.5}
+  fire: {peak: 1.0, decay: 0.05}
+risks:
+  - {position: [12, 1.5], class: mine}
+  - {position: [27, -1.5], class: fire}
+vehicle: {wheelbase_m: 3.0, max_lateral_accel_g: 0.4, speed_mps: 4.0, radius_m: 2.7}
+)yaml");
+  const ChainPlanResult r = plan_chain(s.problem, s.optimizer);
+  ASSERT_EQ(r.status, PlanStatus::planned) << (r.reasons.empty() ? "" : r.reasons[0]);
+  expect_within_limits(r, s.problem);
+  EXPECT_GT(ChainFitness(s.problem).chain(r.params).min_distance_to(s.problem.risks[0].position).value, 3.5);
 }
 
 }  // namespace

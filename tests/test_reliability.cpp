@@ -108,8 +108,8 @@ TEST(ReliabilityTest, QuadratureStopsOnANonFiniteOrRoughIntegrand) {
 
 TEST(ReliabilityTest, ProblemNumbersAreBounded) {
   expect_error(minimal + "corridor: {left_m: 1e300, right_m: 1}\n", "corridor.left_m");
-  expect_error(edit(minimal, "position: [10, 0]", "position: [1e7, 0]"), "risk.position.x");
-  expect_error(edit(minimal, "peak: 1.0", "peak: 1e200"), "risk.peak");
+  expect_error(edit(minimal, "position: [10, 0]", "position: [1e7, 0]"), "risks[0].position.x");
+  expect_error(edit(minimal, "peak: 1.0", "peak: 1e200"), "risks[0].peak");
   expect_error(edit(minimal, "decay: 0.02", "decay: 200"), "decay x radius");
   expect_error(edit(minimal, "wheelbase_m: 3.0", "wheelbase_m: 1e7"), "vehicle.wheelbase_m");
   expect_error(edit(minimal, "radius_m: 2.7", "radius_m: 1e300"), "vehicle.radius_m");

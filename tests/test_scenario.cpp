@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <initializer_list>
 #include <numbers>
+#include <optional>
 #include <string>
 
 #include "riskpath/error.hpp"
@@ -265,7 +266,7 @@ TEST(ScenarioTest, LoadsGoodFiles) {
 TEST(ScenarioTest, BadFilesNameTheFileAndKey) {
   const std::pair<const char*, const char*> cases[] = {
       {"bad/misspelt-key.yaml", "vehicle.wheelbase: unknown key; did you mean 'wheelbase_m'?"},
-      {"bad/two-risks.yaml", "risks: 2 risk points given; this version plans around exactly one"},
+      {"bad/second-risk-behind.yaml", "risks[1].position = (-5, 3) m in the path frame: the risk must lie ahead"},
       {"bad/empty.yaml", "scenario is empty"},
       {"bad/syntax.yaml", "YAML syntax error at line"},
       {"bad/latitude.json", "start.lat_deg = 91: must be in [-90, 90]"},
@@ -417,12 +418,54 @@ TEST(ScenarioTest, RangeChecksNameTheKey) {
   expect_error(minimal + "optimizer: {mutation_rate: 1.5}\n", {"mutation_rate"});
 }
 
-TEST(ScenarioTest, ExactlyOneRisk) {
-  expect_error(edit(minimal, "  - position: [10, 0]\n",
-                    "  - position: [20, 0]\n    peak: 1\n    decay: 0.1\n  - position: [10, 0]\n"),
-               {"risks: 2 risk points given; this version plans around exactly one"});
+/// Two risks of a class on opposite sides, 15 m apart (docs/model.md §12); the numbers illustrate.
+const std::string two_risks = R"yaml(
+start: [0, 0]
+risk_classes:
+  mine: {peak: 2.0, decay: 0.1, radius_m: 3.0}
+  fire: {peak: 1.0, decay: 0.05}
+risks:
+  - {position: [10, 2], class: mine}
+  - {position: [25, -2], class: fire, peak: 1.5}
+  - {position: [40, 0], peak: 0.5, decay: 0.02}
+vehicle:
+  wheelbase_m: 3.0
+  max_lateral_accel_g: 0.4
+  speed_mps: 4.0
+  radius_m: 2.7
+)yaml";
+
+TEST(ScenarioTest, SeveralRisksTakeTheirClassesValues) {
+  const Scenario s = parse_scenario(two_risks);
+  ASSERT_EQ(s.problem.risks.size(), 3u);
+  const RiskPoint &mine = s.problem.risks[0], &fire = s.problem.risks[1], &plain = s.problem.risks[2];
+  EXPECT_DOUBLE_EQ(mine.position.y, 2.0);
+  EXPECT_DOUBLE_EQ(mine.peak, 2.0);
+  EXPECT_DOUBLE_EQ(mine.decay, 0.1);
+  EXPECT_EQ(mine.radius_m, std::optional<double>(3.0));
+  EXPECT_DOUBLE_EQ(fire.peak, 1.5);  // the entry's own value before its class's
+  EXPECT_DOUBLE_EQ(fire.decay, 0.05);
+  EXPECT_FALSE(fire.radius_m);  // the vehicle's radius_m
+  EXPECT_DOUBLE_EQ(plain.peak, 0.5);
+  EXPECT_FALSE(plain.radius_m);
+}
+
+TEST(ScenarioTest, BadRisksNameTheKey) {
+  expect_error(edit(two_risks, "class: fire,", "class: smoke,"), {"risks[1].class: unknown class \"smoke\"", "fire, mine"});
+  expect_error(edit(two_risks, "{position: [40, 0], peak: 0.5, decay: 0.02}", "{position: [40, 0], peak: 0.5}"),
+               {"risks[2].decay: missing required key (or a class that gives it)"});
+  expect_error(edit(two_risks, "fire: {peak: 1.0, decay: 0.05}", "fire: {peak: 1.0, decay: -1}"),
+               {"risk_classes.fire.decay = -1: must be > 0"});
+  expect_error(edit(two_risks, "fire: {peak: 1.0", "fire: {heat: 1.0"), {"risk_classes.fire.heat: unknown key"});
+  expect_error(edit(two_risks, "radius_m: 3.0}", "radius_m: 20.0}"), {"risks[0].position", "inside the vehicle circle"});
+  std::string many = "start: [0, 0]\nrisks:\n";
+  for (int i = 0; i < 101; ++i) many += fmt::format("  - {{position: [{}, 5], peak: 1, decay: 0.1}}\n", 10 + i);
+  many += "vehicle: {wheelbase_m: 3.0, max_lateral_accel_g: 0.4, speed_mps: 4.0, radius_m: 2.7}\n";
+  expect_error(many, {"risks: 101 risk points given, at most 100"});
   expect_error(edit(minimal, "risks:\n  - position: [10, 0]\n    peak: 1.0\n    decay: 0.02\n", "risks: []\n"),
                {"risks: no risk point given"});
+  // With one risk the keep-out radius is the vehicle's (paper §3).
+  expect_error(edit(minimal, "decay: 0.02", "decay: 0.02\n    radius_m: 3"), {"risks[0].radius_m", "vehicle.radius_m"});
 }
 
 TEST(ScenarioTest, NotAScenario) {

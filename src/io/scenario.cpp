@@ -13,6 +13,8 @@
 #include <initializer_list>
 #include <iterator>
 #include <limits>
+#include <map>
+#include <optional>
 #include <span>
 #include <sstream>
 #include <numbers>
@@ -232,18 +234,70 @@ Vec2 read_path_point(const Scenario& scenario, const YAML::Node& node, const std
   return scenario.geo->to_path(read_geo_point(node, field));
 }
 
-RiskPoint read_risk(const YAML::Node& node, const Scenario& scenario) {
-  if (!node.IsSequence()) throw Error(fmt::format("risks: expected a list of risk points, got {}", kind(node)));
-  if (node.size() == 0) throw Error("risks: no risk point given; this version plans around exactly one");
-  if (node.size() > 1) {
-    throw Error(fmt::format("risks: {} risk points given; this version plans around exactly one", node.size()));
+/// A named class of risks (`risk_classes:`): the parameters its risks share, each optional.
+struct RiskClass {
+  std::optional<double> peak, decay, radius_m;
+};
+
+/// The most risks and risk classes a scenario may give: each risk is a knot of the planned chain
+/// and a term of every field evaluation (a bound on the work, issue #7).
+constexpr std::size_t max_risks = 100;
+
+std::map<std::string, RiskClass, std::less<>> read_risk_classes(const YAML::Node& node) {
+  if (!node.IsMap()) throw Error(fmt::format("risk_classes: expected a mapping of class names, got {}", kind(node)));
+  if (node.size() > max_risks) throw Error(fmt::format("risk_classes: {} given, at most {}", node.size(), max_risks));
+  std::map<std::string, RiskClass, std::less<>> classes;
+  for (const auto& entry : node) {
+    if (!entry.first.IsScalar()) throw Error("risk_classes: class names must be plain names");
+    const std::string name = entry.first.Scalar();
+    const MapReader map(entry.second, fmt::format("risk_classes.{}", echo(name)), {"peak", "decay", "radius_m"});
+    RiskClass c;
+    for (const auto& [key, value] : {std::pair{"peak", &c.peak}, {"decay", &c.decay}, {"radius_m", &c.radius_m}})
+      if (map.has(key)) *value = map.positive(key);
+    if (!classes.emplace(name, c).second) throw Error(fmt::format("risk_classes.{}: duplicate class", echo(name)));
   }
-  const MapReader map(node[0], "risks[0]", {"position", "peak", "decay"});
+  return classes;
+}
+
+/// One risk point; `class: NAME` takes the class's peak, decay and radius_m where the entry gives
+/// none of its own.
+RiskPoint read_risk(const YAML::Node& node, const std::string& at, const Scenario& scenario,
+                    const std::map<std::string, RiskClass, std::less<>>& classes) {
+  const MapReader map(node, at, {"position", "peak", "decay", "radius_m", "class"});
+  RiskClass c;
+  if (map.has("class")) {
+    const YAML::Node name = map.get("class");
+    if (!name.IsScalar()) throw Error(fmt::format("{}: expected a class name, got {}", map.field("class"), kind(name)));
+    const auto found = classes.find(name.Scalar());
+    if (found == classes.end()) {
+      std::string known;
+      for (const auto& [k, v] : classes) known += (known.empty() ? "" : ", ") + k;
+      throw Error(fmt::format("{}: unknown class \"{}\" (risk_classes: {})", map.field("class"), echo(name.Scalar()),
+                              known.empty() ? "none given" : known));
+    }
+    c = found->second;
+  }
+  const auto value = [&](std::string_view key, const std::optional<double>& from_class) -> std::optional<double> {
+    if (map.has(key)) return map.positive(key);
+    return from_class;
+  };
   RiskPoint risk;
   risk.position = read_path_point(scenario, map.required("position"), map.field("position"));
-  risk.peak = map.positive("peak");
-  risk.decay = map.positive("decay");
+  const std::optional<double> peak = value("peak", c.peak), decay = value("decay", c.decay);
+  if (!peak) throw Error(fmt::format("{}: missing required key (or a class that gives it)", map.field("peak")));
+  if (!decay) throw Error(fmt::format("{}: missing required key (or a class that gives it)", map.field("decay")));
+  risk.peak = *peak, risk.decay = *decay, risk.radius_m = value("radius_m", c.radius_m);
   return risk;
+}
+
+std::vector<RiskPoint> read_risks(const YAML::Node& node, const Scenario& scenario,
+                                  const std::map<std::string, RiskClass, std::less<>>& classes) {
+  if (!node.IsSequence()) throw Error(fmt::format("risks: expected a list of risk points, got {}", kind(node)));
+  if (node.size() == 0) throw Error("risks: no risk point given; at least one is needed");
+  if (node.size() > max_risks) throw Error(fmt::format("risks: {} risk points given, at most {}", node.size(), max_risks));
+  std::vector<RiskPoint> risks;
+  for (std::size_t i = 0; i < node.size(); ++i) risks.push_back(read_risk(node[i], fmt::format("risks[{}]", i), scenario, classes));
+  return risks;
 }
 
 Corridor read_corridor(const YAML::Node& node) {
@@ -493,7 +547,7 @@ Scenario read_scenario(std::string_view text) {
   static const std::vector<std::string_view> top_keys{
       "frame",     "start",     "heading_deg", "risks",        "risk_distance",
       "corridor",  "vehicle",   "optimizer",   "sensor",       "risk_updates", "simulation",
-      "start_state"};
+      "start_state", "risk_classes"};
   if (!root.IsMap()) {
     throw Error(fmt::format("the top level must be a mapping with keys {}, got {}", join(top_keys), kind(root)));
   }
@@ -502,7 +556,9 @@ Scenario read_scenario(std::string_view text) {
   Scenario scenario;
   read_frame(top, scenario);
   PlanningProblem& problem = scenario.problem;
-  problem.risks = {read_risk(top.required("risks"), scenario)};
+  const auto classes = top.has("risk_classes") ? read_risk_classes(top.get("risk_classes"))
+                                                : std::map<std::string, RiskClass, std::less<>>{};
+  problem.risks = read_risks(top.required("risks"), scenario, classes);
   problem.risk_distance =
       top.enumeration_or("risk_distance", problem.risk_distance, {RiskDistance::edge, RiskDistance::center});
   if (top.has("corridor")) problem.corridor = read_corridor(top.get("corridor"));

@@ -14,7 +14,6 @@ namespace riskpath {
 namespace {
 
 constexpr double rad_to_deg = 180.0 / std::numbers::pi;
-constexpr double max_decay_radius = 300.0;  // as validate(PlanningProblem): A exp(alpha R) stays finite
 // The score's margin layout (ChainFitness::score).
 constexpr std::size_t margin_groups = 8;
 constexpr std::size_t first_curvature = 0, first_heading = 8, first_clearance = 16, order_slot = 24, steer_slot = 25;
@@ -107,41 +106,12 @@ double refined_peak(const std::vector<double>& values, int j, const F& f) {
 
 std::size_t group_of(std::size_t i, std::size_t count) { return count <= margin_groups ? i : i * margin_groups / count; }
 
-void validate_risks(const PlanningProblem& problem) {
-  if (problem.risks.empty()) throw Error("risks: none given; at least one is needed");
-  for (std::size_t i = 0; i < problem.risks.size(); ++i) {
-    const RiskPoint& r = problem.risks[i];
-    const std::string at = fmt::format("risks[{}]", i);
-    require_finite(at + ".position.x", r.position.x);
-    require_finite(at + ".position.y", r.position.y);
-    require_greater(at + ".peak", r.peak, 0.0);
-    require_greater(at + ".decay", r.decay, 0.0);
-    const double radius = keep_out_m(r, problem.vehicle);
-    require_greater(at + ".radius_m", radius, 0.0);
-    if (!(r.decay * radius <= max_decay_radius))
-      throw Error(fmt::format("{}.decay = {} with keep-out radius {} m: decay x radius must be <= {:g} (the field would "
-                              "overflow)", at, r.decay, radius, max_decay_radius));
-    if (!(r.position.x > 0.0))
-      throw_field_error(at + ".position.x", r.position.x, "must be > 0 (ahead of the start along the global path)");
-    if (!(norm(r.position) > radius))
-      throw Error(fmt::format("{}.position = ({}, {}) m: the start is inside its keep-out circle ({} m)", at,
-                              r.position.x, r.position.y, radius));
-  }
-}
-
 }  // namespace
 
 double keep_out_m(const RiskPoint& risk, const Vehicle& vehicle) { return risk.radius_m.value_or(vehicle.radius_m); }
 
 ChainFitness::ChainFitness(const PlanningProblem& problem) : problem_(problem), k_max_(0.0) {
-  validate(problem.vehicle);
-  validate_risks(problem);
-  if (!problem.start_state.on_global_path())
-    throw Error("start_state: a path past several risks starts on the global path (offset, heading and curvature 0)");
-  if (problem.corridor) {
-    require_at_least("corridor.left_m", problem.corridor->left_m, 0.0);
-    require_at_least("corridor.right_m", problem.corridor->right_m, 0.0);
-  }
+  validate(problem);
   k_max_ = riskpath::max_curvature(problem.vehicle);
   for (const RiskPoint& r : problem.risks) {
     radius_.push_back(keep_out_m(r, problem.vehicle));

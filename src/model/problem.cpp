@@ -1,6 +1,7 @@
 #include "riskpath/model/problem.hpp"
 
 #include <cmath>
+#include <string>
 #include <numbers>
 
 #include <fmt/format.h>
@@ -22,39 +23,56 @@ constexpr double min_curvature_limit = 1.0 / max_coordinate_m;
 
 }  // namespace
 
+namespace {
+
+/// Throws Error("<field> = <value>: must be within +-hi (why)") where |value| > hi.
+void at_most(const std::string& field, double value, double hi, const char* why) {
+  if (!(std::abs(value) <= hi)) throw_field_error(field, value, fmt::format("must be within +-{:g} ({})", hi, why));
+}
+
+/// One risk's checks (`at`: its field name, risks[i]); `radius` its keep-out radius, `start` the
+/// start of the path.
+void validate_risk(const RiskPoint& risk, const std::string& at, double radius, Vec2 start) {
+  const Vec2 r = risk.position;
+  require_finite(at + ".position.x", r.x);
+  require_finite(at + ".position.y", r.y);
+  require_greater(at + ".peak", risk.peak, 0.0);
+  require_greater(at + ".decay", risk.decay, 0.0);
+  if (risk.radius_m) require_greater(at + ".radius_m", *risk.radius_m, 0.0);
+  // Bounds that keep every quantity of the model finite (issue #7, docs/reliability.md): a
+  // 1000 km frame, and a risk scale A exp(alpha R) far from overflow.
+  at_most(at + ".position.x", r.x, max_coordinate_m, "m, path frame");
+  at_most(at + ".position.y", r.y, max_coordinate_m, "m, path frame");
+  at_most(at + ".peak", risk.peak, max_risk_peak, "the field's amplitude");
+  if (risk.radius_m) at_most(at + ".radius_m", *risk.radius_m, max_coordinate_m, "m");
+  if (!(risk.decay * radius <= max_decay_radius)) {
+    throw Error(fmt::format("{}.decay = {} with keep-out radius {} m: decay x radius = {:g} must be <= {:g} (the "
+                            "field would overflow)", at, risk.decay, radius, risk.decay * radius, max_decay_radius));
+  }
+  if (!(r.x > 0.0)) {
+    throw Error(fmt::format("{}.position = ({}, {}) m in the path frame: the risk must lie ahead of the start "
+                            "along the global path (x > 0)", at, r.x, r.y));
+  }
+  const double from_start = distance(r, start);
+  if (from_start <= radius) {
+    throw Error(fmt::format("{}.position = ({}, {}) m: the start is {:.3f} m from the risk centre, inside the "
+                            "vehicle circle (keep-out radius {} m)", at, r.x, r.y, from_start, radius));
+  }
+}
+
+}  // namespace
+
 void validate(const PlanningProblem& problem) {
   validate(problem.vehicle);
-  const RiskPoint& risk = single_risk(problem);
-  const Vec2 r = risk.position;
-  require_finite("risk.position.x", r.x);
-  require_finite("risk.position.y", r.y);
-  require_greater("risk.peak", risk.peak, 0.0);
-  require_greater("risk.decay", risk.decay, 0.0);
-  if (risk.radius_m)  // the keep-out of one risk is R_V (paper §3); per-risk radii are the chain's (§12)
-    throw_field_error("risks[0].radius_m", *risk.radius_m, "is for several risks; with one, set vehicle.radius_m");
+  if (problem.risks.empty()) throw Error("risks: none given; at least one is needed");
   if (problem.corridor) {
     require_at_least("corridor.left_m", problem.corridor->left_m, 0.0);
     require_at_least("corridor.right_m", problem.corridor->right_m, 0.0);
-  }
-  // Bounds that keep every quantity of the model finite (issue #7, docs/reliability.md): a
-  // 1000 km frame, and a risk scale A exp(alpha R_V) far from overflow.
-  const auto at_most = [](const char* field, double value, double hi, const char* why) {
-    if (!(std::abs(value) <= hi)) throw_field_error(field, value, fmt::format("must be within +-{:g} ({})", hi, why));
-  };
-  at_most("risk.position.x", r.x, max_coordinate_m, "m, path frame");
-  at_most("risk.position.y", r.y, max_coordinate_m, "m, path frame");
-  at_most("vehicle.radius_m", problem.vehicle.radius_m, max_coordinate_m, "m");
-  at_most("vehicle.wheelbase_m", problem.vehicle.wheelbase_m, max_coordinate_m, "m");
-  at_most("risk.peak", risk.peak, max_risk_peak, "the field's amplitude");
-  if (problem.corridor) {
     at_most("corridor.left_m", problem.corridor->left_m, max_coordinate_m, "m");
     at_most("corridor.right_m", problem.corridor->right_m, max_coordinate_m, "m");
   }
-  if (!(risk.decay * problem.vehicle.radius_m <= max_decay_radius)) {
-    throw Error(fmt::format("risk.decay = {} with vehicle.radius_m = {}: decay x radius = {:g} must be <= {:g} (the "
-                            "field would overflow)", risk.decay, problem.vehicle.radius_m,
-                            risk.decay * problem.vehicle.radius_m, max_decay_radius));
-  }
+  at_most("vehicle.radius_m", problem.vehicle.radius_m, max_coordinate_m, "m");
+  at_most("vehicle.wheelbase_m", problem.vehicle.wheelbase_m, max_coordinate_m, "m");
   const double k_max = max_curvature(problem.vehicle);
   if (!(k_max >= min_curvature_limit && k_max <= max_curvature_limit)) {
     throw Error(fmt::format("vehicle: the curvature limit k_max = {} 1/m (max_curvature, or from wheelbase_m, "
@@ -67,33 +85,36 @@ void validate(const PlanningProblem& problem) {
   require_open_interval("start_state.heading_rad", s.heading_rad, -std::numbers::pi / 2, std::numbers::pi / 2);
   require_finite("start_state.curvature", s.curvature);
   at_most("start_state.curvature", s.curvature, max_curvature_limit, "1/m");
-  const double radius = problem.vehicle.radius_m;
-  if (!(r.x > 0.0)) {
-    throw Error(fmt::format("risk.position = ({}, {}) m in the path frame: the risk must lie ahead of the start "
-                            "along the global path (x > 0)", r.x, r.y));
+  for (std::size_t i = 0; i < problem.risks.size(); ++i) {
+    const RiskPoint& risk = problem.risks[i];
+    validate_risk(risk, fmt::format("risks[{}]", i), risk.radius_m.value_or(problem.vehicle.radius_m), {0.0, s.offset_m});
   }
-  const double from_start = distance(r, {0.0, s.offset_m});
-  if (from_start <= radius) {
-    throw Error(fmt::format("risk.position = ({}, {}) m: the start is {:.3f} m from the risk centre, inside the "
-                            "vehicle circle (vehicle.radius_m = {})", r.x, r.y, from_start, radius));
+  if (problem.risks.size() > 1) {  // the knot chain (docs/model.md §12)
+    if (!s.on_global_path())
+      throw Error("start_state: a path past several risks starts on the global path (offset, heading and curvature 0)");
+    return;
   }
+  const RiskPoint& risk = problem.risks.front();
+  if (risk.radius_m)  // the keep-out of one risk is R_V (paper §3); per-risk radii are the chain's (§12)
+    throw_field_error("risks[0].radius_m", *risk.radius_m, "is for several risks; with one, set vehicle.radius_m");
   if (!s.on_global_path()) return;  // off the global path the tent below does not apply
   // Within the heading limit the path stays under the tent y <= min(x, 2 x_r - x) tan(theta_max)
   // (and over its mirror); it can pass above the circle only if the circle lies strictly below the
   // tent, and below only if strictly above its mirror.
-  const double theta = problem.vehicle.max_heading_rad;
+  const Vec2 r = risk.position;
+  const double radius = problem.vehicle.radius_m, theta = problem.vehicle.max_heading_rad;
   const double best_clearance = r.x * std::sin(theta) + std::abs(r.y) * std::cos(theta);
   if (!(best_clearance > radius)) {
-    throw Error(fmt::format("risk.position = ({}, {}) m: too close to avoid; within the heading limit of {} deg no "
-                            "path can keep the vehicle circle (vehicle.radius_m = {}) clear of the risk centre",
+    throw Error(fmt::format("risks[0].position = ({}, {}) m: too close to avoid; within the heading limit of {} deg "
+                            "no path can keep the vehicle circle (vehicle.radius_m = {}) clear of the risk centre",
                             r.x, r.y, theta * rad_to_deg, radius));
   }
 }
 
-
 const RiskPoint& single_risk(const PlanningProblem& problem) {
   if (problem.risks.size() != 1)
-    throw Error(fmt::format("risks: {} given; the planner avoids exactly one risk", problem.risks.size()));
+    throw Error(fmt::format("risks: {} given; the paper's planner avoids exactly one (the library's plan_chain "
+                            "plans past several, docs/model.md §12; the command line does not yet)", problem.risks.size()));
   return problem.risks.front();
 }
 

@@ -24,8 +24,8 @@ struct ChainParams {
 /// start on the global path through them and back onto it `exit_length_m` past the last.
 class ChainFitness {
  public:
-  /// Validates the problem's vehicle, corridor and every risk (ahead of the start, keep-out
-  /// radius > 0). The start state must be on the global path.
+  /// Validates the problem (validate(PlanningProblem)): with several risks the start state must
+  /// be on the global path.
   explicit ChainFitness(const PlanningProblem& problem);
 
   const PlanningProblem& problem() const { return problem_; }
