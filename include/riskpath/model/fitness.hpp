@@ -66,7 +66,9 @@ class Fitness {
   Evaluation evaluate(const AvoidanceParams& params) const;
   /// The optimiser's view of genes (x1, x2, x3, x4, h): risk and graded violation, from one quintic
   /// in Horner form with the extrema refined near their limits (risk to ~1e-12 relative). A
-  /// candidate out of order ranks behind every ordered one (violation 1 + its ordering violation).
+  /// candidate whose inner gaps (x2 - x1, x4 - x3) cross by at most 1e-3 of x5 - x0 is scored as
+  /// its curve with the order as part of its violation; one farther out of order ranks behind
+  /// every ordered one (violation 1 + its ordering violation).
   Score score(const std::vector<double>& genes) const;
   /// gene_bounds(problem()): x1..x4 in [x0, x5], h within the corridor.
   const Bounds& bounds() const { return bounds_; }
