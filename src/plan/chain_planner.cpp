@@ -61,6 +61,40 @@ PlanningProblem tightened(const PlanningProblem& problem, const PlanningProblem&
   return p;
 }
 
+/// Starts for the multistart: the best sample of each pattern of sides first, then the best
+/// others, `count` in all (Deb's rule; `samples` sorted here).
+std::vector<std::vector<double>> starts_of(std::vector<std::pair<std::vector<double>, Score>>& samples,
+                                           const UnitBox& box, std::size_t knots, std::size_t count) {
+  std::stable_sort(samples.begin(), samples.end(), [](const auto& a, const auto& b) { return better(a.second, b.second); });
+  std::vector<std::vector<double>> starts;
+  std::vector<std::uint64_t> patterns;
+  for (const auto& [u, s] : samples) {
+    if (starts.size() == count) break;
+    const std::uint64_t side = sides(box.to_genes(u), knots);
+    if (std::find(patterns.begin(), patterns.end(), side) != patterns.end()) continue;
+    patterns.push_back(side), starts.push_back(u);
+  }
+  for (const auto& [u, s] : samples) {
+    if (starts.size() == count) break;
+    if (std::find(starts.begin(), starts.end(), u) == starts.end()) starts.push_back(u);
+  }
+  return starts;
+}
+
+/// The fast planner's rounds and polish for n genes: COBYLA spends n + 1 evaluations on its first
+/// linear model, so the budgets, set for the paper's five genes, grow with the chain's.
+MultistartParams chain_search(const OptimizerSettings& settings, std::size_t n) {
+  const FastParams& fast = settings.fast;
+  MultistartParams local = fast.local;
+  const double per_gene = static_cast<double>(n + 1) / 6.0;
+  local.first_evaluations = static_cast<int>(std::ceil(local.first_evaluations * per_gene));
+  local.polish_evaluations = static_cast<int>(std::ceil(local.polish_evaluations * per_gene));
+  local.first_step = fast.local_step_share;
+  local.polish_step = fast.polish_step_share;
+  local.max_time_ms = settings.time_budget_ms;
+  return local;
+}
+
 }  // namespace
 
 ChainPlanResult plan_chain(const PlanningProblem& problem, const OptimizerSettings& settings) {
@@ -70,7 +104,6 @@ ChainPlanResult plan_chain(const PlanningProblem& problem, const OptimizerSettin
   const UnitBox box{fitness.bounds()};
   const Bounds unit = box.unit();
   const std::size_t knots = fitness.knot_x_m().size(), n = unit.dimension();
-  const FastParams& fast = settings.fast;
   std::int64_t used = 0;
   detail::Archive archive;  // of the original problem's score only
   const auto unit_score = [&](const ChainFitness& f) {
@@ -83,37 +116,16 @@ ChainPlanResult plan_chain(const PlanningProblem& problem, const OptimizerSettin
   };
   const ScoreFunction score = unit_score(fitness);
 
-  // Samples, then starts from the best of each side pattern first, then the best others.
   detail::Random random(settings.iga.seed);
   std::vector<std::pair<std::vector<double>, Score>> samples;
-  const int count = fast.samples * static_cast<int>(knots + 1);
-  for (int i = 0; i < count; ++i) {
+  for (int i = 0; i < settings.fast.samples * static_cast<int>(knots + 1); ++i) {
     std::vector<double> u = draw(random, knots, n);
     const Score s = score(u);
     samples.push_back({std::move(u), s});
   }
-  std::stable_sort(samples.begin(), samples.end(), [](const auto& a, const auto& b) { return better(a.second, b.second); });
-  std::vector<std::vector<double>> starts;
-  std::vector<std::uint64_t> patterns;
-  for (const auto& [u, s] : samples) {
-    if (starts.size() == static_cast<std::size_t>(fast.starts)) break;
-    const std::uint64_t side = sides(box.to_genes(u), knots);
-    if (std::find(patterns.begin(), patterns.end(), side) != patterns.end()) continue;
-    patterns.push_back(side), starts.push_back(u);
-  }
-  for (const auto& [u, s] : samples) {
-    if (starts.size() == static_cast<std::size_t>(fast.starts)) break;
-    if (std::find(starts.begin(), starts.end(), u) == starts.end()) starts.push_back(u);
-  }
-  // COBYLA spends n + 1 evaluations on its first linear model: the budgets, set for the paper's
-  // five genes, grow with the chain's.
-  MultistartParams local = fast.local;
-  const double per_gene = static_cast<double>(n + 1) / 6.0;
-  local.first_evaluations = static_cast<int>(std::ceil(local.first_evaluations * per_gene));
-  local.polish_evaluations = static_cast<int>(std::ceil(local.polish_evaluations * per_gene));
-  local.first_step = fast.local_step_share;
-  local.polish_step = fast.polish_step_share;
-  const OptimizerResult run = detail::multistart(score, unit, starts, local);
+  const MultistartParams local = chain_search(settings, n);
+  const OptimizerResult run =
+      detail::multistart(score, unit, starts_of(samples, box, knots, static_cast<std::size_t>(settings.fast.starts)), local);
 
   ChainPlanResult result;
   result.optimizer = run;
