@@ -71,9 +71,11 @@ bool finite_metrics(const PathMetrics& m) {
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   FuzzedDataProvider in(data, size);
   PlanningProblem p;
-  p.risks.front().position = {number(in, 0.1, 60.0), number(in, -20.0, 20.0)};
-  p.risks.front().peak = number(in, 0.01, 10.0);
-  p.risks.front().decay = number(in, 0.001, 1.0);
+  RiskPoint risk;
+  risk.position = {number(in, 0.1, 60.0), number(in, -20.0, 20.0)};
+  risk.peak = number(in, 0.01, 10.0);
+  risk.decay = number(in, 0.001, 1.0);
+  p.risks = {risk};
   p.risk_distance = in.ConsumeBool() ? RiskDistance::edge : RiskDistance::center;
   p.vehicle.wheelbase_m = number(in, 0.5, 6.0);
   p.vehicle.max_lateral_accel_mps2 = number(in, 0.5, 10.0);
