@@ -47,6 +47,21 @@ TEST(ChainPlannerTest, TwoRisksOnOppositeSidesPlanOnEverySeed) {
   }
 }
 
+TEST(ChainPlannerTest, FiveRisksOnAlternatingSidesPlanOnEverySeed) {
+  // Regression: the sampled score refined only its highest grid sample of |k|, and a neighbouring
+  // lobe's peak up to 1.7% higher passed; the exact report then rejected 1 to 3 of these 5 seeds.
+  PlanningProblem problem = two_risks_on_opposite_sides();
+  problem.risks.clear();
+  for (int i = 0; i < 5; ++i) problem.risks.push_back({{10.0 + 8 * i, i % 2 ? -1.5 : 1.5}, 1.0 + 0.3 * i, 0.05});
+  for (std::uint64_t seed = 1; seed <= 5; ++seed) {
+    OptimizerSettings s;
+    s.iga.seed = seed;
+    const ChainPlanResult r = plan_chain(problem, s);
+    ASSERT_EQ(r.status, PlanStatus::planned) << "seed " << seed << ": " << (r.reasons.empty() ? "" : r.reasons[0]);
+    expect_within_limits(r, problem);
+  }
+}
+
 TEST(ChainPlannerTest, SameSeedSameResult) {
   const PlanningProblem problem = two_risks_on_opposite_sides();
   OptimizerSettings s;

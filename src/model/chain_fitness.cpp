@@ -85,14 +85,12 @@ Segment segment_of(const std::vector<Vec2>& p) {
   return {Poly5(bx), Poly5(by)};
 }
 
-/// The peak of f near grid sample j (of `values` on the uniform grid): a golden-section search
-/// between its neighbours (to ~1e-9 of a grid step in u), or the sample where that is no better.
+/// The largest f on [a, b] by golden-section search (to ~1e-9 of b - a in u), f unimodal there;
+/// `at_least` where no probe is larger.
 template <class F>
-double refined_peak(const std::vector<double>& values, int j, const F& f) {
+double golden_max(const F& f, double a, double b, double at_least) {
   constexpr double inv_phi = 0.6180339887498949;
   constexpr int steps = 40;
-  const double h = 1.0 / grid_intervals;
-  double a = std::max(0, j - 1) * h, b = std::min(grid_intervals, j + 1) * h;
   double c = b - inv_phi * (b - a), d = a + inv_phi * (b - a), fc = f(c), fd = f(d);
   for (int i = 0; i < steps; ++i) {
     if (fc > fd) {
@@ -101,7 +99,23 @@ double refined_peak(const std::vector<double>& values, int j, const F& f) {
       a = c, c = d, fc = fd, d = a + inv_phi * (b - a), fd = f(d);
     }
   }
-  return std::max({values[j], fc, fd});
+  return std::max({at_least, fc, fd});
+}
+
+/// The peak of f over [0, 1] from `values` on the uniform grid: every local maximum within
+/// lobe_share of the largest refined between its neighbours (a lower sample may sit beside the
+/// higher peak, up to a few per cent on a curvature lobe).
+template <class F>
+double peak_of(const std::vector<double>& values, const F& f) {
+  constexpr double lobe_share = 0.9;
+  const double h = 1.0 / grid_intervals, top = *std::max_element(values.begin(), values.end());
+  double best = top;
+  for (int j = 0; j <= grid_intervals; ++j) {
+    const double v = values[j];
+    if (!(v >= lobe_share * top) || (j > 0 && v < values[j - 1]) || (j < grid_intervals && v < values[j + 1])) continue;
+    best = golden_max(f, std::max(0, j - 1) * h, std::min(grid_intervals, j + 1) * h, best);
+  }
+  return best;
 }
 
 std::size_t group_of(std::size_t i, std::size_t count) { return count <= margin_groups ? i : i * margin_groups / count; }
@@ -255,16 +269,25 @@ Score ChainFitness::score(const std::vector<double>& genes) const {
         room2[r] = std::min(room2[r], d.x * d.x + d.y * d.y);
       }
     }
-    const auto top = [](const std::vector<double>& v) { return static_cast<int>(std::max_element(v.begin(), v.end()) - v.begin()); };
-    double seg_k = refined_peak(k, top(k), [&](double u) { return seg.local(u, wheelbase).k; });
-    double seg_t = refined_peak(t, top(t), [&](double u) { return seg.local(u, wheelbase).half_tan; });
-    double seg_s = wheelbase > 0.0 ? refined_peak(st, top(st), [&](double u) { return seg.local(u, wheelbase).steer; }) : 0.0;
+    const auto k_at = [&](double u) { return seg.local(u, wheelbase).k; };
+    double seg_k = peak_of(k, k_at);
+    double seg_t = peak_of(t, [&](double u) { return seg.local(u, wheelbase).half_tan; });
+    double seg_s = wheelbase > 0.0 ? peak_of(st, [&](double u) { return seg.local(u, wheelbase).steer; }) : 0.0;
     const auto take = [&](const Local& l) { seg_k = std::max(seg_k, l.k), seg_t = std::max(seg_t, l.half_tan), seg_s = std::max(seg_s, l.steer); };
     // Ladders towards both ends, where a short end leg turns the curve within a grid step; and a
-    // fine grid where the curve slows inside, where it turns sharply between grid points.
+    // fine grid where the curve slows inside, where it turns sharply between grid points (its
+    // largest curvature refined as above).
     for (double u = 0.5 / grid_intervals; u > ladder_end; u *= 0.5) take(seg.local(u, wheelbase)), take(seg.local(1.0 - u, wheelbase));
-    if (!(min_speed2 > speed_dip_share * speed_dip_share * max_speed2))
-      for (int j = 0; j < fine_intervals; ++j) take(seg.local((j + 0.5) / fine_intervals, wheelbase));
+    if (!(min_speed2 > speed_dip_share * speed_dip_share * max_speed2)) {
+      int fine_top = 0;
+      double fine_k = -1.0;
+      for (int j = 0; j < fine_intervals; ++j) {
+        const Local l = seg.local((j + 0.5) / fine_intervals, wheelbase);
+        take(l);
+        if (l.k > fine_k) fine_k = l.k, fine_top = j;
+      }
+      seg_k = golden_max(k_at, static_cast<double>(fine_top) / fine_intervals, (fine_top + 1.0) / fine_intervals, seg_k);
+    }
     const std::size_t slot = group_of(g, segments);
     s.margins[first_curvature + slot] = std::max(s.margins[first_curvature + slot], seg_k / k_max_ - 1.0);
     s.margins[first_heading + slot] = std::max(s.margins[first_heading + slot], seg_t / half_tan_limit - 1.0);

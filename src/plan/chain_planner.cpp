@@ -28,22 +28,32 @@ struct UnitBox {
   Bounds unit() const { return {std::vector<double>(genes.dimension(), 0.0), std::vector<double>(genes.dimension(), 1.0)}; }
 };
 
-/// A random point of the unit cube whose shares are in Fit4's order (p1 < p2, p3 < p4).
-std::vector<double> draw(detail::Random& random, std::size_t knots, std::size_t dimension) {
-  std::vector<double> u(dimension);
-  for (double& v : u) v = random.uniform();
-  for (std::size_t s = 0; s <= knots; ++s) {
-    double* q = u.data() + knots + 4 * s;
-    if (q[0] > q[1]) std::swap(q[0], q[1]);
-    if (q[2] > q[3]) std::swap(q[2], q[3]);
+/// The first stage's genes: each segment symmetric about its middle, as Q2 mirrors Q1 in the
+/// paper's path, so that a segment has two shares instead of four. Laid out as the offsets, then
+/// two shares per segment, then the exit, on the unit cube; `full` gives the chain's unit cube
+/// (shares sorted into Fit4's order: p1 = min, p2 = max, p3 = 1 - p2, p4 = 1 - p1).
+struct Symmetric {
+  std::size_t knots, full_dimension;
+  std::size_t dimension() const { return knots + 2 * (knots + 1) + 1; }
+  std::vector<double> full(const std::vector<double>& r) const {
+    std::vector<double> u(full_dimension);
+    std::copy(r.begin(), r.begin() + static_cast<std::ptrdiff_t>(knots), u.begin());
+    for (std::size_t s = 0; s <= knots; ++s) {
+      const double a = std::min(r[knots + 2 * s], r[knots + 2 * s + 1]), b = std::max(r[knots + 2 * s], r[knots + 2 * s + 1]);
+      double* q = u.data() + knots + 4 * s;
+      q[0] = a, q[1] = b, q[2] = 1.0 - b, q[3] = 1.0 - a;
+    }
+    u.back() = r.back();
+    return u;
   }
-  return u;
-}
+};
 
-/// The sides the inner knots pass on (the signs of their offsets), as bits.
-std::uint64_t sides(const std::vector<double>& genes, std::size_t knots) {
+/// The sides the inner knots pass on (the signs of their offsets, from the first `knots` unit
+/// genes), as bits.
+std::uint64_t sides(const std::vector<double>& u, const Bounds& genes, std::size_t knots) {
   std::uint64_t bits = 0;
-  for (std::size_t i = 0; i < knots && i < 64; ++i) bits |= std::uint64_t{genes[i] > 0.0} << i;
+  for (std::size_t i = 0; i < knots && i < 64; ++i)
+    bits |= std::uint64_t{genes.lower[i] + u[i] * (genes.upper[i] - genes.lower[i]) > 0.0} << i;
   return bits;
 }
 
@@ -64,13 +74,13 @@ PlanningProblem tightened(const PlanningProblem& problem, const PlanningProblem&
 /// Starts for the multistart: the best sample of each pattern of sides first, then the best
 /// others, `count` in all (Deb's rule; `samples` sorted here).
 std::vector<std::vector<double>> starts_of(std::vector<std::pair<std::vector<double>, Score>>& samples,
-                                           const UnitBox& box, std::size_t knots, std::size_t count) {
+                                           const Bounds& genes, std::size_t knots, std::size_t count) {
   std::stable_sort(samples.begin(), samples.end(), [](const auto& a, const auto& b) { return better(a.second, b.second); });
   std::vector<std::vector<double>> starts;
   std::vector<std::uint64_t> patterns;
   for (const auto& [u, s] : samples) {
     if (starts.size() == count) break;
-    const std::uint64_t side = sides(box.to_genes(u), knots);
+    const std::uint64_t side = sides(u, genes, knots);
     if (std::find(patterns.begin(), patterns.end(), side) != patterns.end()) continue;
     patterns.push_back(side), starts.push_back(u);
   }
@@ -116,16 +126,31 @@ ChainPlanResult plan_chain(const PlanningProblem& problem, const OptimizerSettin
   };
   const ScoreFunction score = unit_score(fitness);
 
+  // First stage: symmetric segments, random samples, the multistart. Then the free shapes: a
+  // polish from its best.
+  const Symmetric symmetric{knots, n};
+  const std::size_t m = symmetric.dimension();
+  const ScoreFunction symmetric_score = [&](const std::vector<double>& r) { return score(symmetric.full(r)); };
   detail::Random random(settings.iga.seed);
   std::vector<std::pair<std::vector<double>, Score>> samples;
   for (int i = 0; i < settings.fast.samples * static_cast<int>(knots + 1); ++i) {
-    std::vector<double> u = draw(random, knots, n);
-    const Score s = score(u);
-    samples.push_back({std::move(u), s});
+    std::vector<double> r(m);
+    for (double& v : r) v = random.uniform();
+    const Score s = symmetric_score(r);
+    samples.push_back({std::move(r), s});
   }
+  const Bounds symmetric_cube{std::vector<double>(m, 0.0), std::vector<double>(m, 1.0)};
+  const std::vector<std::vector<double>> starts =
+      starts_of(samples, fitness.bounds(), knots, static_cast<std::size_t>(settings.fast.starts));
+  const OptimizerResult first = detail::multistart(symmetric_score, symmetric_cube, starts, chain_search(settings, m));
   const MultistartParams local = chain_search(settings, n);
-  const OptimizerResult run =
-      detail::multistart(score, unit, starts_of(samples, box, knots, static_cast<std::size_t>(settings.fast.starts)), local);
+  MultistartParams polish = local;
+  polish.first_evaluations = std::max(6, polish.polish_evaluations);
+  polish.first_step = polish.polish_step;
+  OptimizerResult run = detail::multistart(score, unit, {symmetric.full(first.best)}, polish);
+  if (better(first.best_score, run.best_score)) run.best = symmetric.full(first.best), run.best_score = first.best_score;
+  run.history.insert(run.history.begin(), first.history.begin(), first.history.end());
+  run.generations += first.generations;
 
   ChainPlanResult result;
   result.optimizer = run;
@@ -136,9 +161,6 @@ ChainPlanResult plan_chain(const PlanningProblem& problem, const OptimizerSettin
   PlanningProblem tight = problem;
   std::vector<double> from = run.best;
   Evaluation last = result.evaluation;
-  MultistartParams polish = local;
-  polish.first_evaluations = std::max(6, polish.polish_evaluations);
-  polish.first_step = polish.polish_step;
   for (int round = 0; round < 4 && !result.evaluation.feasible() && run.best_score.feasible(); ++round) {
     try {
       tight = tightened(tight, problem, fitness.chain(fitness.to_params(box.to_genes(from))), last);

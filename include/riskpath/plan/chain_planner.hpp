@@ -1,7 +1,8 @@
 #pragma once
 // The planner past several risks (docs/model.md §12): a knot chain found by the default
-// planner's search (samples, then successive-halving COBYLA and its polish) on ChainFitness,
-// confirmed by the exact report.
+// planner's search (samples, then successive-halving COBYLA and its polish) on ChainFitness, first
+// with every segment symmetric about its middle, then with free shapes; confirmed by the exact
+// report.
 
 #include <string>
 #include <vector>
