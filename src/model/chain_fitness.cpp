@@ -122,8 +122,6 @@ std::size_t group_of(std::size_t i, std::size_t count) { return count <= margin_
 
 }  // namespace
 
-double keep_out_m(const RiskPoint& risk, const Vehicle& vehicle) { return risk.radius_m.value_or(vehicle.radius_m); }
-
 ChainFitness::ChainFitness(const PlanningProblem& problem) : problem_(problem), k_max_(0.0) {
   validate(problem);
   k_max_ = riskpath::max_curvature(problem.vehicle);

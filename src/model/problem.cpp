@@ -87,7 +87,7 @@ void validate(const PlanningProblem& problem) {
   at_most("start_state.curvature", s.curvature, max_curvature_limit, "1/m");
   for (std::size_t i = 0; i < problem.risks.size(); ++i) {
     const RiskPoint& risk = problem.risks[i];
-    validate_risk(risk, fmt::format("risks[{}]", i), risk.radius_m.value_or(problem.vehicle.radius_m), {0.0, s.offset_m});
+    validate_risk(risk, fmt::format("risks[{}]", i), keep_out_m(risk, problem.vehicle), {0.0, s.offset_m});
   }
   if (problem.risks.size() > 1) {  // the knot chain (docs/model.md §12)
     if (!s.on_global_path())
@@ -110,6 +110,8 @@ void validate(const PlanningProblem& problem) {
                             r.x, r.y, theta * rad_to_deg, radius));
   }
 }
+
+double keep_out_m(const RiskPoint& risk, const Vehicle& vehicle) { return risk.radius_m.value_or(vehicle.radius_m); }
 
 const RiskPoint& single_risk(const PlanningProblem& problem) {
   if (problem.risks.size() != 1)

@@ -57,7 +57,4 @@ class ChainFitness {
   Bounds bounds_;
 };
 
-/// The keep-out radius of a risk: its own radius_m, else the vehicle's, m.
-double keep_out_m(const RiskPoint& risk, const Vehicle& vehicle);
-
 }  // namespace riskpath

@@ -38,6 +38,9 @@ struct PlanningProblem {
 /// blocking every heading within the heading limit).
 void validate(const PlanningProblem& problem);
 
+/// The keep-out radius of a risk: its own radius_m, else the vehicle's, m.
+double keep_out_m(const RiskPoint& risk, const Vehicle& vehicle);
+
 /// The problem's one risk, which the paper's two mirrored quintics avoid. Throws Error naming
 /// `risks` where there is none or more than one.
 const RiskPoint& single_risk(const PlanningProblem& problem);
