@@ -1,6 +1,7 @@
 #include "riskpath/model/chain_fitness.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <numbers>
 
@@ -48,9 +49,11 @@ struct Poly5 {
   }
 };
 
-/// One segment's limits at u: |k|, tan(|heading| / 2) and |d delta / ds| (0 without a wheelbase).
+/// One segment's limits at u: |k|, tan(|heading| / 2) and |d delta / ds| (0 without a wheelbase),
+/// with |B'|^2 and the point.
 struct Local {
   double k, half_tan, steer, speed2;
+  Vec2 at;  ///< the point, m
 };
 
 struct Segment {
@@ -60,7 +63,7 @@ struct Segment {
     x.at(u, a), y.at(u, b);
     const double d = a[1] * a[1] + b[1] * b[1], n = a[1] * b[2] - b[1] * a[2];
     const double speed = std::sqrt(d);
-    Local l{std::abs(n) / (d * speed), 0.0, 0.0, d};
+    Local l{std::abs(n) / (d * speed), 0.0, 0.0, d, {a[0], b[0]}};
     const double den = speed + a[1];
     l.half_tan = den > 0.0 ? std::abs(b[1]) / den : (b[1] == 0.0 && a[1] == 0.0 ? 0.0 : 1e300);
     if (wheelbase > 0.0) {  // docs/model.md §3.4
@@ -71,11 +74,6 @@ struct Segment {
     if (!(l.k == l.k)) l.k = 1e300;  // a stop (B' = 0): a cusp
     if (!(l.steer == l.steer)) l.steer = 1e300;
     return l;
-  }
-  Vec2 point(double u) const {
-    double a[4], b[4];
-    x.at(u, a), y.at(u, b);
-    return {a[0], b[0]};
   }
 };
 
@@ -117,6 +115,9 @@ double peak_of(const std::vector<double>& values, const F& f) {
   }
   return best;
 }
+
+/// Fit4's gaps of a segment's shares: p1 - 0, p2 - p1, p4 - p3 and 1 - p4.
+std::array<double, 4> share_gaps(const SegmentShape& q) { return {q.p1, q.p2 - q.p1, q.p4 - q.p3, 1.0 - q.p4}; }
 
 std::size_t group_of(std::size_t i, std::size_t count) { return count <= margin_groups ? i : i * margin_groups / count; }
 
@@ -167,15 +168,17 @@ std::vector<double> ChainFitness::to_genes(const ChainParams& p) const {
   return g;
 }
 
-KnotChain ChainFitness::chain(const ChainParams& p) const {
+std::vector<Knot> ChainFitness::knots(const ChainParams& p) const {
   if (p.offsets_m.size() != knot_x_.size() || p.shapes.size() != knot_x_.size() + 1)
     throw Error(fmt::format("chain: {} offsets and {} shapes given; the problem has {} knots (one offset each) and {} "
                             "segments", p.offsets_m.size(), p.shapes.size(), knot_x_.size(), knot_x_.size() + 1));
   std::vector<Knot> knots{{0.0, 0.0}};
   for (std::size_t i = 0; i < knot_x_.size(); ++i) knots.push_back({knot_x_[i], p.offsets_m[i]});
   knots.push_back({knot_x_.back() + p.exit_length_m, 0.0});
-  return KnotChain(std::move(knots), p.shapes);
+  return knots;
 }
+
+KnotChain ChainFitness::chain(const ChainParams& p) const { return KnotChain(knots(p), p.shapes); }
 
 Evaluation ChainFitness::evaluate(const ChainParams& params) const {
   Evaluation e;
@@ -188,11 +191,11 @@ Evaluation ChainFitness::evaluate(const ChainParams& params) const {
   };
   // Fit4 per segment, on its shares.
   for (std::size_t s = 0; s < params.shapes.size(); ++s) {
-    const SegmentShape& q = params.shapes[s];
-    const double gaps[] = {q.p1, q.p2 - q.p1, q.p4 - q.p3, 1.0 - q.p4};
+    const std::array<double, 4> g = share_gaps(params.shapes[s]);
+    const double gaps[] = {g[0], g[1], g[2], g[3]};
     const double ordering = detail::ordering_violation(gaps, 1.0);
     const double span = c.knots()[s + 1].x_m - c.knots()[s].x_m;
-    if (ordering > 0.0) broken("ordering", *std::min_element(std::begin(gaps), std::end(gaps)) * span, detail::min_gap_share * span, ordering);
+    if (ordering > 0.0) broken("ordering", *std::min_element(g.begin(), g.end()) * span, detail::min_gap_share * span, ordering);
   }
   for (std::size_t i = 0; i < params.offsets_m.size(); ++i) {
     const double h = params.offsets_m[i], bound = h > 0 ? bounds_.upper[i] : -bounds_.lower[i];
@@ -235,17 +238,16 @@ Score ChainFitness::score(const std::vector<double>& genes) const {
   // Order: the least share gap of any segment, as a margin and a graded violation.
   double order = -INFINITY;
   for (const SegmentShape& q : p.shapes) {
-    const double gaps[] = {q.p1, q.p2 - q.p1, q.p4 - q.p3, 1.0 - q.p4};
-    order = std::max(order, detail::min_gap_share - *std::min_element(std::begin(gaps), std::end(gaps)));
+    const std::array<double, 4> g = share_gaps(q);
+    const double gaps[] = {g[0], g[1], g[2], g[3]};
+    order = std::max(order, detail::min_gap_share - *std::min_element(g.begin(), g.end()));
     violation += detail::ordering_violation(gaps, 1.0);
   }
   s.margins[order_slot] = order;
   for (std::size_t i = 0; i < p.offsets_m.size(); ++i)
     if (p.offsets_m[i] > bounds_.upper[i] || p.offsets_m[i] < bounds_.lower[i]) violation += 1.0;
 
-  std::vector<Knot> knots{{0.0, 0.0}};
-  for (std::size_t i = 0; i < knot_x_.size(); ++i) knots.push_back({knot_x_[i], p.offsets_m[i]});
-  knots.push_back({knot_x_.back() + p.exit_length_m, 0.0});
+  const std::vector<Knot> knots = this->knots(p);
   const double half_tan_limit = std::tan(0.5 * vehicle.max_heading_rad);
   const double wheelbase = vehicle.max_steer_rate_rad_s ? vehicle.wheelbase_m : 0.0;
   const double steer_limit = vehicle.max_steer_rate_rad_s ? *vehicle.max_steer_rate_rad_s / vehicle.speed_mps : 0.0;
@@ -261,9 +263,8 @@ Score ChainFitness::score(const std::vector<double>& genes) const {
       const Local l = seg.local(static_cast<double>(j) / grid_intervals, wheelbase);
       k[j] = l.k, t[j] = l.half_tan, st[j] = l.steer;
       min_speed2 = std::min(min_speed2, l.speed2), max_speed2 = std::max(max_speed2, l.speed2);
-      const Vec2 at = seg.point(static_cast<double>(j) / grid_intervals);
       for (std::size_t r = 0; r < room2.size(); ++r) {
-        const Vec2 d = at - problem_.risks[r].position;
+        const Vec2 d = l.at - problem_.risks[r].position;
         room2[r] = std::min(room2[r], d.x * d.x + d.y * d.y);
       }
     }

@@ -49,6 +49,8 @@ class ChainFitness {
   std::vector<double> to_genes(const ChainParams& params) const;
 
  private:
+  std::vector<Knot> knots(const ChainParams& params) const;  // chain()'s knots; throws as chain()
+
   PlanningProblem problem_;
   double k_max_;
   std::vector<double> knot_x_;
