@@ -64,7 +64,7 @@ class Result {
     const AvoidancePath path = path_of(scenario_.problem, params_);
     std::vector<ScenarioWaypoint> points;
     if (options.frame == WaypointFrame::scenario) {
-      points = scenario_waypoints(scenario_, path, options);
+      points = scenario_waypoints(scenario_, output_samples(path, options));
     } else {
       const double speed = scenario_.problem.vehicle.speed_mps;
       require_greater("spacing_m", spacing_m, 0.0);

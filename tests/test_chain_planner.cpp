@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <tuple>
+#include <vector>
 
 #include "riskpath/io/scenario.hpp"
 #include "riskpath/plan/chain_planner.hpp"
@@ -35,6 +37,20 @@ void expect_within_limits(const ChainPlanResult& r, const PlanningProblem& probl
   EXPECT_DOUBLE_EQ(chain.segments().back().point(1.0).y, 0.0);  // back on the global path
 }
 
+/// Plans seeds 1..`seeds`, each planned and re-checked densely; their risks.
+std::vector<double> plan_every_seed(const PlanningProblem& problem, std::uint64_t seeds) {
+  std::vector<double> risks;
+  for (std::uint64_t seed = 1; seed <= seeds; ++seed) {
+    OptimizerSettings s;
+    s.iga.seed = seed;
+    const ChainPlanResult r = plan_chain(problem, s);
+    EXPECT_EQ(r.status, PlanStatus::planned) << "seed " << seed << ": " << (r.reasons.empty() ? "" : r.reasons[0]);
+    if (r.status == PlanStatus::planned) expect_within_limits(r, problem);
+    risks.push_back(r.evaluation.metrics.risk);
+  }
+  return risks;
+}
+
 TEST(ChainPlannerTest, TwoRisksOnOppositeSidesPlanOnEverySeed) {
   const PlanningProblem problem = two_risks_on_opposite_sides();
   for (std::uint64_t seed = 1; seed <= 5; ++seed) {
@@ -53,13 +69,25 @@ TEST(ChainPlannerTest, FiveRisksOnAlternatingSidesPlanOnEverySeed) {
   PlanningProblem problem = two_risks_on_opposite_sides();
   problem.risks.clear();
   for (int i = 0; i < 5; ++i) problem.risks.push_back({{10.0 + 8 * i, i % 2 ? -1.5 : 1.5}, 1.0 + 0.3 * i, 0.05});
-  for (std::uint64_t seed = 1; seed <= 5; ++seed) {
-    OptimizerSettings s;
-    s.iga.seed = seed;
-    const ChainPlanResult r = plan_chain(problem, s);
-    ASSERT_EQ(r.status, PlanStatus::planned) << "seed " << seed << ": " << (r.reasons.empty() ? "" : r.reasons[0]);
-    expect_within_limits(r, problem);
+  plan_every_seed(problem, 5);
+}
+
+// Regression: with random starts only, the seeds of the example minefield (six risks of two
+// classes) ended 9 of 10 planned, their risks 17% apart (266.3 to 311.7): in 21 genes the samples
+// seldom hit the pattern of sides that is best. The patterned starts hold every seed within 0.1%.
+TEST(ChainPlannerTest, TheMinefieldPlansOnEverySeedWithinATenthOfAPercent) {
+  PlanningProblem problem = two_risks_on_opposite_sides();
+  problem.vehicle = Vehicle{};  // the README's vehicle, as examples/minefield.yaml
+  const RiskPoint mine{{0, 0}, 1.0, 0.1}, shell{{0, 0}, 3.0, 0.04, 4.0};
+  problem.risks.clear();
+  for (auto [x, y, kind] : {std::tuple{10.0, 4.0, mine}, {16.0, -3.5, mine}, {24.0, 6.0, shell}, {31.0, -4.0, mine},
+                            {38.0, 0.0, shell}, {46.0, 3.5, mine}}) {
+    kind.position = {x, y};
+    problem.risks.push_back(kind);
   }
+  const std::vector<double> risks = plan_every_seed(problem, 3);
+  const auto [least, most] = std::minmax_element(risks.begin(), risks.end());
+  EXPECT_LE(*most, *least * 1.001);
 }
 
 TEST(ChainPlannerTest, SameSeedSameResult) {

@@ -745,4 +745,79 @@ TEST_F(CliTest, ContradictoryDmsIsRefused) {
   expect_one_line_error(run_cli("plan " + quoted(file)), "both a sign and a hemisphere letter");
 }
 
+// Issue #16: several risks are planned by the chain planner, and every output follows.
+TEST_F(CliTest, PlansPastTwoRisksAndWritesEveryOutput) {
+  const fs::path out = dir_ / "two.json", csv = dir_ / "two.csv";
+  const CliRun run = run_cli(fmt::format("plan {} -q --out {} --csv {} --spacing 0.02", source("examples/two-risks.yaml"),
+                                         quoted(out), quoted(csv)));
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const json j = json::parse(read_text(out));
+  EXPECT_EQ(j.at("status"), "ok");
+  EXPECT_FALSE(j.contains("risk"));
+  ASSERT_EQ(j.at("risks").size(), 2u);
+  EXPECT_EQ(j["risks"][0].at("radius_m").get<double>(), 3.5);  // the fire class's
+  EXPECT_EQ(j["risks"][1].at("radius_m").get<double>(), 2.7);  // the vehicle's
+  EXPECT_EQ(j.at("risk_distance"), "edge");
+  ASSERT_EQ(j.at("chain").at("knots").size(), 4u);  // start, one per risk, the end
+  ASSERT_EQ(j.at("control_points").size(), 3u);
+  for (const json& segment : j["control_points"]) EXPECT_EQ(segment.size(), 6u);
+  EXPECT_EQ(j.at("params").at("offsets_m").size(), 2u);
+  EXPECT_EQ(j["params"].at("shapes").size(), 3u);
+  EXPECT_EQ(j.at("metrics").at("feasible"), true);
+  // Dense re-check of the waypoints (every 2 cm): clear of each keep-out circle, within k_max and
+  // the heading limit, and back on the global path at the end.
+  const double k_max = j.at("limits").at("max_curvature").get<double>();
+  const double heading_deg = j["limits"].at("max_heading_deg").get<double>();
+  const json& w = j.at("waypoints");
+  ASSERT_GT(w.size(), 1000u);
+  for (const json& p : w) {
+    const double x = p.at("x").get<double>(), y = p.at("y").get<double>();
+    for (const json& r : j["risks"]) {
+      const double d = std::hypot(x - r["position"][0].get<double>(), y - r["position"][1].get<double>());
+      EXPECT_GT(d, r["radius_m"].get<double>() - 1e-9) << x;
+    }
+    EXPECT_LE(std::abs(p.at("curvature").get<double>()), k_max * (1 + 1e-9)) << x;
+    EXPECT_LE(std::abs(p.at("heading_deg").get<double>()), heading_deg + 1e-9) << x;
+  }
+  EXPECT_NEAR(w.back().at("y").get<double>(), 0.0, 1e-9);
+  EXPECT_EQ(lines_of(read_text(csv)).size(), w.size() + 1);  // the header and one row per waypoint
+  // The chain's genes on --params give back the same report.
+  std::string genes;
+  for (const json& h : j["params"]["offsets_m"]) genes += fmt::format("{},", h.get<double>());
+  for (const json& shape : j["params"]["shapes"])
+    for (const char* p : {"p1", "p2", "p3", "p4"}) genes += fmt::format("{},", shape.at(p).get<double>());
+  genes += fmt::format("{}", j["params"].at("exit_length_m").get<double>());
+  const CliRun again = run_cli(fmt::format("evaluate {} -q --params {}", source("examples/two-risks.yaml"), genes));
+  ASSERT_EQ(again.exit_code, 0) << again.err;
+  EXPECT_NEAR(again.out_json().at("metrics").at("risk").get<double>(), j["metrics"]["risk"].get<double>(), 1e-9);
+}
+
+TEST_F(CliTest, ChainParamsOfTheWrongCountNameWhatTheyAre) {
+  expect_one_line_error(run_cli(fmt::format("evaluate {} --params 1,2,3,4,5", source("examples/two-risks.yaml"))),
+                        "needs 15 comma-separated numbers (the 2 knots' offsets, each of the 3 segments' p1..p4, the exit length)");
+}
+
+TEST_F(CliTest, TheGaPlansPastOneRiskOnly) {
+  expect_one_line_error(run_cli(fmt::format("plan {} --algorithm iga", source("examples/two-risks.yaml"))),
+                        "the paper's GA plans past one risk");
+}
+
+TEST_F(CliTest, NoPathPastSeveralRisksCarriesTheClosestAndExitsTwo) {
+  // The two risks of the example in a corridor of 1 m each side: no path clears both circles.
+  const fs::path scenario = dir_ / "blocked.yaml";
+  write_text(scenario, read_text(fs::path(RISKPATH_SOURCE_DIR) / "examples/two-risks.yaml") +
+                           "corridor: {left_m: 1, right_m: 1}\n");
+  const CliRun run = run_cli(fmt::format("plan {} -q", quoted(scenario)));
+  EXPECT_EQ(run.exit_code, 2) << run.err;
+  const json j = run.out_json();
+  EXPECT_EQ(j.at("status"), "infeasible");
+  EXPECT_EQ(j.at("closest").at("params").at("offsets_m").size(), 2u);
+  EXPECT_EQ(j["closest"].at("metrics").at("feasible"), false);
+  EXPECT_FALSE(j.contains("waypoints"));
+  ASSERT_EQ(run.err_lines().size(), 1u) << run.err;
+  EXPECT_NE(run.err.find("min distance to risks[0] "), std::string::npos) << run.err;
+  EXPECT_NE(run.err.find("its keep-out radius 3.5 m"), std::string::npos) << run.err;
+  EXPECT_EQ(j["closest"]["metrics"].at("violations")[0].at("risk"), 0);
+}
+
 }  // namespace

@@ -166,6 +166,37 @@ TEST_F(PlotTest, PlanPlotWritesTheJsonToStdoutAndTheFigure) {
   EXPECT_EQ(files_in(dir_), std::vector<std::string>{"plan.png"});
 }
 
+// The figure read the GA's population from every result, and the default planner's result has none:
+// `plan --plot` failed for every scenario that did not choose the GA.
+TEST_F(PlotTest, PlotsAPlanOfTheDefaultPlanner) {
+  const CliRun run = run_cli(fmt::format("plan {} -q --algorithm fast --out {} --plot {}",
+                                         source("examples/paper-scenario-1.yaml"), quoted(dir_ / "plan.json"),
+                                         quoted(dir_ / "plan.png")));
+  EXPECT_EQ(run.exit_code, 0) << run.err;
+  expect_figure(dir_ / "plan.png");
+}
+
+// Issue #16: every risk and its keep-out circle, the chain's control polygons (the legend of the
+// plan view, as plot_result.py --report gives it).
+TEST_F(PlotTest, PlotsAPlanPastSeveralRisks) {
+  for (const char* example : {"examples/two-risks.yaml", "examples/minefield.yaml"}) {
+    const fs::path json_file = dir_ / "plan.json";
+    ASSERT_EQ(run_cli(fmt::format("plan {} -q --out {}", source(example), quoted(json_file))).exit_code, 0) << example;
+    const std::string command = fmt::format("/usr/bin/python3 {} {} -o {} --report {} 2>{}", source("tools/plot_result.py"),
+                                            quoted(json_file), quoted(dir_ / "plan.png"), quoted(dir_ / "layout.json"),
+                                            quoted(dir_ / "err"));
+    ASSERT_EQ(std::system(command.c_str()), 0) << read_text(dir_ / "err");
+    expect_figure(dir_ / "plan.png");
+    std::vector<std::string> labels;
+    const json layout = json::parse(read_text(dir_ / "layout.json"));
+    for (const json& ax : layout.at("axes"))
+      if (!ax.at("legend").is_null())
+        for (const json& e : ax["legend"].at("entries")) labels.push_back(e.at("label"));
+    for (const char* label : {"risk points", "keep-out circles", "avoidance path", "control polygons, one per segment"})
+      EXPECT_NE(std::find(labels.begin(), labels.end(), label), labels.end()) << example << ": " << label;
+  }
+}
+
 TEST_F(PlotTest, InfeasiblePlanStillPlotsAndExitsTwo) {
   const CliRun run = run_cli(fmt::format("plan {} -q --out {} --plot {}", source("tests/data/cli-narrow-corridor.yaml"),
                                       quoted(dir_ / "plan.json"), quoted(dir_ / "plan.png")));

@@ -47,6 +47,12 @@ AvoidancePath path_of(const Scenario& scenario, const AvoidanceParams& params) {
   return AvoidancePath(Fitness(scenario.problem).anchor(), params);
 }
 
+/// The risk of `path` in the scenario's field.
+double risk_of(const Scenario& scenario, const AvoidancePath& path) {
+  const PlanningProblem& p = scenario.problem;
+  return RiskField(single_risk(p), p.vehicle.radius_m, p.risk_distance).path_risk(path);
+}
+
 /// A planned result for the published points, with one generation before and one after feasibility.
 PlanResult planned_result(const Scenario& scenario) {
   PlanResult result;
@@ -190,7 +196,7 @@ TEST(ResultIoTest, CsvHasHeaderAndOneRowPerWaypoint) {
   const OutputOptions options{0.25};
   for (const Scenario& scenario : {scenario_1(), geodetic_scenario_1()}) {
     const bool geodetic = scenario.frame == Frame::geodetic;
-    const std::string csv = waypoints_csv(scenario, path_of(scenario, published_1), options);
+    const std::string csv = waypoints_csv(scenario, output_samples(path_of(scenario, published_1), options), options.frame);
     std::istringstream lines(csv);
     std::string header;
     std::getline(lines, header);
@@ -225,7 +231,7 @@ TEST(ResultIoTest, GeodeticJsonCarriesLonLat) {
 TEST(ResultIoTest, GeoJsonIsAFeatureCollectionInLonLat) {
   const Scenario scenario = geodetic_scenario_1();
   const AvoidancePath path = path_of(scenario, published_1);
-  const json g = path_geojson(scenario, path, {});
+  const json g = path_geojson(scenario, output_samples(path, {}), risk_of(scenario, path));
   testing::expect_valid_geojson(g);
 
   const json& avoidance = g.at("features")[0];
@@ -254,7 +260,8 @@ TEST(ResultIoTest, GeoJsonHasSixDecimalsAndIsCutAtTheAntimeridian) {
   Scenario scenario = scenario_1();
   scenario.frame = Frame::geodetic;
   scenario.geo.emplace(GeoPoint{179.99995, -16.5}, 90.0);  // Fiji, heading east across 180°
-  const json g = path_geojson(scenario, path_of(scenario, published_1), {});
+  const AvoidancePath path = path_of(scenario, published_1);
+  const json g = path_geojson(scenario, output_samples(path, {}), risk_of(scenario, path));
   testing::expect_valid_geojson(g);
   for (const json& feature : g.at("features")) expect_six_decimals(feature.at("geometry").at("coordinates"));
   for (int i : {0, 1}) {  // the avoidance path and the global path
@@ -269,20 +276,20 @@ TEST(ResultIoTest, GeoJsonHasSixDecimalsAndIsCutAtTheAntimeridian) {
     for (const json& p : parts[1]) EXPECT_LT(p[0].get<double>(), -179.9);
   }
   // Away from the antimeridian the lines stay LineStrings.
-  EXPECT_EQ(path_geojson(geodetic_scenario_1(), path_of(geodetic_scenario_1(), published_1), {})
+  EXPECT_EQ(path_geojson(geodetic_scenario_1(), output_samples(path_of(geodetic_scenario_1(), published_1), {}), 0.0)
                 .at("features")[0].at("geometry").at("type"),
             "LineString");
 }
 
 TEST(ResultIoTest, GeoJsonNeedsAGeodeticScenario) {
   const Scenario scenario = scenario_1();
-  EXPECT_THROW(path_geojson(scenario, path_of(scenario, published_1), {}), Error);
+  EXPECT_THROW(path_geojson(scenario, output_samples(path_of(scenario, published_1), {}), 0.0), Error);
 }
 
 TEST(ResultIoTest, SpacingMustBePositive) {
   const Scenario scenario = scenario_1();
   EXPECT_THROW(evaluation_to_json(scenario, published_1, OutputOptions{0.0}), Error);
-  EXPECT_THROW(waypoints_csv(scenario, path_of(scenario, published_1), OutputOptions{-1.0}), Error);
+  EXPECT_THROW(output_samples(path_of(scenario, published_1), OutputOptions{-1.0}), Error);
 }
 
 TEST(ResultIoTest, WriteFileAtomicReplacesTheFileWhole) {

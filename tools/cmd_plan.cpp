@@ -97,9 +97,9 @@ Run load(const CommonArgs& args) {
 /// Largest |x1..x4, h| `evaluate` takes, m: the scenario's coordinates are capped alike (model/problem.hpp).
 constexpr double max_params_m = 1e6;
 
-/// Parses "x1,x2,x3,x4,h": exactly five finite numbers within +-max_params_m.
-AvoidanceParams parse_params(const std::string& text) {
-  static constexpr std::array<const char*, 5> names = {"x1", "x2", "x3", "x4", "h"};
+/// Parses --params: comma-separated finite numbers within +-max_params_m, exactly as many as
+/// `names` has (`what` says what they are where the count is wrong).
+std::vector<double> parse_numbers(const std::string& text, const std::vector<std::string>& names, const std::string& what) {
   std::vector<std::string> parts;
   for (std::size_t begin = 0;;) {
     const std::size_t comma = text.find(',', begin);
@@ -108,10 +108,10 @@ AvoidanceParams parse_params(const std::string& text) {
     begin = comma + 1;
   }
   if (parts.size() != names.size()) {
-    throw Error(fmt::format("--params = \"{}\": needs 5 comma-separated numbers x1,x2,x3,x4,h, got {}", echo(text),
+    throw Error(fmt::format("--params = \"{}\": needs {} comma-separated numbers {}, got {}", echo(text), names.size(), what,
                             parts.size()));
   }
-  std::array<double, 5> values{};
+  std::vector<double> values(parts.size());
   for (std::size_t i = 0; i < parts.size(); ++i) {
     const std::string& part = parts[i];
     const char* first = part.data();
@@ -128,7 +128,28 @@ AvoidanceParams parse_params(const std::string& text) {
                         fmt::format("must be within +-{:.0e} m (the extent of the path frame)", max_params_m));
     }
   }
-  return {values[0], values[1], values[2], values[3], values[4]};
+  return values;
+}
+
+/// Parses "x1,x2,x3,x4,h": the paper's curve.
+AvoidanceParams parse_params(const std::string& text) {
+  const std::vector<double> v = parse_numbers(text, {"x1", "x2", "x3", "x4", "h"}, "x1,x2,x3,x4,h");
+  return {v[0], v[1], v[2], v[3], v[4]};
+}
+
+/// Parses a chain's genes (ChainFitness::to_genes): each inner knot's offset, then each segment's
+/// shares p1..p4, then the exit length.
+ChainParams parse_chain_params(const std::string& text, const ChainFitness& fitness) {
+  const std::size_t knots = fitness.knot_x_m().size();
+  std::vector<std::string> names;
+  for (std::size_t i = 0; i < knots; ++i) names.push_back(fmt::format("offsets_m[{}]", i));
+  for (std::size_t i = 0; i <= knots; ++i)
+    for (const char* p : {"p1", "p2", "p3", "p4"}) names.push_back(fmt::format("shapes[{}].{}", i, p));
+  names.push_back("exit_length_m");
+  const std::vector<double> genes =
+      parse_numbers(text, names, fmt::format("(the {} knots' offsets, each of the {} segments' p1..p4, the exit length)",
+                                             knots, knots + 1));
+  return fitness.to_params(genes);
 }
 
 constexpr double deg_per_rad = 180.0 / std::numbers::pi;
@@ -154,17 +175,18 @@ void claim_outputs(Outputs& outputs, const CommonArgs& args) {
   outputs.claim("--plot", args.plot, OutputKind::figure);
 }
 
-/// Stages the result JSON, the figure (--plot, titled with the scenario's name) and, for the
-/// curve `params`, the CSV and GeoJSON; without a curve (infeasible) those two are dropped.
-void stage_outputs(Outputs& outputs, const Run& run, const json& result, const std::optional<AvoidanceParams>& params) {
+/// Stages the result JSON, the figure (--plot, titled with the scenario's name) and, for a path's
+/// `samples` (output_samples) and its `risk`, the CSV, GeoJSON and ROS path; without a path
+/// (infeasible) those are dropped.
+void stage_outputs(Outputs& outputs, const Run& run, const json& result, const std::vector<PathSample>* samples,
+                   double risk) {
   const std::string json_text = result.dump(2) + "\n";
   outputs.stage("--out", json_text);
-  if (params) {
-    const AvoidancePath path = path_of(run.scenario.problem, *params);
-    if (outputs.has("--csv")) outputs.stage("--csv", waypoints_csv(run.scenario, path, run.options));
-    if (outputs.has("--geojson")) outputs.stage("--geojson", path_geojson(run.scenario, path, run.options).dump(2) + "\n");
+  if (samples) {
+    if (outputs.has("--csv")) outputs.stage("--csv", waypoints_csv(run.scenario, *samples, run.options.frame));
+    if (outputs.has("--geojson")) outputs.stage("--geojson", path_geojson(run.scenario, *samples, risk).dump(2) + "\n");
     if (outputs.has("--ros-path"))
-      outputs.stage("--ros-path", ros_path_json(run.scenario, path, run.options, run.ros_frame_id).dump(2) + "\n");
+      outputs.stage("--ros-path", ros_path_json(run.scenario, *samples, run.ros_frame_id).dump(2) + "\n");
   } else {
     for (const char* option : {"--csv", "--geojson", "--ros-path"})
       if (outputs.has(option)) outputs.drop(option);
@@ -194,35 +216,70 @@ std::string describe(const OptimizerSettings& s) {
   return text + fmt::format(", seed {}", s.iga.seed);
 }
 
+/// A plan of either planner, as the CLI reports it.
+struct Outcome {
+  json result;                  ///< the result JSON
+  bool planned = false;
+  std::vector<std::string> reasons;  ///< the broken limits of the closest candidate, where not planned
+  std::string argument;         ///< the proof that no path exists, where there is one
+  std::vector<PathSample> samples;  ///< the path every --spacing, where planned
+  PathMetrics metrics;
+  std::int64_t evaluations = 0;
+  double runtime_ms = 0.0;
+  bool converged = true;
+};
+
+/// Plans the scenario: the paper's two quintics past one risk (plan), a chain past several (plan_chain).
+Outcome plan_scenario(const Scenario& scenario, const OutputOptions& options) {
+  Outcome o;
+  if (scenario.problem.risks.size() == 1) {
+    const PlanResult r = plan(scenario.problem, scenario.optimizer);
+    o.result = plan_to_json(scenario, r, options);
+    o.planned = r.status == PlanStatus::planned;
+    if (o.planned) o.samples = output_samples(path_of(scenario.problem, r.params), options);
+    o.reasons = r.reasons, o.argument = r.argument, o.metrics = r.evaluation.metrics;
+    o.evaluations = r.optimizer.evaluations, o.runtime_ms = r.runtime_ms, o.converged = r.converged;
+    return o;
+  }
+  const ChainPlanResult r = plan_chain(scenario.problem, scenario.optimizer);
+  o.result = chain_plan_to_json(scenario, r, options);
+  o.planned = r.status == PlanStatus::planned;
+  if (o.planned) o.samples = output_samples(ChainFitness(scenario.problem).chain(r.params), options);
+  o.reasons = r.reasons, o.metrics = r.evaluation.metrics;
+  o.evaluations = r.optimizer.evaluations, o.runtime_ms = r.runtime_ms, o.converged = r.optimizer.converged;
+  return o;
+}
+
 int run_plan(const CommonArgs& args, const PlanOverrides& overrides) {
   Outputs outputs({args.scenario}, args.quiet);
   claim_outputs(outputs, args);
   Run run = load(args);
   OptimizerSettings& settings = run.scenario.optimizer;
   overrides.apply(settings);
-  log(args, fmt::format("{}: planning with {}", run.name, describe(settings)));
+  if (run.scenario.problem.risks.size() > 1 && settings.algorithm != Algorithm::fast)
+    throw Error(fmt::format("optimizer.algorithm = {}: the paper's GA plans past one risk; {} risks are planned by fast",
+                            to_string(settings.algorithm), run.scenario.problem.risks.size()));
+  log(args, fmt::format("{}: planning with {}{}", run.name, describe(settings),
+                        run.scenario.problem.risks.size() > 1 ? fmt::format(", past {} risks", run.scenario.problem.risks.size()) : ""));
 
-  const PlanResult result = plan(run.scenario.problem, settings);
-  const json result_json = plan_to_json(run.scenario, result, run.options);
-  if (result.status != PlanStatus::planned) {
-    stage_outputs(outputs, run, result_json, std::nullopt);
+  const Outcome o = plan_scenario(run.scenario, run.options);
+  if (!o.planned) {
+    stage_outputs(outputs, run, o.result, nullptr, 0.0);
     outputs.commit();
     std::string skipped;
     if (!args.csv.empty()) skipped += " --csv";
     if (!args.geojson.empty()) skipped += " --geojson";
     if (!args.ros_path.empty()) skipped += " --ros-path";
     std::cerr << fmt::format("riskpath: no feasible path{}; the closest candidate found misses by: {}{}\n",
-                             result.argument.empty() ? "" : fmt::format(" ({})", result.argument),
-                             fmt::join(result.reasons, "; "),
+                             o.argument.empty() ? "" : fmt::format(" ({})", o.argument), fmt::join(o.reasons, "; "),
                              skipped.empty() ? "" : fmt::format(" (not written, an earlier file there removed:{})", skipped));
     return exit_infeasible;
   }
-  stage_outputs(outputs, run, result_json, result.params);
+  stage_outputs(outputs, run, o.result, &o.samples, o.metrics.risk);
   outputs.commit();
   log(args, fmt::format("{}: planned, {}, {} evaluations, {:.1f} ms{}", run.name,
-                        metrics_summary(run.scenario.problem, result.evaluation.metrics),
-                        result.optimizer.evaluations, result.runtime_ms,
-                        result.converged ? "" : " (time budget reached before convergence)"));
+                        metrics_summary(run.scenario.problem, o.metrics), o.evaluations, o.runtime_ms,
+                        o.converged ? "" : " (time budget reached before convergence)"));
   return exit_ok;
 }
 
@@ -307,15 +364,13 @@ int run_batch(const CommonArgs& args, const PlanOverrides& overrides, const std:
     try {
       Scenario scenario = load_scenario(files[i]);
       overrides.apply(scenario.optimizer);
-      const PlanResult result = plan(scenario.problem, scenario.optimizer);
-      const json j = plan_to_json(scenario, result, frame_options(args));
-      write_file_atomic(results[i], j.dump(2) + "\n");
-      codes[i] = result.status == PlanStatus::planned ? exit_ok : exit_infeasible;
-      lines[i] = result.status == PlanStatus::planned
-                     ? fmt::format("{}: planned, risk {:.4f}, {:.2f} ms", name, result.evaluation.metrics.risk, result.runtime_ms)
-                     : fmt::format("{}: no feasible path{}: {}", name,
-                                   result.argument.empty() ? "" : " (proven; its argument is in the result)",
-                                   fmt::join(result.reasons, "; "));
+      const Outcome o = plan_scenario(scenario, frame_options(args));
+      write_file_atomic(results[i], o.result.dump(2) + "\n");
+      codes[i] = o.planned ? exit_ok : exit_infeasible;
+      lines[i] = o.planned ? fmt::format("{}: planned, risk {:.4f}, {:.2f} ms", name, o.metrics.risk, o.runtime_ms)
+                           : fmt::format("{}: no feasible path{}: {}", name,
+                                         o.argument.empty() ? "" : " (proven; its argument is in the result)",
+                                         fmt::join(o.reasons, "; "));
     } catch (const std::exception& e) {
       codes[i] = exit_error;
       lines[i] = one_line(fmt::format("{}: error: {}", name, e.what()));
@@ -338,9 +393,22 @@ int run_evaluate(const CommonArgs& args, const std::string& params_text) {
   Outputs outputs({args.scenario}, args.quiet);
   claim_outputs(outputs, args);
   Run run = load(args);
-  const AvoidanceParams params = parse_params(params_text);
-  const Evaluation evaluation = Fitness(run.scenario.problem).evaluate(params);
-  stage_outputs(outputs, run, evaluation_to_json(run.scenario, params, evaluation, run.options), params);
+  const PlanningProblem& problem = run.scenario.problem;
+  Evaluation evaluation;
+  if (problem.risks.size() == 1) {
+    const AvoidanceParams params = parse_params(params_text);
+    evaluation = Fitness(problem).evaluate(params);
+    const std::vector<PathSample> samples = output_samples(path_of(problem, params), run.options);
+    stage_outputs(outputs, run, evaluation_to_json(run.scenario, params, evaluation, run.options), &samples,
+                  evaluation.metrics.risk);
+  } else {
+    const ChainFitness fitness(problem);
+    const ChainParams params = parse_chain_params(params_text, fitness);
+    evaluation = fitness.evaluate(params);
+    const std::vector<PathSample> samples = output_samples(fitness.chain(params), run.options);
+    stage_outputs(outputs, run, chain_evaluation_to_json(run.scenario, params, evaluation, run.options), &samples,
+                  evaluation.metrics.risk);
+  }
   outputs.commit();
 
   std::string verdict = "feasible";
@@ -349,7 +417,7 @@ int run_evaluate(const CommonArgs& args, const std::string& params_text) {
     for (const Violation& v : evaluation.violations) broken.push_back(v.describe());
     verdict = fmt::format("infeasible ({})", fmt::join(broken, "; "));
   }
-  log(args, fmt::format("{}: evaluated, {}, {}", run.name, verdict, metrics_summary(run.scenario.problem, evaluation.metrics)));
+  log(args, fmt::format("{}: evaluated, {}, {}", run.name, verdict, metrics_summary(problem, evaluation.metrics)));
   return exit_ok;
 }
 
@@ -406,7 +474,10 @@ Command add_evaluate(CLI::App& app) {
   auto params = std::make_shared<std::string>();
   CLI::App* command = app.add_subcommand("evaluate", "Report on one given curve, feasible or not");
   add_common_options(*command, *args);
-  command->add_option("--params", *params, "The curve's free variables x1,x2,x3,x4,h (m, path frame)")->required();
+  command->add_option("--params", *params,
+                      "The curve's free variables x1,x2,x3,x4,h (m, path frame); past several risks, the chain's: "
+                      "each knot's offset, each segment's p1..p4, the exit length")
+      ->required();
   return {command, [args, params] { return run_evaluate(*args, *params); }};
 }
 

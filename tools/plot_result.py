@@ -118,30 +118,62 @@ def load_json(file):
 
 
 @dataclass(frozen=True)
-class Field:
-    """The risk point, its potential field P = peak exp(-decay K) and the vehicle's limits."""
+class Risk:
+    """One risk point (path frame) and its keep-out radius."""
 
-    x: float  # path frame, m
+    x: float  # m
     y: float
     peak: float
     decay: float  # 1/m
-    edge: bool  # K = centre distance - R_V (edge) or the centre distance (center)
-    radius: float  # R_V, m
+    radius: float  # keep-out radius, m (R_V unless the risk has its own)
+
+
+@dataclass(frozen=True)
+class Field:
+    """The risk points, their summed potential field P = sum peak exp(-decay K), the vehicle's limits."""
+
+    risks: tuple  # Risk
+    edge: bool  # K = centre distance - keep-out radius (edge) or the centre distance (center)
+    radius: float  # the vehicle's R_V, m
     max_curvature: float  # 1/m
     max_heading_deg: float
 
-    def at_distance(self, distance, np):
-        k = distance - self.radius if self.edge else distance
-        return self.peak * np.exp(-self.decay * k)
+    def at(self, xx, yy, np):
+        total = 0.0
+        for r in self.risks:
+            distance = np.hypot(xx - r.x, yy - r.y)
+            total = total + r.peak * np.exp(-r.decay * (distance - r.radius if self.edge else distance))
+        return total
+
+    def room(self, x, y, np):
+        """Per point: the least distance to a risk's keep-out circle (<= 0 inside one), m."""
+        x, y = np.asarray(x, dtype=float), np.asarray(y, dtype=float)
+        return np.min([np.hypot(x - r.x, y - r.y) - r.radius for r in self.risks], axis=0)
 
 
 def read_field(r):
-    distance = r.get("risk.distance", "string")
+    """The `risk` of a one-risk result, or the `risks` (with `risk_distance`) of a chain's."""
+    radius = r.get("limits.radius_m")
+    several = r.get("risks", "list", optional=True)
+    if several is None:
+        distance = r.get("risk.distance", "string")
+        position = r.pair("risk.position")
+        risks = (Risk(position[0], position[1], r.get("risk.peak"), r.get("risk.decay"), radius),)
+        where = "risk.distance"
+    else:
+        if not several:
+            raise InputError(f"{r.source}: 'risks' is empty")
+        distance = r.get("risk_distance", "string")
+        risks = []
+        for i, entry in enumerate(several):
+            e = r.child(entry, f"risks[{i}]")
+            position = e.pair("position")
+            risks.append(Risk(position[0], position[1], e.get("peak"), e.get("decay"), e.get("radius_m")))
+        risks = tuple(risks)
+        where = "risk_distance"
     if distance not in ("edge", "center"):
-        raise InputError(f"{r.source}: 'risk.distance' must be \"edge\" or \"center\", got \"{distance}\"")
-    position = r.pair("risk.position")
-    return Field(position[0], position[1], r.get("risk.peak"), r.get("risk.decay"), distance == "edge",
-                 r.get("limits.radius_m"), r.get("limits.max_curvature"), r.get("limits.max_heading_deg"))
+        raise InputError(f"{r.source}: '{where}' must be \"edge\" or \"center\", got \"{distance}\"")
+    return Field(risks, distance == "edge", radius, r.get("limits.max_curvature"), r.get("limits.max_heading_deg"))
 
 
 @dataclass(frozen=True)
@@ -182,14 +214,15 @@ def read_view(r):
 
 @dataclass(frozen=True)
 class Path_:
-    """A sampled avoidance path (path frame) and its control points."""
+    """A sampled avoidance path (path frame) and its control polygons: the paper's one of 11
+    points, or one of 6 per segment of a chain."""
 
     s: list
     x: list
     y: list
     heading_deg: list
     curvature: list
-    control: list  # 11 [x, y]
+    control: list  # polygons, each a list of [x, y]
 
 
 def read_path(r):
@@ -206,10 +239,22 @@ def read_path(r):
         point = r.child(w, f"waypoints[{i}]")
         for key, values in columns.items():
             values.append(point.get(key))
-    control = r.points("control_points")
-    if len(control) != 11:
-        raise InputError(f"{r.source}: 'control_points' must hold 11 points, got {len(control)}")
+    if r.get("chain", "dict", optional=True) is None:
+        control = [r.points("control_points")]
+        if len(control[0]) != 11:
+            raise InputError(f"{r.source}: 'control_points' must hold 11 points, got {len(control[0])}")
+    else:
+        segments = r.get("control_points", "list")
+        control = [_polygon(r, segment, i) for i, segment in enumerate(segments)]
     return Path_(control=control, **columns)
+
+
+def _polygon(r, segment, i):
+    """Segment i's six control points of a chain."""
+    if not (isinstance(segment, list) and len(segment) == 6
+            and all(isinstance(p, list) and len(p) == 2 and all(_is_kind(c, "number") for c in p) for p in segment)):
+        raise InputError(f"{r.source}: 'control_points[{i}]' must be a segment's 6 [x, y] points")
+    return segment
 
 
 @dataclass(frozen=True)
@@ -239,8 +284,11 @@ def read_result(r, title):
         history = r.get("optimizer.history", "list")
         if not all(h is None or _is_kind(h, "number") for h in history):
             raise InputError(f"{r.source}: 'optimizer.history' must hold numbers or null")
-        optimizer = {"algorithm": r.get("optimizer.algorithm", "string"), "seed": r.get("optimizer.seed"),
-                     "population": r.get("optimizer.population"), "history": history}
+        algorithm = r.get("optimizer.algorithm", "string")
+        # the GA's result gives its population; the default planner's (fast) its samples and starts
+        sizes = (f"population {r.get('optimizer.population'):g}" if algorithm == "iga" else
+                 f"{r.get('optimizer.samples'):g} samples, {r.get('optimizer.starts'):g} starts")
+        optimizer = {"algorithm": algorithm, "seed": r.get("optimizer.seed"), "sizes": sizes, "history": history}
     reasons = r.get("reasons", "list", optional=True) or []
     return Result(title, status, field, view, path, metrics, [str(x) for x in reasons], optimizer)
 
@@ -289,34 +337,55 @@ def read_comparison(r, title):
 # -------------------------------------------------------------------------------------- drawing
 
 
-def plan_extent(points, field, pad):
-    """Bounding box (x0, x1, y0, y1) of view points and the risk's keep-out circle, padded."""
-    xs = [p[0] for p in points] + [field[0] - field[2], field[0] + field[2]]
-    ys = [p[1] for p in points] + [field[1] - field[2], field[1] + field[2]]
+def plan_extent(points, circles, pad):
+    """Bounding box (x0, x1, y0, y1) of view points and the risks' keep-out circles (x, y, r), padded."""
+    xs = [p[0] for p in points] + [c[0] + sign * c[2] for c in circles for sign in (-1, 1)]
+    ys = [p[1] for p in points] + [c[1] + sign * c[2] for c in circles for sign in (-1, 1)]
     return min(xs) - pad, max(xs) + pad, min(ys) - pad, max(ys) + pad
 
 
+def risk_circles(f, view, np):
+    """Each risk's keep-out circle in the view: (x, y, radius)."""
+    return [(*(float(v) for v in view.apply(r.x, r.y, np)), r.radius) for r in f.risks]
+
+
 def draw_field(ax, fig, f, view, extent, np):
-    """The risk field as a filled contour over (a generous margin around) the extent, with colorbar."""
-    cx, cy = view.apply(f.x, f.y, np)
+    """The summed risk field as a filled contour over (a generous margin around) the extent, with
+    colorbar; each risk point and its keep-out circle. Returns the risks' centres in the view."""
     w, h = extent[1] - extent[0], extent[3] - extent[2]
     size = max(w, h)
     gx = np.linspace(extent[0] - size, extent[1] + size, 400)
     gy = np.linspace(extent[2] - size, extent[3] + size, 400)
+    back = View(-view.angle, (0.0, 0.0), "", "", "")  # the view's rotation undone (shift first)
+
+    def field_at(vx, vy):
+        px, py = back.apply(vx - view.origin[0], vy - view.origin[1], np)
+        return f.at(px, py, np)
+
     xx, yy = np.meshgrid(gx, gy)
-    p = f.at_distance(np.hypot(xx - cx, yy - cy), np)
-    visible = f.at_distance(np.hypot(*np.meshgrid(np.linspace(extent[0], extent[1], 50) - cx,
-                                                   np.linspace(extent[2], extent[3], 50) - cy)), np)
+    p = field_at(xx, yy)
+    visible = field_at(*np.meshgrid(np.linspace(extent[0], extent[1], 50), np.linspace(extent[2], extent[3], 50)))
     levels = np.linspace(visible.min(), visible.max(), 13)
     filled = ax.contourf(xx, yy, p, levels=levels, cmap="YlOrRd", alpha=0.55, extend="both", zorder=0)
-    label = "risk P = A·exp(−α(d − R_V))" if f.edge else "risk P = A·exp(−α d)"
+    radius = "its keep-out radius" if len(f.risks) > 1 else "R_V"
+    label = f"risk P = Σ A·exp(−α(d − {radius}))" if f.edge else "risk P = Σ A·exp(−α d)"
+    if len(f.risks) == 1:
+        label = label.replace("Σ ", "")
     fig.colorbar(filled, ax=ax, label=f"{label}, d: distance to the risk (m)", format="%.3f", fraction=0.04,
                  aspect=25, pad=0.01)
-    ax.plot(cx, cy, marker="X", color="darkred", markersize=11, linestyle="none", zorder=7,
-            label=f"risk point (A {f.peak:g}, α {f.decay:g} 1/m)")
-    ax.add_patch(circle((cx, cy), f.radius, edgecolor="darkred", facecolor="none", linestyle=":", linewidth=1.2,
-                        label=f"keep-out: R_V {f.radius:g} m around the risk"))
-    return float(cx), float(cy)
+    centres = []
+    for i, (r, (cx, cy, _)) in enumerate(zip(f.risks, risk_circles(f, view, np))):
+        one = len(f.risks) == 1
+        ax.plot(cx, cy, marker="X", color="darkred", markersize=11, linestyle="none", zorder=7,
+                label=f"risk point (A {r.peak:g}, α {r.decay:g} 1/m)" if one else ("risk points" if i == 0 else None))
+        ax.add_patch(circle((cx, cy), r.radius, edgecolor="darkred", facecolor="none", linestyle=":", linewidth=1.2,
+                            label=f"keep-out: R_V {r.radius:g} m around the risk" if one
+                            else ("keep-out circles" if i == 0 else None)))
+        if not one:
+            ax.annotate(f"{i}: A {r.peak:g}, α {r.decay:g}, r {r.radius:g} m", (cx, cy), textcoords="offset points",
+                        xytext=(6, 6), fontsize=7, color="darkred")
+        centres.append((cx, cy))
+    return centres
 
 
 def circle(centre, radius, **style):
@@ -346,46 +415,62 @@ def finish_plan_axes(ax, view, extent, title, legend="best"):
 
 
 def broken_masks(path, f, np):
-    """Per waypoint: which limit it breaks (|k| > k_max, |heading| > limit, distance <= R_V)."""
+    """Per waypoint: which limit it breaks (|k| > k_max, |heading| > limit, inside a keep-out circle)."""
     k = np.abs(np.asarray(path.curvature))
     heading = np.abs(np.asarray(path.heading_deg))
-    d = np.hypot(np.asarray(path.x) - f.x, np.asarray(path.y) - f.y)
-    return {"curvature": k > f.max_curvature, "heading": heading > f.max_heading_deg, "distance": d <= f.radius}
+    return {"curvature": k > f.max_curvature, "heading": heading > f.max_heading_deg,
+            "distance": f.room(path.x, path.y, np) <= 0.0}
+
+
+def path_ends(result):
+    """The path frame's abscissae of the global path's stretch to draw: the path's, or the risks' span."""
+    path, f = result.path, result.field
+    if path:
+        return min(0.0, min(path.x)), max(path.x)
+    return 0.0, 2.0 * max(r.x for r in f.risks)
 
 
 def draw_result_plan(ax, fig, result, legend_below, np):
     f, view, path = result.field, result.view, result.path
-    x_end = path.control[10][0] if path else 2.0 * f.x
-    x_start = path.control[0][0] if path else 0.0
+    x_start, x_end = path_ends(result)
     points = list(zip(*view.apply([x_start, x_end], [0.0, 0.0], np)))
     if path:
-        points += list(zip(*view.apply([p[0] for p in path.control], [p[1] for p in path.control], np)))
-    extent = plan_extent(points, (*view.apply(f.x, f.y, np), f.radius), pad=0.1 * (x_end - x_start) + 1.0)
-    centre = draw_field(ax, fig, f, view, extent, np)
+        for polygon in path.control:
+            points += list(zip(*view.apply([p[0] for p in polygon], [p[1] for p in polygon], np)))
+    extent = plan_extent(points, risk_circles(f, view, np), pad=0.1 * (x_end - x_start) + 1.0)
+    centres = draw_field(ax, fig, f, view, extent, np)
     draw_global_path(ax, view, x_start, x_end, np)
     if path is None:
         ax.text(0.5, 0.5, "no feasible path\n" + "\n".join(result.reasons), transform=ax.transAxes, ha="center",
                 va="center", fontsize=12, color="darkred", bbox={"facecolor": "white", "alpha": 0.85})
     else:
-        draw_path(ax, path, f, view, centre, np)
+        draw_path(ax, path, f, view, centres, np)
     finish_plan_axes(ax, view, extent, "Plan view, to scale", "below" if legend_below else "best")
 
 
-def draw_path(ax, path, f, view, centre, np):
-    """Avoidance path, control polygon, vehicle circle at the closest approach, broken limits."""
+def draw_path(ax, path, f, view, centres, np):
+    """Avoidance path, control polygon(s), vehicle circle at the closest approach to the nearest
+    keep-out circle, broken limits."""
     px, py = view.apply(path.x, path.y, np)
     ax.plot(px, py, color=PATH_COLOR, linewidth=2.4, zorder=4, label="avoidance path")
-    cx, cy = view.apply([p[0] for p in path.control], [p[1] for p in path.control], np)
-    ax.plot(cx, cy, color="black", linewidth=0.8, linestyle="--", marker="o", markersize=4, zorder=3,
-            label="control polygon P0..P10")
-    for i, (x, y) in enumerate(zip(cx, cy)):
-        ax.annotate(f"P{i}", (x, y), textcoords="offset points", xytext=(3, 4), fontsize=7)
-    d = np.hypot(np.asarray(path.x) - f.x, np.asarray(path.y) - f.y)
-    i = int(np.argmin(d))
+    chain = len(path.control) > 1
+    for n, polygon in enumerate(path.control):
+        cx, cy = view.apply([p[0] for p in polygon], [p[1] for p in polygon], np)
+        label = "control polygon P0..P10" if not chain else ("control polygons, one per segment" if n == 0 else None)
+        ax.plot(cx, cy, color="black", linewidth=0.8, linestyle="--", marker="o", markersize=4 if not chain else 3,
+                zorder=3, label=label)
+        if not chain:
+            for i, (x, y) in enumerate(zip(cx, cy)):
+                ax.annotate(f"P{i}", (x, y), textcoords="offset points", xytext=(3, 4), fontsize=7)
+    rooms = [np.hypot(np.asarray(path.x) - r.x, np.asarray(path.y) - r.y) - r.radius for r in f.risks]
+    nearest = int(np.argmin([room.min() for room in rooms]))
+    i = int(np.argmin(rooms[nearest]))
+    d = rooms[nearest][i] + f.risks[nearest].radius
+    centre = centres[nearest]
     ax.add_patch(circle((px[i], py[i]), f.radius, edgecolor=PATH_COLOR, facecolor=PATH_COLOR, alpha=0.18,
                         linewidth=1.5, zorder=5, label=f"vehicle circle R_V at the closest approach"))
     ax.plot([px[i], centre[0]], [py[i], centre[1]], color=PATH_COLOR, linewidth=1.0, linestyle=":", zorder=5)
-    ax.annotate(f"{d[i]:.2f} m", ((px[i] + centre[0]) / 2, (py[i] + centre[1]) / 2), textcoords="offset points",
+    ax.annotate(f"{d:.2f} m", ((px[i] + centre[0]) / 2, (py[i] + centre[1]) / 2), textcoords="offset points",
                 xytext=(4, -10), fontsize=8, color=PATH_COLOR)
     for limit, mask in broken_masks(path, f, np).items():
         if mask.any():
@@ -430,9 +515,8 @@ def draw_history(ax, result, np):
         return
     history = np.array([np.nan if h is None else h for h in opt["history"]], dtype=float)
     generations = np.arange(len(history))
-    ax.set_title(f"Best risk per generation ({opt['algorithm']}, population {opt['population']:g}, "
-                 f"seed {opt['seed']:g})", fontsize=10)
-    ax.set_xlabel("generation (0 = initial)")
+    ax.set_title(f"Best risk per generation ({opt['algorithm']}, {opt['sizes']}, seed {opt['seed']:g})", fontsize=10)
+    ax.set_xlabel("generation (0 = initial)" if opt["algorithm"] == "iga" else "round (0 = the first starts)")
     ax.set_ylabel("best feasible risk")
     ax.grid(True, alpha=0.3)
     feasible = np.isfinite(history)
@@ -470,8 +554,7 @@ def wide(extent_points):
 def result_figure(plt, result, np):
     """Wide plan views take the top row; tall ones (e.g. heading north) the left column."""
     f, view, path = result.field, result.view, result.path
-    x_end = path.control[10][0] if path else 2.0 * f.x
-    ends = list(zip(*view.apply([0.0, x_end], [0.0, 0.0], np)))
+    ends = list(zip(*view.apply(list(path_ends(result)), [0.0, 0.0], np)))
     fig = plt.figure(figsize=FIGURE_SIZE_IN, dpi=DPI, layout="constrained")
     tall = not wide(ends)
     if not tall:
@@ -506,12 +589,12 @@ def comparison_figure(plt, comparison, np):
     grid = fig.add_gridspec(2, 2, width_ratios=[2.3, 1.0], height_ratios=[1.0, 1.15])
     plan, box, key = fig.add_subplot(grid[0, 0]), fig.add_subplot(grid[1, 0]), fig.add_subplot(grid[:, 1])
     styles = algorithm_styles(len(c.algorithms))
-    x_end = 2.0 * f.x
+    x_end = 2.0 * max(r.x for r in f.risks)
     points = list(zip(*view.apply([0.0, x_end], [0.0, 0.0], np)))
     for a in c.algorithms:
         if a.median_path:
             points += list(zip(*view.apply([p[0] for p in a.median_path], [p[1] for p in a.median_path], np)))
-    extent = plan_extent(points, (*view.apply(f.x, f.y, np), f.radius), pad=0.1 * x_end + 1.0)
+    extent = plan_extent(points, risk_circles(f, view, np), pad=0.1 * x_end + 1.0)
     draw_field(plan, fig, f, view, extent, np)
     draw_global_path(plan, view, 0.0, x_end, np)
     for a, (color, linestyle) in zip(c.algorithms, styles):

@@ -9,7 +9,6 @@
 #include <fmt/format.h>
 
 #include "riskpath/error.hpp"
-#include "riskpath/model/risk_field.hpp"
 #include "riskpath/model/vehicle.hpp"
 
 namespace riskpath {
@@ -31,14 +30,30 @@ const GeoFrame& require_geo(const Scenario& scenario) {
   return *scenario.geo;
 }
 
-json risk_json(const Scenario& scenario) {
-  const RiskPoint& risk = single_risk(scenario.problem);
-  json out = {{"position", xy(risk.position)},
-              {"peak", number_or_null(risk.peak)},
-              {"decay", number_or_null(risk.decay)},
-              {"distance", to_string(scenario.problem.risk_distance)}};
+json one_risk_json(const Scenario& scenario, const RiskPoint& risk) {
+  json out = {{"position", xy(risk.position)}, {"peak", number_or_null(risk.peak)}, {"decay", number_or_null(risk.decay)}};
   if (scenario.geo) out["position_geodetic"] = lon_lat(scenario.geo->from_path(risk.position));
   return out;
+}
+
+/// `risk` (the one risk and the distance convention), or `risks` where there are several (each
+/// with its keep-out radius) and `risk_distance`.
+void add_risks(json& out, const Scenario& scenario) {
+  const PlanningProblem& problem = scenario.problem;
+  if (problem.risks.size() == 1) {
+    json risk = one_risk_json(scenario, problem.risks.front());
+    risk["distance"] = to_string(problem.risk_distance);
+    out["risk"] = std::move(risk);
+    return;
+  }
+  json risks = json::array();
+  for (const RiskPoint& r : problem.risks) {
+    json risk = one_risk_json(scenario, r);
+    risk["radius_m"] = number_or_null(keep_out_m(r, problem.vehicle));
+    risks.push_back(std::move(risk));
+  }
+  out["risks"] = std::move(risks);
+  out["risk_distance"] = to_string(problem.risk_distance);
 }
 
 /// The keys every result has, path or not: status, frame, limits, risk.
@@ -52,8 +67,9 @@ json metrics_json(const Evaluation& evaluation) {
   const PathMetrics& m = evaluation.metrics;
   json violations = json::array();
   for (const Violation& v : evaluation.violations) {
-    violations.push_back(
-        {{"limit", v.limit}, {"value", number_or_null(v.value)}, {"bound", number_or_null(v.bound)}, {"message", v.describe()}});
+    json entry = {{"limit", v.limit}, {"value", number_or_null(v.value)}, {"bound", number_or_null(v.bound)}, {"message", v.describe()}};
+    if (v.risk >= 0) entry["risk"] = v.risk;
+    violations.push_back(std::move(entry));
   }
   return {{"risk", number_or_null(m.risk)},
           {"length_m", number_or_null(m.length_m)},
@@ -69,8 +85,10 @@ json metrics_json(const Evaluation& evaluation) {
 
 void check_spacing(const OutputOptions& options) { require_greater(options.spacing_field, options.spacing_m, 0.0); }
 
-/// The samples of `path` every options.spacing_m, at most max_output_waypoints of them.
-std::vector<PathSample> output_samples(const AvoidancePath& path, const OutputOptions& options) {
+/// The samples of `path` (AvoidancePath, KnotChain) every options.spacing_m, at most
+/// max_output_waypoints of them.
+template <class Path>
+std::vector<PathSample> samples_of(const Path& path, const OutputOptions& options) {
   check_spacing(options);
   const double length = path.length();
   if (!(length / options.spacing_m + 2.0 <= max_output_waypoints)) {
@@ -84,13 +102,19 @@ std::vector<PathSample> output_samples(const AvoidancePath& path, const OutputOp
 
 }  // namespace
 
-std::vector<ScenarioWaypoint> scenario_waypoints(const Scenario& scenario, const AvoidancePath& path,
-                                                 const OutputOptions& options) {
+std::vector<PathSample> output_samples(const AvoidancePath& path, const OutputOptions& options) {
+  return samples_of(path, options);
+}
+std::vector<PathSample> output_samples(const KnotChain& chain, const OutputOptions& options) {
+  return samples_of(chain, options);
+}
+
+std::vector<ScenarioWaypoint> scenario_waypoints(const Scenario& scenario, const std::vector<PathSample>& samples) {
   const double speed = scenario.problem.vehicle.speed_mps;
   // The path frame's +X in the scenario's: the global path's heading, or (geodetic) CCW from east.
   const double turn = scenario.geo ? (90.0 - scenario.geo->azimuth_deg()) / deg_per_rad : scenario.plane.heading_rad;
   std::vector<ScenarioWaypoint> out;
-  for (const PathSample& p : output_samples(path, options)) {
+  for (const PathSample& p : samples) {
     ScenarioWaypoint w;
     w.s = p.s, w.curvature = p.curvature, w.t_s = p.s / speed, w.speed_mps = speed;
     w.position = scenario.geo ? scenario.geo->east_north(p.position) : scenario.plane.from_path(p.position);
@@ -101,14 +125,13 @@ std::vector<ScenarioWaypoint> scenario_waypoints(const Scenario& scenario, const
   return out;
 }
 
-json ros_path_json(const Scenario& scenario, const AvoidancePath& path, const OutputOptions& options,
-                   const std::string& frame_id) {
+json ros_path_json(const Scenario& scenario, const std::vector<PathSample>& samples, const std::string& frame_id) {
   const auto stamp = [](double t_s) {  // nanosec in [0, 1e9), as builtin_interfaces/Time
     const std::int64_t ns = std::llround(t_s * 1e9);
     return json{{"sec", ns / 1'000'000'000}, {"nanosec", ns % 1'000'000'000}};
   };
   json poses = json::array();
-  for (const ScenarioWaypoint& w : scenario_waypoints(scenario, path, options)) {
+  for (const ScenarioWaypoint& w : scenario_waypoints(scenario, samples)) {
     poses.push_back({{"header", {{"frame_id", frame_id}, {"stamp", stamp(w.t_s)}}},
                      {"pose",
                       {{"position", {{"x", w.position.x}, {"y", w.position.y}, {"z", 0.0}}},
@@ -119,10 +142,10 @@ json ros_path_json(const Scenario& scenario, const AvoidancePath& path, const Ou
 
 namespace {
 
-json waypoints_json(const Scenario& scenario, const AvoidancePath& path, const OutputOptions& options) {
+json waypoints_json(const Scenario& scenario, const std::vector<PathSample>& samples, WaypointFrame frame) {
   json out = json::array();
-  if (options.frame == WaypointFrame::scenario) {
-    for (const ScenarioWaypoint& w : scenario_waypoints(scenario, path, options)) {
+  if (frame == WaypointFrame::scenario) {
+    for (const ScenarioWaypoint& w : scenario_waypoints(scenario, samples)) {
       json j = {{"s", number_or_null(w.s)},         {"x", number_or_null(w.position.x)},
                 {"y", number_or_null(w.position.y)}, {"yaw_rad", number_or_null(w.yaw_rad)},
                 {"curvature", number_or_null(w.curvature)}, {"t_s", number_or_null(w.t_s)},
@@ -132,7 +155,7 @@ json waypoints_json(const Scenario& scenario, const AvoidancePath& path, const O
     }
     return out;
   }
-  for (const PathSample& p : output_samples(path, options)) {
+  for (const PathSample& p : samples) {
     json w = {{"s", number_or_null(p.s)},
               {"x", number_or_null(p.position.x)},
               {"y", number_or_null(p.position.y)},
@@ -148,23 +171,53 @@ json waypoints_json(const Scenario& scenario, const AvoidancePath& path, const O
   return out;
 }
 
-/// Adds the keys of a path (control points, params, metrics, waypoints) to `out`.
+json points_json(const Scenario& scenario, const std::vector<Vec2>& points, json& geodetic) {
+  json out = json::array();
+  for (Vec2 p : points) {
+    out.push_back(xy(p));
+    if (scenario.geo) geodetic.push_back(lon_lat(scenario.geo->from_path(p)));
+  }
+  return out;
+}
+
+/// Adds the keys of a path to `out`: its control points (`control`, those of the paper's curve,
+/// or one list per segment of a chain, with `control_geodetic` beside them where geodetic), its
+/// params, metrics and waypoints.
+void add_path(json& out, const Scenario& scenario, json control, json control_geodetic, json params,
+              const Evaluation& evaluation, const std::vector<PathSample>& samples, const OutputOptions& options) {
+  out["control_points"] = std::move(control);
+  if (scenario.geo) out["control_points_geodetic"] = std::move(control_geodetic);
+  out["params"] = std::move(params);
+  out["metrics"] = metrics_json(evaluation);
+  out["waypoints_frame"] = options.frame == WaypointFrame::scenario ? "scenario" : "path";
+  out["waypoints"] = waypoints_json(scenario, samples, options.frame);
+}
+
 void add_path(json& out, const Scenario& scenario, const AvoidanceParams& params, const Evaluation& evaluation,
               const OutputOptions& options) {
   const AvoidancePath path = path_of(scenario.problem, params);
   const std::array<Vec2, 11> points = path.control_points();
-  json control = json::array();
-  for (Vec2 p : points) control.push_back(xy(p));
-  out["control_points"] = std::move(control);
-  if (scenario.geo) {
-    json geodetic = json::array();
-    for (Vec2 p : points) geodetic.push_back(lon_lat(scenario.geo->from_path(p)));
-    out["control_points_geodetic"] = std::move(geodetic);
+  json geodetic = json::array();
+  json control = points_json(scenario, {points.begin(), points.end()}, geodetic);
+  add_path(out, scenario, std::move(control), std::move(geodetic), params_json(params), evaluation,
+           output_samples(path, options), options);
+}
+
+void add_chain(json& out, const Scenario& scenario, const ChainParams& params, const Evaluation& evaluation,
+               const OutputOptions& options) {
+  const KnotChain chain = ChainFitness(scenario.problem).chain(params);
+  json control = json::array(), geodetic = json::array();
+  for (std::size_t i = 0; i + 1 < chain.knots().size(); ++i) {
+    json segment_geodetic = json::array();
+    control.push_back(points_json(scenario, segment_control_points(chain.knots()[i], chain.knots()[i + 1], chain.shapes()[i]),
+                                  segment_geodetic));
+    geodetic.push_back(std::move(segment_geodetic));
   }
-  out["params"] = params_json(params);
-  out["metrics"] = metrics_json(evaluation);
-  out["waypoints_frame"] = options.frame == WaypointFrame::scenario ? "scenario" : "path";
-  out["waypoints"] = waypoints_json(scenario, path, options);
+  json knots = json::array();
+  for (const Knot& k : chain.knots()) knots.push_back({{"x_m", number_or_null(k.x_m)}, {"offset_m", number_or_null(k.offset_m)}});
+  out["chain"] = {{"knots", std::move(knots)}};
+  add_path(out, scenario, std::move(control), std::move(geodetic), chain_params_json(params), evaluation,
+           output_samples(chain, options), options);
 }
 
 json optimizer_json(const Scenario& scenario, const OptimizerResult& result) {
@@ -231,7 +284,8 @@ json params_json(const AvoidanceParams& params) {
 }
 
 json context_json(const Scenario& scenario) {
-  json out = {{"frame", frame_json(scenario)}, {"limits", limits_json(scenario.problem.vehicle)}, {"risk", risk_json(scenario)}};
+  json out = {{"frame", frame_json(scenario)}, {"limits", limits_json(scenario.problem.vehicle)}};
+  add_risks(out, scenario);
   if (!scenario.problem.start_state.on_global_path()) out["start_state"] = start_state_json(scenario.problem.start_state);
   return out;
 }
@@ -265,6 +319,37 @@ json limits_json(const Vehicle& vehicle) {
   return limits;
 }
 
+json chain_params_json(const ChainParams& params) {
+  json offsets = json::array(), shapes = json::array();
+  for (double h : params.offsets_m) offsets.push_back(number_or_null(h));
+  for (const SegmentShape& s : params.shapes)
+    shapes.push_back({{"p1", number_or_null(s.p1)}, {"p2", number_or_null(s.p2)}, {"p3", number_or_null(s.p3)}, {"p4", number_or_null(s.p4)}});
+  return {{"offsets_m", std::move(offsets)}, {"shapes", std::move(shapes)}, {"exit_length_m", number_or_null(params.exit_length_m)}};
+}
+
+json chain_plan_to_json(const Scenario& scenario, const ChainPlanResult& result, const OutputOptions& options) {
+  check_spacing(options);
+  const bool planned = result.status == PlanStatus::planned;
+  json out = result_context(scenario, planned);
+  if (planned) {
+    add_chain(out, scenario, result.params, result.evaluation, options);
+  } else {
+    out["reasons"] = result.reasons;
+    out["closest"] = {{"params", chain_params_json(result.params)}, {"metrics", metrics_json(result.evaluation)}};
+  }
+  out["optimizer"] = optimizer_json(scenario, result.optimizer);
+  out["runtime_ms"] = number_or_null(result.runtime_ms);
+  return out;
+}
+
+json chain_evaluation_to_json(const Scenario& scenario, const ChainParams& params, const Evaluation& evaluation,
+                              const OutputOptions& options) {
+  check_spacing(options);
+  json out = result_context(scenario, evaluation.feasible());
+  add_chain(out, scenario, params, evaluation, options);
+  return out;
+}
+
 json plan_to_json(const Scenario& scenario, const PlanResult& result, const OutputOptions& options) {
   check_spacing(options);
   const bool planned = result.status == PlanStatus::planned;
@@ -295,11 +380,10 @@ json evaluation_to_json(const Scenario& scenario, const AvoidanceParams& params,
   return out;
 }
 
-std::string waypoints_csv(const Scenario& scenario, const AvoidancePath& path, const OutputOptions& options) {
-  check_spacing(options);
-  if (options.frame == WaypointFrame::scenario) {
+std::string waypoints_csv(const Scenario& scenario, const std::vector<PathSample>& samples, WaypointFrame frame) {
+  if (frame == WaypointFrame::scenario) {
     std::string out = scenario.geo ? "s,x,y,yaw_rad,curvature,t_s,speed_mps,lon_deg,lat_deg\n" : "s,x,y,yaw_rad,curvature,t_s,speed_mps\n";
-    for (const ScenarioWaypoint& w : scenario_waypoints(scenario, path, options)) {
+    for (const ScenarioWaypoint& w : scenario_waypoints(scenario, samples)) {
       out += fmt::format("{},{},{},{},{},{},{}", w.s, w.position.x, w.position.y, w.yaw_rad, w.curvature, w.t_s, w.speed_mps);
       if (w.geo) out += fmt::format(",{},{}", w.geo->lon_deg, w.geo->lat_deg);
       out += '\n';
@@ -307,7 +391,7 @@ std::string waypoints_csv(const Scenario& scenario, const AvoidancePath& path, c
     return out;
   }
   std::string out = scenario.geo ? "s,x,y,heading_deg,curvature,lon_deg,lat_deg\n" : "s,x,y,heading_deg,curvature\n";
-  for (const PathSample& p : output_samples(path, options)) {
+  for (const PathSample& p : samples) {
     out += fmt::format("{},{},{},{},{}", p.s, p.position.x, p.position.y, p.heading * deg_per_rad, p.curvature);
     if (scenario.geo) {
       const GeoPoint g = scenario.geo->from_path(p.position);
@@ -318,29 +402,29 @@ std::string waypoints_csv(const Scenario& scenario, const AvoidancePath& path, c
   return out;
 }
 
-json path_geojson(const Scenario& scenario, const AvoidancePath& path, const OutputOptions& options) {
+json path_geojson(const Scenario& scenario, const std::vector<PathSample>& samples, double risk) {
   const GeoFrame& geo = require_geo(scenario);
   std::vector<GeoPoint> line;
-  for (const PathSample& p : output_samples(path, options)) line.push_back(geo.from_path(p.position));
+  for (const PathSample& p : samples) line.push_back(geo.from_path(p.position));
   const PlanningProblem& problem = scenario.problem;
-  const std::array<Vec2, 11> points = path.control_points();
-  const double risk = RiskField(single_risk(problem), problem.vehicle.radius_m, problem.risk_distance).path_risk(path);
-
   auto feature = [](json geometry, json properties) {
     return json{{"type", "Feature"}, {"geometry", std::move(geometry)}, {"properties", std::move(properties)}};
   };
   json features = json::array();
+  const double length = samples.empty() ? 0.0 : samples.back().s;
   features.push_back(feature(geojson_line(line), {{"name", "avoidance_path"},
-                                                  {"length_m", number_or_null(path.length())},
+                                                  {"length_m", number_or_null(length)},
                                                   {"risk", number_or_null(risk)},
                                                   {"risk_distance", to_string(problem.risk_distance)}}));
-  features.push_back(feature(geojson_line({geo.from_path(points.front()), geo.from_path(points.back())}),
-                             {{"name", "global_path"}}));
-  features.push_back(feature({{"type", "Point"}, {"coordinates", geojson_position(geo.from_path(single_risk(problem).position))}},
-                             {{"name", "risk"},
-                              {"peak", number_or_null(single_risk(problem).peak)},
-                              {"decay", number_or_null(single_risk(problem).decay)},
-                              {"radius_m", number_or_null(problem.vehicle.radius_m)}}));
+  const double x_end = samples.empty() ? 0.0 : samples.back().position.x;
+  features.push_back(feature(geojson_line({geo.from_path({0.0, 0.0}), geo.from_path({x_end, 0.0})}), {{"name", "global_path"}}));
+  for (const RiskPoint& r : problem.risks) {
+    features.push_back(feature({{"type", "Point"}, {"coordinates", geojson_position(geo.from_path(r.position))}},
+                               {{"name", "risk"},
+                                {"peak", number_or_null(r.peak)},
+                                {"decay", number_or_null(r.decay)},
+                                {"radius_m", number_or_null(keep_out_m(r, problem.vehicle))}}));
+  }
   return {{"type", "FeatureCollection"}, {"features", std::move(features)}};
 }
 

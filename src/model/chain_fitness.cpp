@@ -218,10 +218,14 @@ Evaluation ChainFitness::evaluate(const ChainParams& params) const {
   // Fit3 for every risk; min_distance_m is the distance to the risk whose circle is nearest.
   double least_room = INFINITY;
   m.risk = 0.0;
-  for (const RiskPoint& r : problem_.risks) {
+  for (std::size_t i = 0; i < problem_.risks.size(); ++i) {
+    const RiskPoint& r = problem_.risks[i];
     const double radius = keep_out_m(r, vehicle), d = c.min_distance_to(r.position).value;
     if (!(d - radius >= least_room)) least_room = d - radius, m.min_distance_m = d;
-    if (!(d > radius)) broken("min_distance", d, radius, detail::clearance_violation(d, radius));
+    if (!(d > radius)) {
+      broken("min_distance", d, radius, detail::clearance_violation(d, radius));
+      if (problem_.risks.size() > 1) e.violations.back().risk = static_cast<int>(i);
+    }
     const RiskField field(r, radius, problem_.risk_distance);
     for (const BezierCurve& q : c.segments()) m.risk += field.path_risk(q);
   }

@@ -24,6 +24,9 @@ std::string Violation::describe() const {
   if (limit == "max_heading") return fmt::format("max heading {:.6g} > {:.6g} deg ({:.3g} deg over)", value, bound, value - bound);
   if (limit == "max_steer_rate")
     return fmt::format("max steering rate {:.6g} > {:.6g} deg/s ({:.3g}% over)", value, bound, over);
+  if (limit == "min_distance" && risk >= 0)
+    return fmt::format("min distance to risks[{}] {:.6g} <= its keep-out radius {:.6g} m ({:.3g} m short)", risk, value,
+                       bound, bound - value);
   if (limit == "min_distance")
     return fmt::format("min distance to the risk centre {:.6g} <= vehicle radius {:.6g} m ({:.3g} m short)", value,
                        bound, bound - value);

@@ -91,6 +91,67 @@ std::vector<std::vector<double>> starts_of(std::vector<std::pair<std::vector<dou
   return starts;
 }
 
+/// Structured starts of the first stage: each inner knot passes its risks on the left, on the
+/// right (just outside their keep-out circles), or stays on the global path where that clears
+/// them; the segments take the paper's shape (shares 0.1 and 0.45) and the exit the span of the
+/// last segment. A beam search over the knots in order (the knots not yet chosen stay at their
+/// first choice) keeps the `width` best patterns; returns the best `count` of them (unit genes of
+/// the symmetric stage, best first).
+std::vector<std::vector<double>> patterned_starts(const ChainFitness& fitness, const ScoreFunction& symmetric_score,
+                                                  std::size_t dimension, std::size_t width, std::size_t count) {
+  constexpr double margin_m = 0.3, first_share = 0.1, second_share = 0.45;
+  const PlanningProblem& problem = fitness.problem();
+  const Bounds& genes = fitness.bounds();
+  const std::vector<double>& knot_x = fitness.knot_x_m();
+  const std::size_t knots = knot_x.size();
+  // Each knot's choices of offset, as unit genes.
+  std::vector<std::vector<double>> choices(knots);
+  for (std::size_t k = 0; k < knots; ++k) {
+    double left = -INFINITY, right = INFINITY;
+    bool road_clear = true;
+    for (const RiskPoint& r : problem.risks) {
+      const auto nearest = std::min_element(knot_x.begin(), knot_x.end(), [&](double a, double b) {
+        return std::abs(a - r.position.x) < std::abs(b - r.position.x);
+      });
+      if (static_cast<std::size_t>(nearest - knot_x.begin()) != k) continue;
+      const double radius = keep_out_m(r, problem.vehicle) + margin_m;
+      left = std::max(left, r.position.y + radius), right = std::min(right, r.position.y - radius);
+      road_clear = road_clear && std::abs(r.position.y) > radius;
+    }
+    const auto unit = [&](double h) {
+      return std::clamp((h - genes.lower[k]) / (genes.upper[k] - genes.lower[k]), 0.0, 1.0);
+    };
+    if (road_clear) choices[k].push_back(unit(0.0));
+    choices[k].push_back(unit(left));
+    choices[k].push_back(unit(right));
+  }
+  std::vector<double> base(dimension);
+  for (std::size_t k = 0; k < knots; ++k) base[k] = choices[k][0];
+  for (std::size_t s = 0; s <= knots; ++s) base[knots + 2 * s] = first_share, base[knots + 2 * s + 1] = second_share;
+  const double last_span = knots > 1 ? knot_x[knots - 1] - knot_x[knots - 2] : knot_x[0];
+  base.back() = std::clamp((last_span - genes.lower.back()) / (genes.upper.back() - genes.lower.back()), 0.0, 1.0);
+  std::vector<std::pair<std::vector<double>, Score>> beam = {{base, symmetric_score(base)}};
+  const auto by_score = [](const auto& a, const auto& b) { return better(a.second, b.second); };
+  for (std::size_t k = 0; k < knots; ++k) {
+    std::vector<std::pair<std::vector<double>, Score>> next;
+    for (const auto& [u, score] : beam) {
+      next.push_back({u, score});
+      for (std::size_t c = 1; c < choices[k].size(); ++c) {
+        std::vector<double> v = u;
+        v[k] = choices[k][c];
+        const Score s = symmetric_score(v);
+        next.push_back({std::move(v), s});
+      }
+    }
+    std::stable_sort(next.begin(), next.end(), by_score);
+    if (next.size() > width) next.resize(width);
+    beam = std::move(next);
+  }
+  std::vector<std::vector<double>> starts;
+  for (std::size_t i = 0; i < beam.size() && i < count; ++i) starts.push_back(beam[i].first);
+  return starts;
+}
+
 /// The fast planner's rounds and polish for n genes: COBYLA spends n + 1 evaluations on its first
 /// linear model, so the budgets, set for the paper's five genes, grow with the chain's.
 MultistartParams chain_search(const OptimizerSettings& settings, std::size_t n) {
@@ -140,8 +201,10 @@ ChainPlanResult plan_chain(const PlanningProblem& problem, const OptimizerSettin
     samples.push_back({std::move(r), s});
   }
   const Bounds symmetric_cube{std::vector<double>(m, 0.0), std::vector<double>(m, 1.0)};
-  const std::vector<std::vector<double>> starts =
-      starts_of(samples, fitness.bounds(), knots, static_cast<std::size_t>(settings.fast.starts));
+  const std::size_t start_count = static_cast<std::size_t>(settings.fast.starts);
+  std::vector<std::vector<double>> starts = patterned_starts(fitness, symmetric_score, m, 2 * start_count, (start_count + 1) / 2);
+  for (std::vector<double>& u : starts_of(samples, fitness.bounds(), knots, start_count - starts.size()))
+    starts.push_back(std::move(u));
   const OptimizerResult first = detail::multistart(symmetric_score, symmetric_cube, starts, chain_search(settings, m));
   const MultistartParams local = chain_search(settings, n);
   MultistartParams polish = local;

@@ -8,6 +8,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "riskpath/plan/chain_planner.hpp"
 #include "riskpath/plan/planner.hpp"
 #include "riskpath/io/files.hpp"
 #include "riskpath/io/scenario.hpp"
@@ -41,14 +42,19 @@ struct ScenarioWaypoint {
   std::optional<GeoPoint> geo;  ///< lon/lat, geodetic scenarios only
 };
 
-/// The path's samples every options.spacing_m in the scenario's frame.
-std::vector<ScenarioWaypoint> scenario_waypoints(const Scenario& scenario, const AvoidancePath& path,
-                                                 const OutputOptions& options);
+/// The samples of a path (the paper's two quintics, or a chain past several risks) every
+/// options.spacing_m: what every output below writes. Throws Error naming options.spacing_field
+/// where the spacing is not > 0 or would give more than max_output_waypoints.
+std::vector<PathSample> output_samples(const AvoidancePath& path, const OutputOptions& options);
+std::vector<PathSample> output_samples(const KnotChain& chain, const OutputOptions& options);
 
-/// The path as JSON shaped like ROS's nav_msgs/Path, in the scenario's frame: header.frame_id
-/// `frame_id`, and each pose's position, unit orientation quaternion (yaw about +z) and
-/// header.stamp, the time along the path. For a message converter; no ROS needed.
-nlohmann::json ros_path_json(const Scenario& scenario, const AvoidancePath& path, const OutputOptions& options,
+/// A path's samples (output_samples) in the scenario's frame.
+std::vector<ScenarioWaypoint> scenario_waypoints(const Scenario& scenario, const std::vector<PathSample>& samples);
+
+/// The path of `samples` as JSON shaped like ROS's nav_msgs/Path, in the scenario's frame:
+/// header.frame_id `frame_id`, and each pose's position, unit orientation quaternion (yaw about
+/// +z) and header.stamp, the time along the path. For a message converter; no ROS needed.
+nlohmann::json ros_path_json(const Scenario& scenario, const std::vector<PathSample>& samples,
                              const std::string& frame_id);
 
 /// A number for JSON: null where it is not finite (JSON has no NaN or infinity).
@@ -59,7 +65,8 @@ nlohmann::json frame_json(const Scenario& scenario);
 /// The `limits` key of every result: the vehicle's limits (k_max, heading, R_V, a_y, v, model).
 nlohmann::json limits_json(const Vehicle& vehicle);
 /// The keys every result of a scenario has, path or not (plan, evaluate, compare): `frame`,
-/// `limits` and `risk` (its position, peak, decay and distance convention).
+/// `limits` and `risk` (its position, peak, decay and distance convention), or where there are
+/// several, `risks` (each with its keep-out radius_m).
 nlohmann::json context_json(const Scenario& scenario);
 /// A start state {offset_m, heading_deg, curvature}, as the scenario key `start_state` gives it.
 nlohmann::json start_state_json(const StartState& state);
@@ -74,13 +81,22 @@ nlohmann::json evaluation_to_json(const Scenario& scenario, const AvoidanceParam
 /// As above, with the curve's report `evaluation` (Fitness::evaluate of `params`) already made.
 nlohmann::json evaluation_to_json(const Scenario& scenario, const AvoidanceParams& params, const Evaluation& evaluation,
                                   const OutputOptions& options);
-/// Waypoints as CSV: s,x,y,heading_deg,curvature in the path frame, s,x,y,yaw_rad,curvature,t_s,
-/// speed_mps in the scenario's (options.frame); + lon_deg,lat_deg for geodetic scenarios.
-std::string waypoints_csv(const Scenario& scenario, const AvoidancePath& path, const OutputOptions& options);
-/// GeoJSON FeatureCollection: the path LineString ([lon, lat]), the global path, the risk points.
-/// Coordinates to 6 decimals (~0.1 m, RFC 7946 §11.2); a line crossing the antimeridian is cut
-/// there into a MultiLineString (RFC 7946 §3.1.9). Throws Error for local scenarios (GeoJSON is
-/// WGS84 lon/lat by definition).
-nlohmann::json path_geojson(const Scenario& scenario, const AvoidancePath& path, const OutputOptions& options);
+/// A chain's free variables {offsets_m, shapes [{p1, p2, p3, p4}], exit_length_m}.
+nlohmann::json chain_params_json(const ChainParams& params);
+/// The result JSON of a plan past several risks (plan_chain): as plan_to_json, with `chain` (its
+/// knots) and `params` (chain_params_json), and `control_points` per segment.
+nlohmann::json chain_plan_to_json(const Scenario& scenario, const ChainPlanResult& result, const OutputOptions& options);
+/// The result JSON of one given chain (`riskpath evaluate` past several risks) and its report.
+nlohmann::json chain_evaluation_to_json(const Scenario& scenario, const ChainParams& params, const Evaluation& evaluation,
+                                        const OutputOptions& options);
+/// Waypoints (output_samples) as CSV: s,x,y,heading_deg,curvature in the path frame,
+/// s,x,y,yaw_rad,curvature,t_s,speed_mps in the scenario's (`frame`); + lon_deg,lat_deg for
+/// geodetic scenarios.
+std::string waypoints_csv(const Scenario& scenario, const std::vector<PathSample>& samples, WaypointFrame frame);
+/// GeoJSON FeatureCollection: the path LineString ([lon, lat]) of `samples` with its `risk`, the
+/// global path, the risk points with their keep-out radii. Coordinates to 6 decimals (~0.1 m, RFC
+/// 7946 §11.2); a line crossing the antimeridian is cut there into a MultiLineString (RFC 7946
+/// §3.1.9). Throws Error for local scenarios (GeoJSON is WGS84 lon/lat by definition).
+nlohmann::json path_geojson(const Scenario& scenario, const std::vector<PathSample>& samples, double risk);
 
 }  // namespace riskpath

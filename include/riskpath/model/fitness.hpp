@@ -25,6 +25,9 @@ struct Violation {
   std::string limit;
   double value = 0.0;  ///< the curve's value
   double bound = 0.0;  ///< the limit it breaks
+  /// "min_distance" past several risks: which risk (its index in PlanningProblem::risks), whose
+  /// keep-out radius `bound` is; -1 where the problem has one risk.
+  int risk = -1;
   std::string describe() const;  ///< one line, e.g. "max_curvature 0.352 > 0.3105 1/m"
 };
 
