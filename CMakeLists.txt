@@ -45,6 +45,7 @@ add_library(riskpath_lib
   src/geometry/bezier.cpp
   src/geometry/avoidance_path.cpp
   src/geometry/knot_chain.cpp
+  src/geometry/road.cpp
   src/geometry/geo.cpp
   src/geometry/gauss_legendre.cpp
   src/optimize/optimizer.cpp
