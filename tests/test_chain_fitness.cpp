@@ -119,6 +119,37 @@ TEST(ChainFitnessTest, BadRisksNameTheField) {
   expect_error(p, "risks[1].radius_m");
   p.risks[1] = {{20, 0}, -1.0, 0.02};
   expect_error(p, "risks[1].peak");
+  // A keep-out circle that cuts the heading cone from the start: one of several, as the paper's
+  // planner refuses its one (a hostile run found the chain planning it and saying "no path").
+  p.risks = {{{3, 0}, 1.0, 0.1}, {{30, 0}, 1.0, 0.1}};
+  expect_error(p, "risks[0].position = (3, 0) m: too close to avoid");
+  p.risks = {{{10, 0}, 1.0, 0.1}, {{30, 0}, 1.0, 0.1, 25.0}};
+  expect_error(p, "risks[1].position = (30, 0) m: too close to avoid");
+}
+
+// Regression (hostile run): two risks 1 cm apart along the path each had a knot, and the segment
+// between them could change offset only by turning far past k_max; no seed planned. Risks closer
+// than a quarter of the least turning radius share a knot at their mean abscissa.
+TEST(ChainFitnessTest, RisksCloserThanAQuarterTurningRadiusShareAKnot) {
+  PlanningProblem p = paper_vehicle();
+  const double quarter = 0.25 / max_curvature(p.vehicle);
+  p.risks = {{{15, 1}, 1.0, 0.05}, {{15.01, 1}, 1.0, 0.05}, {{15.01 + 0.9 * quarter, -1}, 1.0, 0.05}, {{30, 0}, 1.0, 0.05}};
+  const ChainFitness f(p);
+  ASSERT_EQ(f.knot_x_m().size(), 2u);
+  EXPECT_NEAR(f.knot_x_m()[0], (15 + 15.01 + 15.01 + 0.9 * quarter) / 3, 1e-12);
+  EXPECT_EQ(f.knot_x_m()[1], 30.0);
+}
+
+TEST(ChainFitnessTest, AnExitOfNoLengthNamesTheField) {
+  PlanningProblem p = paper_vehicle();
+  p.risks = {{{10, 3}, 1.0, 0.05}, {{25, -3}, 1.0, 0.05}};
+  const ChainFitness f(p);
+  try {
+    f.evaluate({{0.0, 0.0}, {{}, {}, {}}, 0.0});
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("exit_length_m = 0: must be > 0"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace

@@ -90,6 +90,21 @@ TEST(ChainPlannerTest, TheMinefieldPlansOnEverySeedWithinATenthOfAPercent) {
   EXPECT_LE(*most, *least * 1.001);
 }
 
+// Regression (hostile run): the chain planner ignored the time budget (the minefield took 250 ms
+// with a budget of 50 ms, 100 risks 58 s with 2 s). Each stage now gets what is left, and a plan
+// cut short says so.
+TEST(ChainPlannerTest, ATimeBudgetCutsThePlanShortAndSaysSo) {
+  PlanningProblem problem = two_risks_on_opposite_sides();
+  for (int i = 2; i < 8; ++i) problem.risks.push_back({{10.0 + 8 * i, i % 2 ? -1.5 : 1.5}, 1.0, 0.05});
+  OptimizerSettings s;
+  const ChainPlanResult full = plan_chain(problem, s);
+  s.time_budget_ms = 1.0;
+  const ChainPlanResult cut = plan_chain(problem, s);
+  EXPECT_TRUE(full.optimizer.converged);
+  EXPECT_FALSE(cut.optimizer.converged);
+  EXPECT_LT(cut.optimizer.evaluations, full.optimizer.evaluations / 2);
+}
+
 TEST(ChainPlannerTest, SameSeedSameResult) {
   const PlanningProblem problem = two_risks_on_opposite_sides();
   OptimizerSettings s;

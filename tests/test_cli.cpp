@@ -820,4 +820,21 @@ TEST_F(CliTest, NoPathPastSeveralRisksCarriesTheClosestAndExitsTwo) {
   EXPECT_EQ(j["closest"]["metrics"].at("violations")[0].at("risk"), 0);
 }
 
+// A hostile run found a class's radius_m refused for a one-risk scenario (the paper's planner keeps
+// R_V): such a risk is now the chain's, its own keep-out radius honoured.
+TEST_F(CliTest, OneRiskWithItsOwnRadiusIsPlannedByTheChain) {
+  const fs::path scenario = dir_ / "one.yaml";
+  write_text(scenario, "start: [0, 0]\nrisk_classes: {fire: {peak: 2, decay: 0.05, radius_m: 4}}\n"
+                       "risks: [{position: [15, 1], class: fire}]\n"
+                       "vehicle: {wheelbase_m: 3, max_lateral_accel_g: 0.4, speed_mps: 4, radius_m: 2.7}\n");
+  const CliRun run = run_cli(fmt::format("plan {} -q --spacing 0.02", quoted(scenario)));
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const json j = run.out_json();
+  EXPECT_EQ(j.at("risks").at(0).at("radius_m").get<double>(), 4.0);
+  EXPECT_EQ(j.at("chain").at("knots").size(), 3u);
+  for (const json& p : j.at("waypoints"))
+    EXPECT_GT(std::hypot(p.at("x").get<double>() - 15.0, p.at("y").get<double>() - 1.0), 4.0 - 1e-9);
+  expect_one_line_error(run_cli(fmt::format("plan {} --algorithm iga", quoted(scenario))), "this scenario is planned by fast");
+}
+
 }  // namespace

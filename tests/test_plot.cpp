@@ -197,6 +197,18 @@ TEST_F(PlotTest, PlotsAPlanPastSeveralRisks) {
   }
 }
 
+// The figure read each waypoint's heading_deg, which waypoints in the scenario frame do not have:
+// `--frame scenario --plot` failed for every scenario. The figure is drawn from the path frame.
+TEST_F(PlotTest, PlotsAPlanWhoseWaypointsAreInTheScenarioFrame) {
+  for (const char* example : {"examples/paper-scenario-1.yaml", "examples/two-risks.yaml"}) {
+    const CliRun run = run_cli(fmt::format("plan {} -q --frame scenario --out {} --plot {}", source(example),
+                                           quoted(dir_ / "plan.json"), quoted(dir_ / "plan.png")));
+    EXPECT_EQ(run.exit_code, 0) << example << ": " << run.err;
+    EXPECT_EQ(json::parse(read_text(dir_ / "plan.json")).at("waypoints_frame"), "scenario");
+    expect_figure(dir_ / "plan.png");
+  }
+}
+
 TEST_F(PlotTest, InfeasiblePlanStillPlotsAndExitsTwo) {
   const CliRun run = run_cli(fmt::format("plan {} -q --out {} --plot {}", source("tests/data/cli-narrow-corridor.yaml"),
                                       quoted(dir_ / "plan.json"), quoted(dir_ / "plan.png")));

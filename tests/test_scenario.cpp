@@ -464,8 +464,15 @@ TEST(ScenarioTest, BadRisksNameTheKey) {
   expect_error(many, {"risks: 101 risk points given, at most 100"});
   expect_error(edit(minimal, "risks:\n  - position: [10, 0]\n    peak: 1.0\n    decay: 0.02\n", "risks: []\n"),
                {"risks: no risk point given"});
-  // With one risk the keep-out radius is the vehicle's (paper §3).
-  expect_error(edit(minimal, "decay: 0.02", "decay: 0.02\n    radius_m: 3"), {"risks[0].radius_m", "vehicle.radius_m"});
+  expect_error(edit(minimal, "decay: 0.02", "decay: 0.02\n    radius_m: 0"), {"risks[0].radius_m = 0: must be > 0"});
+}
+
+// A hostile run found a class's radius_m refused for one risk (the paper's planner keeps R_V): one
+// risk with a keep-out radius of its own is read, and is the chain's (plan_chain).
+TEST(ScenarioTest, OneRiskMayHaveItsOwnKeepOutRadius) {
+  const Scenario s = parse_scenario(edit(minimal, "decay: 0.02", "decay: 0.02\n    radius_m: 3"));
+  EXPECT_EQ(s.problem.risks.at(0).radius_m, 3.0);
+  EXPECT_THROW(single_risk(s.problem), Error);  // not the paper's planner's: its keep-out is vehicle.radius_m
 }
 
 TEST(ScenarioTest, NotAScenario) {

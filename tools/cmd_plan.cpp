@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <iostream>
 #include <numbers>
 #include <memory>
@@ -175,12 +176,16 @@ void claim_outputs(Outputs& outputs, const CommonArgs& args) {
   outputs.claim("--plot", args.plot, OutputKind::figure);
 }
 
-/// Stages the result JSON, the figure (--plot, titled with the scenario's name) and, for a path's
-/// `samples` (output_samples) and its `risk`, the CSV, GeoJSON and ROS path; without a path
-/// (infeasible) those are dropped.
-void stage_outputs(Outputs& outputs, const Run& run, const json& result, const std::vector<PathSample>* samples,
+/// The result JSON of a run in the given output options (waypoint frame, spacing).
+using ResultJson = std::function<json(const OutputOptions&)>;
+
+/// Stages the result JSON, the figure (--plot, titled with the scenario's name; drawn from the
+/// path frame's waypoints, whatever --frame says) and, for a path's `samples` (output_samples) and
+/// its `risk`, the CSV, GeoJSON and ROS path; without a path (infeasible) those are dropped.
+void stage_outputs(Outputs& outputs, const Run& run, const ResultJson& result, const std::vector<PathSample>* samples,
                    double risk) {
-  const std::string json_text = result.dump(2) + "\n";
+  const json result_json = result(run.options);
+  const std::string json_text = result_json.dump(2) + "\n";
   outputs.stage("--out", json_text);
   if (samples) {
     if (outputs.has("--csv")) outputs.stage("--csv", waypoints_csv(run.scenario, *samples, run.options.frame));
@@ -191,7 +196,10 @@ void stage_outputs(Outputs& outputs, const Run& run, const json& result, const s
     for (const char* option : {"--csv", "--geojson", "--ros-path"})
       if (outputs.has(option)) outputs.drop(option);
   }
-  if (outputs.has("--plot")) outputs.stage_figure("--plot", json_text, run.name);
+  if (!outputs.has("--plot")) return;
+  OutputOptions path_frame = run.options;
+  path_frame.frame = WaypointFrame::path;
+  outputs.stage_figure("--plot", run.options.frame == WaypointFrame::path ? json_text : result(path_frame).dump(), run.name);
 }
 
 void log(const CommonArgs& args, const std::string& line) { cli::log(args.quiet, line); }
@@ -218,7 +226,7 @@ std::string describe(const OptimizerSettings& s) {
 
 /// A plan of either planner, as the CLI reports it.
 struct Outcome {
-  json result;                  ///< the result JSON
+  ResultJson result;            ///< the result JSON
   bool planned = false;
   std::vector<std::string> reasons;  ///< the broken limits of the closest candidate, where not planned
   std::string argument;         ///< the proof that no path exists, where there is one
@@ -229,24 +237,25 @@ struct Outcome {
   bool converged = true;
 };
 
-/// Plans the scenario: the paper's two quintics past one risk (plan), a chain past several (plan_chain).
+/// Plans the scenario: the paper's two quintics (plan), or a chain (plan_chain) where the problem
+/// is the chain's (several risks, a road that bends, a risk with its own keep-out radius).
 Outcome plan_scenario(const Scenario& scenario, const OutputOptions& options) {
   Outcome o;
-  if (scenario.problem.risks.size() == 1) {
-    const PlanResult r = plan(scenario.problem, scenario.optimizer);
-    o.result = plan_to_json(scenario, r, options);
-    o.planned = r.status == PlanStatus::planned;
-    if (o.planned) o.samples = output_samples(path_of(scenario.problem, r.params), options);
-    o.reasons = r.reasons, o.argument = r.argument, o.metrics = r.evaluation.metrics;
-    o.evaluations = r.optimizer.evaluations, o.runtime_ms = r.runtime_ms, o.converged = r.converged;
+  if (!needs_chain(scenario.problem)) {
+    const auto r = std::make_shared<const PlanResult>(plan(scenario.problem, scenario.optimizer));
+    o.result = [&scenario, r](const OutputOptions& opt) { return plan_to_json(scenario, *r, opt); };
+    o.planned = r->status == PlanStatus::planned;
+    if (o.planned) o.samples = output_samples(path_of(scenario.problem, r->params), options);
+    o.reasons = r->reasons, o.argument = r->argument, o.metrics = r->evaluation.metrics;
+    o.evaluations = r->optimizer.evaluations, o.runtime_ms = r->runtime_ms, o.converged = r->converged;
     return o;
   }
-  const ChainPlanResult r = plan_chain(scenario.problem, scenario.optimizer);
-  o.result = chain_plan_to_json(scenario, r, options);
-  o.planned = r.status == PlanStatus::planned;
-  if (o.planned) o.samples = output_samples(ChainFitness(scenario.problem).chain(r.params), options);
-  o.reasons = r.reasons, o.metrics = r.evaluation.metrics;
-  o.evaluations = r.optimizer.evaluations, o.runtime_ms = r.runtime_ms, o.converged = r.optimizer.converged;
+  const auto r = std::make_shared<const ChainPlanResult>(plan_chain(scenario.problem, scenario.optimizer));
+  o.result = [&scenario, r](const OutputOptions& opt) { return chain_plan_to_json(scenario, *r, opt); };
+  o.planned = r->status == PlanStatus::planned;
+  if (o.planned) o.samples = output_samples(ChainFitness(scenario.problem).chain(r->params), scenario.problem.road, options);
+  o.reasons = r->reasons, o.metrics = r->evaluation.metrics;
+  o.evaluations = r->optimizer.evaluations, o.runtime_ms = r->runtime_ms, o.converged = r->optimizer.converged;
   return o;
 }
 
@@ -256,9 +265,9 @@ int run_plan(const CommonArgs& args, const PlanOverrides& overrides) {
   Run run = load(args);
   OptimizerSettings& settings = run.scenario.optimizer;
   overrides.apply(settings);
-  if (run.scenario.problem.risks.size() > 1 && settings.algorithm != Algorithm::fast)
-    throw Error(fmt::format("optimizer.algorithm = {}: the paper's GA plans past one risk; {} risks are planned by fast",
-                            to_string(settings.algorithm), run.scenario.problem.risks.size()));
+  if (needs_chain(run.scenario.problem) && settings.algorithm != Algorithm::fast)
+    throw Error(fmt::format("optimizer.algorithm = {}: the paper's GA plans past one risk on a straight road, with the "
+                            "vehicle's keep-out radius; this scenario is planned by fast", to_string(settings.algorithm)));
   log(args, fmt::format("{}: planning with {}{}", run.name, describe(settings),
                         run.scenario.problem.risks.size() > 1 ? fmt::format(", past {} risks", run.scenario.problem.risks.size()) : ""));
 
@@ -365,7 +374,7 @@ int run_batch(const CommonArgs& args, const PlanOverrides& overrides, const std:
       Scenario scenario = load_scenario(files[i]);
       overrides.apply(scenario.optimizer);
       const Outcome o = plan_scenario(scenario, frame_options(args));
-      write_file_atomic(results[i], o.result.dump(2) + "\n");
+      write_file_atomic(results[i], o.result(frame_options(args)).dump(2) + "\n");
       codes[i] = o.planned ? exit_ok : exit_infeasible;
       lines[i] = o.planned ? fmt::format("{}: planned, risk {:.4f}, {:.2f} ms", name, o.metrics.risk, o.runtime_ms)
                            : fmt::format("{}: no feasible path{}: {}", name,
@@ -395,19 +404,20 @@ int run_evaluate(const CommonArgs& args, const std::string& params_text) {
   Run run = load(args);
   const PlanningProblem& problem = run.scenario.problem;
   Evaluation evaluation;
-  if (problem.risks.size() == 1) {
+  const Scenario& scenario = run.scenario;
+  if (!needs_chain(problem)) {
     const AvoidanceParams params = parse_params(params_text);
     evaluation = Fitness(problem).evaluate(params);
     const std::vector<PathSample> samples = output_samples(path_of(problem, params), run.options);
-    stage_outputs(outputs, run, evaluation_to_json(run.scenario, params, evaluation, run.options), &samples,
-                  evaluation.metrics.risk);
+    const ResultJson result = [&](const OutputOptions& opt) { return evaluation_to_json(scenario, params, evaluation, opt); };
+    stage_outputs(outputs, run, result, &samples, evaluation.metrics.risk);
   } else {
     const ChainFitness fitness(problem);
     const ChainParams params = parse_chain_params(params_text, fitness);
     evaluation = fitness.evaluate(params);
-    const std::vector<PathSample> samples = output_samples(fitness.chain(params), run.options);
-    stage_outputs(outputs, run, chain_evaluation_to_json(run.scenario, params, evaluation, run.options), &samples,
-                  evaluation.metrics.risk);
+    const std::vector<PathSample> samples = output_samples(fitness.chain(params), problem.road, run.options);
+    const ResultJson result = [&](const OutputOptions& opt) { return chain_evaluation_to_json(scenario, params, evaluation, opt); };
+    stage_outputs(outputs, run, result, &samples, evaluation.metrics.risk);
   }
   outputs.commit();
 

@@ -220,9 +220,9 @@ class Path_:
     s: list
     x: list
     y: list
-    heading_deg: list
+    heading_deg: list  # relative to the global path (the road's direction where it bends)
     curvature: list
-    control: list  # polygons, each a list of [x, y]
+    control: list  # polygons, each a list of [x, y]; none along a road that bends
 
 
 def read_path(r):
@@ -239,7 +239,9 @@ def read_path(r):
         point = r.child(w, f"waypoints[{i}]")
         for key, values in columns.items():
             values.append(point.get(key))
-    if r.get("chain", "dict", optional=True) is None:
+    if r.get("chain.frame", "string", optional=True) == "frenet":
+        control = []  # a chain along a road that bends: its control points are (s, d), not the plane's
+    elif r.get("chain", "dict", optional=True) is None:
         control = [r.points("control_points")]
         if len(control[0]) != 11:
             raise InputError(f"{r.source}: 'control_points' must hold 11 points, got {len(control[0])}")
@@ -267,6 +269,7 @@ class Result:
     metrics: object  # dict or None
     reasons: list
     optimizer: object  # dict or None
+    road: object  # the global path where it bends: a list of [x, y] (path frame), or None
 
 
 def read_result(r, title):
@@ -290,7 +293,8 @@ def read_result(r, title):
                  f"{r.get('optimizer.samples'):g} samples, {r.get('optimizer.starts'):g} starts")
         optimizer = {"algorithm": algorithm, "seed": r.get("optimizer.seed"), "sizes": sizes, "history": history}
     reasons = r.get("reasons", "list", optional=True) or []
-    return Result(title, status, field, view, path, metrics, [str(x) for x in reasons], optimizer)
+    return Result(title, status, field, view, path, metrics, [str(x) for x in reasons], optimizer,
+                  r.points("global_path", optional=True))
 
 
 @dataclass(frozen=True)
@@ -393,7 +397,12 @@ def circle(centre, radius, **style):
     return Circle(centre, radius, **style)
 
 
-def draw_global_path(ax, view, x_start, x_end, np):
+def draw_global_path(ax, view, x_start, x_end, np, road=None):
+    """The straight global path past both ends, or the road where it bends (its points, path frame)."""
+    if road:
+        gx, gy = view.apply([p[0] for p in road], [p[1] for p in road], np)
+        ax.plot(gx, gy, color="dimgray", linestyle="-.", linewidth=1.3, zorder=2, label="global path (the road)")
+        return
     margin = 0.15 * (x_end - x_start)
     gx, gy = view.apply([x_start - margin, x_end + margin], [0.0, 0.0], np)
     ax.plot(gx, gy, color="dimgray", linestyle="-.", linewidth=1.3, zorder=2, label="global path")
@@ -433,13 +442,17 @@ def path_ends(result):
 def draw_result_plan(ax, fig, result, legend_below, np):
     f, view, path = result.field, result.view, result.path
     x_start, x_end = path_ends(result)
-    points = list(zip(*view.apply([x_start, x_end], [0.0, 0.0], np)))
+    points = [] if result.road else list(zip(*view.apply([x_start, x_end], [0.0, 0.0], np)))
+    if result.road and not path:  # no path: the road near the risks
+        near = [p for p in result.road if any(math.hypot(p[0] - r.x, p[1] - r.y) < 3 * r.radius + 20 for r in f.risks)]
+        points += list(zip(*view.apply([p[0] for p in near], [p[1] for p in near], np)))
     if path:
         for polygon in path.control:
             points += list(zip(*view.apply([p[0] for p in polygon], [p[1] for p in polygon], np)))
+        points += list(zip(*view.apply(path.x, path.y, np)))
     extent = plan_extent(points, risk_circles(f, view, np), pad=0.1 * (x_end - x_start) + 1.0)
     centres = draw_field(ax, fig, f, view, extent, np)
-    draw_global_path(ax, view, x_start, x_end, np)
+    draw_global_path(ax, view, x_start, x_end, np, result.road)
     if path is None:
         ax.text(0.5, 0.5, "no feasible path\n" + "\n".join(result.reasons), transform=ax.transAxes, ha="center",
                 va="center", fontsize=12, color="darkred", bbox={"facecolor": "white", "alpha": 0.85})
@@ -535,15 +548,21 @@ def draw_history(ax, result, np):
     ax.legend(loc="upper right", fontsize=8)
 
 
+SUMMARY_WIDTH_CHARS = 150  # the sheet's title, wrapped
+
+
 def result_summary(result):
     if result.metrics is None:
-        return f"{result.title}: no feasible path ({'; '.join(result.reasons)})"
+        return textwrap.fill(f"{result.title}: no feasible path ({'; '.join(result.reasons)})", SUMMARY_WIDTH_CHARS)
     m, f = result.metrics, result.field
     verdict = "feasible" if not m["violations"] else "infeasible: " + "; ".join(m["violations"])
-    return (f"{result.title}: {verdict}\nrisk {m['risk']:.4f} (K {'edge' if f.edge else 'center'}), "
+    # past several risks the distance is to the one whose keep-out circle the path comes nearest
+    keep_out = f"R_V {f.radius:g} m" if len(f.risks) == 1 else "to the risk whose keep-out circle is nearest"
+    return (textwrap.fill(f"{result.title}: {verdict}", SUMMARY_WIDTH_CHARS) +
+            f"\nrisk {m['risk']:.4f} (K {'edge' if f.edge else 'center'}), "
             f"length {m['length_m']:.2f} m, max |k| {m['max_curvature']:.4f} of {f.max_curvature:.4f} 1/m, "
             f"max heading {m['max_heading_deg']:.1f}° of {f.max_heading_deg:g}°, "
-            f"min distance {m['min_distance_m']:.2f} m (R_V {f.radius:g} m)")
+            f"min distance {m['min_distance_m']:.2f} m ({keep_out})")
 
 
 def wide(extent_points):
@@ -555,6 +574,8 @@ def result_figure(plt, result, np):
     """Wide plan views take the top row; tall ones (e.g. heading north) the left column."""
     f, view, path = result.field, result.view, result.path
     ends = list(zip(*view.apply(list(path_ends(result)), [0.0, 0.0], np)))
+    if result.road and path:  # the path's own extent
+        ends = list(zip(*view.apply(path.x, path.y, np)))
     fig = plt.figure(figsize=FIGURE_SIZE_IN, dpi=DPI, layout="constrained")
     tall = not wide(ends)
     if not tall:

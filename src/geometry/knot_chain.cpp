@@ -5,6 +5,7 @@
 
 #include <fmt/format.h>
 
+#include "geometry/detail/gauss_legendre.hpp"
 #include "geometry/detail/segment_sampling.hpp"
 #include "riskpath/error.hpp"
 
@@ -92,6 +93,60 @@ std::vector<PathSample> KnotChain::sample(double spacing) const {
   std::vector<double> lengths;
   for (const BezierCurve& q : segments_) curves.push_back(&q), lengths.push_back(q.arc_length());
   return detail::sample_segments(curves, lengths, spacing);
+}
+
+namespace {
+
+/// A segment's point on the road at u: the Frenet jet of the Bezier curve `q` (its hodograph
+/// `h`), mapped.
+CartesianJet on_road(const BezierCurve& q, const BezierCurve& h, const Road& road, double u) {
+  const Vec2 p = q.point(u), d1 = h.point(u), d2 = h.derivative(u), d3 = h.second_derivative(u);
+  FrenetJet jet;
+  jet.s[0] = p.x, jet.s[1] = d1.x, jet.s[2] = d2.x, jet.s[3] = d3.x;
+  jet.d[0] = p.y, jet.d[1] = d1.y, jet.d[2] = d2.y, jet.d[3] = d3.y;
+  return road.map(jet);
+}
+
+}  // namespace
+
+std::vector<PathSample> KnotChain::sample_on(const Road& road, double spacing) const {
+  require_greater("spacing", spacing, 0.0);
+  constexpr int intervals = 512;  // per segment: the arc length table, 3 Gauss-Legendre nodes each
+  static const detail::GaussLegendreRule rule = detail::gauss_legendre(3);
+  std::vector<PathSample> out;
+  double s0 = 0.0, next = 0.0;  // the path's arc length at the segment's start; the next sample's
+  for (std::size_t g = 0; g < segments_.size(); ++g) {
+    const BezierCurve& q = segments_[g];
+    const BezierCurve h = q.derivative_curve();
+    std::vector<double> arc{0.0};
+    for (int j = 0; j < intervals; ++j) {
+      double sum = 0.0;
+      for (std::size_t n = 0; n < rule.nodes.size(); ++n) sum += rule.weights[n] * on_road(q, h, road, (j + rule.nodes[n]) / intervals).speed;
+      arc.push_back(arc.back() + sum / intervals);
+    }
+    if (!((s0 + arc.back()) / spacing <= 1e6))
+      throw Error(fmt::format("spacing = {} m: the path would need more than 1e6 waypoints; use a larger spacing", spacing));
+    const bool last = g + 1 == segments_.size();
+    for (int j = 0; next <= s0 + arc.back() + (last ? 1e-9 * spacing : -1e-9 * spacing);) {
+      const double target = next - s0;
+      while (j + 1 < intervals && arc[j + 1] < target) ++j;
+      const double share = std::clamp((target - arc[j]) / std::max(arc[j + 1] - arc[j], 1e-300), 0.0, 1.0);
+      const double u = (j + share) / intervals;
+      const CartesianJet c = on_road(q, h, road, u);
+      const Vec2 station = q.point(u);
+      out.push_back({next, c.position, c.relative_heading_rad, c.curvature,
+                     RoadStation{station.x, station.y, c.heading_rad - c.relative_heading_rad}});
+      next += spacing;
+    }
+    s0 += arc.back();
+  }
+  if (out.empty() || out.back().s < s0 - 1e-9 * spacing) {  // the end itself
+    const BezierCurve& q = segments_.back();
+    const CartesianJet c = on_road(q, q.derivative_curve(), road, 1.0);
+    const Vec2 station = q.point(1.0);
+    out.push_back({s0, c.position, c.relative_heading_rad, c.curvature, RoadStation{station.x, station.y, c.heading_rad - c.relative_heading_rad}});
+  }
+  return out;
 }
 
 }  // namespace riskpath

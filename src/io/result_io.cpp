@@ -17,6 +17,7 @@ namespace {
 using nlohmann::json;
 
 constexpr double deg_per_rad = 180.0 / std::numbers::pi;
+constexpr double road_spacing_m = 1.0;  // the road as a polyline in results and GeoJSON
 
 json xy(Vec2 p) { return json::array({number_or_null(p.x), number_or_null(p.y)}); }
 
@@ -36,11 +37,11 @@ json one_risk_json(const Scenario& scenario, const RiskPoint& risk) {
   return out;
 }
 
-/// `risk` (the one risk and the distance convention), or `risks` where there are several (each
-/// with its keep-out radius) and `risk_distance`.
+/// `risk` (the one risk and the distance convention) for the paper's planner, or `risks` (each
+/// with its keep-out radius) and `risk_distance` for the chain's (needs_chain).
 void add_risks(json& out, const Scenario& scenario) {
   const PlanningProblem& problem = scenario.problem;
-  if (problem.risks.size() == 1) {
+  if (!needs_chain(problem)) {
     json risk = one_risk_json(scenario, problem.risks.front());
     risk["distance"] = to_string(problem.risk_distance);
     out["risk"] = std::move(risk);
@@ -105,8 +106,15 @@ std::vector<PathSample> samples_of(const Path& path, const OutputOptions& option
 std::vector<PathSample> output_samples(const AvoidancePath& path, const OutputOptions& options) {
   return samples_of(path, options);
 }
-std::vector<PathSample> output_samples(const KnotChain& chain, const OutputOptions& options) {
-  return samples_of(chain, options);
+std::vector<PathSample> output_samples(const KnotChain& chain, const std::optional<Road>& road, const OutputOptions& options) {
+  if (!road) return samples_of(chain, options);
+  check_spacing(options);
+  std::vector<PathSample> samples = chain.sample_on(*road, options.spacing_m);
+  if (!(static_cast<double>(samples.size()) <= max_output_waypoints)) {
+    throw Error(fmt::format("{} = {} m: a {:.6g} m path would give more than {:.0f} waypoints; use a larger spacing",
+                            options.spacing_field, options.spacing_m, samples.back().s, max_output_waypoints));
+  }
+  return samples;
 }
 
 std::vector<ScenarioWaypoint> scenario_waypoints(const Scenario& scenario, const std::vector<PathSample>& samples) {
@@ -118,8 +126,9 @@ std::vector<ScenarioWaypoint> scenario_waypoints(const Scenario& scenario, const
     ScenarioWaypoint w;
     w.s = p.s, w.curvature = p.curvature, w.t_s = p.s / speed, w.speed_mps = speed;
     w.position = scenario.geo ? scenario.geo->east_north(p.position) : scenario.plane.from_path(p.position);
-    w.yaw_rad = std::remainder(p.heading + turn, 2.0 * std::numbers::pi);
+    w.yaw_rad = std::remainder(p.yaw_rad() + turn, 2.0 * std::numbers::pi);
     if (scenario.geo) w.geo = scenario.geo->from_path(p.position);
+    w.road = p.road;
     out.push_back(w);
   }
   return out;
@@ -142,6 +151,13 @@ json ros_path_json(const Scenario& scenario, const std::vector<PathSample>& samp
 
 namespace {
 
+/// A waypoint's road station, where the global path bends: road_s_m and offset_m.
+void add_station(json& waypoint, const std::optional<RoadStation>& road) {
+  if (!road) return;
+  waypoint["road_s_m"] = number_or_null(road->s_m);
+  waypoint["offset_m"] = number_or_null(road->offset_m);
+}
+
 json waypoints_json(const Scenario& scenario, const std::vector<PathSample>& samples, WaypointFrame frame) {
   json out = json::array();
   if (frame == WaypointFrame::scenario) {
@@ -151,6 +167,7 @@ json waypoints_json(const Scenario& scenario, const std::vector<PathSample>& sam
                 {"curvature", number_or_null(w.curvature)}, {"t_s", number_or_null(w.t_s)},
                 {"speed_mps", number_or_null(w.speed_mps)}};
       if (w.geo) j["lon_deg"] = number_or_null(w.geo->lon_deg), j["lat_deg"] = number_or_null(w.geo->lat_deg);
+      add_station(j, w.road);
       out.push_back(std::move(j));
     }
     return out;
@@ -166,6 +183,7 @@ json waypoints_json(const Scenario& scenario, const std::vector<PathSample>& sam
       w["lon_deg"] = number_or_null(g.lon_deg);
       w["lat_deg"] = number_or_null(g.lat_deg);
     }
+    add_station(w, p.road);
     out.push_back(std::move(w));
   }
   return out;
@@ -216,8 +234,9 @@ void add_chain(json& out, const Scenario& scenario, const ChainParams& params, c
   json knots = json::array();
   for (const Knot& k : chain.knots()) knots.push_back({{"x_m", number_or_null(k.x_m)}, {"offset_m", number_or_null(k.offset_m)}});
   out["chain"] = {{"knots", std::move(knots)}};
+  if (scenario.problem.road) out["chain"]["frame"] = "frenet";  // knots and control points: (s, d) along the road
   add_path(out, scenario, std::move(control), std::move(geodetic), chain_params_json(params), evaluation,
-           output_samples(chain, options), options);
+           output_samples(chain, scenario.problem.road, options), options);
 }
 
 json optimizer_json(const Scenario& scenario, const OptimizerResult& result) {
@@ -286,6 +305,11 @@ json params_json(const AvoidanceParams& params) {
 json context_json(const Scenario& scenario) {
   json out = {{"frame", frame_json(scenario)}, {"limits", limits_json(scenario.problem.vehicle)}};
   add_risks(out, scenario);
+  if (scenario.problem.road) {
+    json geodetic = json::array();
+    out["global_path"] = points_json(scenario, scenario.problem.road->polyline(road_spacing_m), geodetic);
+    if (scenario.geo) out["global_path_geodetic"] = std::move(geodetic);
+  }
   if (!scenario.problem.start_state.on_global_path()) out["start_state"] = start_state_json(scenario.problem.start_state);
   return out;
 }
@@ -381,23 +405,28 @@ json evaluation_to_json(const Scenario& scenario, const AvoidanceParams& params,
 }
 
 std::string waypoints_csv(const Scenario& scenario, const std::vector<PathSample>& samples, WaypointFrame frame) {
+  const std::string geo_columns = scenario.geo ? ",lon_deg,lat_deg" : "";
+  const std::string road_columns = scenario.problem.road ? ",road_s_m,offset_m" : "";
+  const auto station = [](const std::optional<RoadStation>& road) {
+    return road ? fmt::format(",{},{}", road->s_m, road->offset_m) : std::string();
+  };
   if (frame == WaypointFrame::scenario) {
-    std::string out = scenario.geo ? "s,x,y,yaw_rad,curvature,t_s,speed_mps,lon_deg,lat_deg\n" : "s,x,y,yaw_rad,curvature,t_s,speed_mps\n";
+    std::string out = "s,x,y,yaw_rad,curvature,t_s,speed_mps" + geo_columns + road_columns + "\n";
     for (const ScenarioWaypoint& w : scenario_waypoints(scenario, samples)) {
       out += fmt::format("{},{},{},{},{},{},{}", w.s, w.position.x, w.position.y, w.yaw_rad, w.curvature, w.t_s, w.speed_mps);
       if (w.geo) out += fmt::format(",{},{}", w.geo->lon_deg, w.geo->lat_deg);
-      out += '\n';
+      out += station(w.road) + '\n';
     }
     return out;
   }
-  std::string out = scenario.geo ? "s,x,y,heading_deg,curvature,lon_deg,lat_deg\n" : "s,x,y,heading_deg,curvature\n";
+  std::string out = "s,x,y,heading_deg,curvature" + geo_columns + road_columns + "\n";
   for (const PathSample& p : samples) {
     out += fmt::format("{},{},{},{},{}", p.s, p.position.x, p.position.y, p.heading * deg_per_rad, p.curvature);
     if (scenario.geo) {
       const GeoPoint g = scenario.geo->from_path(p.position);
       out += fmt::format(",{},{}", g.lon_deg, g.lat_deg);
     }
-    out += '\n';
+    out += station(p.road) + '\n';
   }
   return out;
 }
@@ -416,8 +445,14 @@ json path_geojson(const Scenario& scenario, const std::vector<PathSample>& sampl
                                                   {"length_m", number_or_null(length)},
                                                   {"risk", number_or_null(risk)},
                                                   {"risk_distance", to_string(problem.risk_distance)}}));
-  const double x_end = samples.empty() ? 0.0 : samples.back().position.x;
-  features.push_back(feature(geojson_line({geo.from_path({0.0, 0.0}), geo.from_path({x_end, 0.0})}), {{"name", "global_path"}}));
+  std::vector<GeoPoint> road;
+  if (problem.road) {
+    for (Vec2 p : problem.road->polyline(road_spacing_m)) road.push_back(geo.from_path(p));
+  } else {
+    const double x_end = samples.empty() ? 0.0 : samples.back().position.x;
+    road = {geo.from_path({0.0, 0.0}), geo.from_path({x_end, 0.0})};
+  }
+  features.push_back(feature(geojson_line(road), {{"name", "global_path"}}));
   for (const RiskPoint& r : problem.risks) {
     features.push_back(feature({{"type", "Point"}, {"coordinates", geojson_position(geo.from_path(r.position))}},
                                {{"name", "risk"},

@@ -24,6 +24,8 @@
 #include <utility>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "riskpath/error.hpp"
 #include "riskpath/optimize/iga.hpp"
 #include "riskpath/plan/planner.hpp"
@@ -216,11 +218,98 @@ GeoPoint read_geo_point(const YAML::Node& node, const std::string& field) {
   return point;
 }
 
-/// Reads the frame, the heading and the start into the scenario's plane or geodetic frame.
-void read_frame(const MapReader& top, Scenario& scenario) {
+/// The points of a GeoJSON LineString (a bare geometry, a Feature, or the first LineString of a
+/// FeatureCollection) in `file`, lon/lat (RFC 7946 §3.1.4).
+std::vector<GeoPoint> read_geojson_line(const std::filesystem::path& file, const std::string& field) {
+  std::error_code ec;
+  const auto size = std::filesystem::file_size(file, ec);
+  if (ec || !std::filesystem::is_regular_file(file, ec))
+    throw Error(fmt::format("{}: {}: cannot read the GeoJSON file", field, file.string()));
+  if (size > max_scenario_bytes)
+    throw Error(fmt::format("{}: {}: {} bytes, more than the {} MiB riskpath reads", field, file.string(), size, max_scenario_bytes >> 20));
+  std::ifstream in(file);
+  const nlohmann::json doc = nlohmann::json::parse(in, nullptr, false);
+  if (doc.is_discarded()) throw Error(fmt::format("{}: {}: not valid JSON", field, file.string()));
+  const auto line_of = [](const nlohmann::json& g) -> const nlohmann::json* {
+    return g.is_object() && g.value("type", "") == "LineString" && g.contains("coordinates") ? &g["coordinates"] : nullptr;
+  };
+  const nlohmann::json* coordinates = line_of(doc);
+  if (!coordinates && doc.is_object() && doc.value("type", "") == "Feature" && doc.contains("geometry"))
+    coordinates = line_of(doc["geometry"]);
+  if (!coordinates && doc.is_object() && doc.value("type", "") == "FeatureCollection" && doc.contains("features") &&
+      doc["features"].is_array()) {
+    for (const nlohmann::json& f : doc["features"])
+      if (f.is_object() && f.contains("geometry") && (coordinates = line_of(f["geometry"]))) break;
+  }
+  if (!coordinates || !coordinates->is_array())
+    throw Error(fmt::format("{}: {}: no LineString (a geometry, a Feature or a FeatureCollection holding one)", field, file.string()));
+  std::vector<GeoPoint> points;
+  for (std::size_t i = 0; i < coordinates->size(); ++i) {
+    const nlohmann::json& c = (*coordinates)[i];
+    if (!c.is_array() || c.size() < 2 || !c[0].is_number() || !c[1].is_number())
+      throw Error(fmt::format("{}: {}: coordinates[{}] is not [lon, lat]", field, file.string(), i));
+    const GeoPoint p{c[0].get<double>(), c[1].get<double>()};
+    validate(p, fmt::format("{}[{}].", field, i));
+    points.push_back(p);
+  }
+  return points;
+}
+
+/// `global_path:` as the road's points in the path frame of `frame`'s choosing: [x, y] points
+/// (local), {lon_deg, lat_deg} points or the name of a GeoJSON file (geodetic; relative to the
+/// scenario's folder). The path frame's origin is `start` projected onto the road, +X the road's
+/// direction there (docs/model.md §13).
+void read_global_path(const YAML::Node& node, const YAML::Node& start, Scenario& scenario, const std::filesystem::path& folder) {
+  constexpr const char* field = "global_path";
+  constexpr std::size_t max_points = 100000;
+  if (scenario.frame == Frame::local) {
+    if (!node.IsSequence()) throw Error(fmt::format("{}: expected a list of [x, y] points (frame local), got {}", field, kind(node)));
+    if (node.size() > max_points) throw Error(fmt::format("{}: {} points given, at most {}", field, node.size(), max_points));
+    std::vector<Vec2> user;
+    for (std::size_t i = 0; i < node.size(); ++i) user.push_back(read_local_point(node[i], fmt::format("{}[{}]", field, i)));
+    const RoadPoint at = Road(user, read_local_point(start, "start"), field).at(0.0);
+    scenario.plane = PlaneFrame{at.position, at.heading_rad};
+    scenario.heading_deg = at.heading_rad * 180.0 / std::numbers::pi;
+    std::vector<Vec2> path;
+    for (Vec2 p : user) path.push_back(scenario.plane.to_path(p));
+    scenario.problem.road.emplace(path, Vec2{0.0, 0.0}, field);
+    return;
+  }
+  std::vector<GeoPoint> points;
+  if (node.IsScalar()) {
+    const std::filesystem::path file = node.Scalar();
+    points = read_geojson_line(file.is_absolute() ? file : folder / file, field);
+  } else {
+    if (!node.IsSequence())
+      throw Error(fmt::format("{}: expected a list of {{lon_deg, lat_deg}} points or a GeoJSON file name, got {}", field, kind(node)));
+    for (std::size_t i = 0; i < node.size(); ++i) points.push_back(read_geo_point(node[i], fmt::format("{}[{}]", field, i)));
+  }
+  if (points.size() > max_points) throw Error(fmt::format("{}: {} points given, at most {}", field, points.size(), max_points));
+  // A first frame at the start, +X north, finds the projection and the road's direction there.
+  const GeoFrame probe(read_geo_point(start, "start"), 0.0);
+  std::vector<Vec2> local;
+  for (GeoPoint p : points) local.push_back(probe.to_path(p));
+  const RoadPoint at = Road(local, {0.0, 0.0}, field).at(0.0);
+  const double azimuth = std::fmod(360.0 - at.heading_rad * 180.0 / std::numbers::pi, 360.0);  // CW from north
+  scenario.geo.emplace(probe.from_path(at.position), azimuth < 0.0 ? azimuth + 360.0 : azimuth);
+  scenario.heading_deg = scenario.geo->azimuth_deg();
+  std::vector<Vec2> path;
+  for (GeoPoint p : points) path.push_back(scenario.geo->to_path(p));
+  scenario.problem.road.emplace(path, Vec2{0.0, 0.0}, field);
+}
+
+/// Reads the frame, the heading (or the road, `global_path`) and the start into the scenario's
+/// plane or geodetic frame.
+void read_frame(const MapReader& top, Scenario& scenario, const std::filesystem::path& folder) {
   scenario.frame = top.enumeration_or("frame", Frame::local, {Frame::local, Frame::geodetic});
-  scenario.heading_deg = top.number_or("heading_deg", 0.0);
   const YAML::Node start = top.required("start");
+  if (top.has("global_path")) {
+    if (top.has("heading_deg"))
+      throw Error("global_path: give either global_path (a road that bends) or heading_deg (a straight one), not both");
+    read_global_path(top.get("global_path"), start, scenario, folder);
+    return;
+  }
+  scenario.heading_deg = top.number_or("heading_deg", 0.0);
   if (scenario.frame == Frame::local) {
     scenario.plane = PlaneFrame{read_local_point(start, "start"), deg_to_rad(scenario.heading_deg)};
   } else {
@@ -541,20 +630,20 @@ YAML::Node load_yaml(std::string_view text) {
   return root;
 }
 
-Scenario read_scenario(std::string_view text) {
+Scenario read_scenario(std::string_view text, const std::filesystem::path& folder) {
   const YAML::Node root = load_yaml(text);
   if (root.IsNull()) throw Error("scenario is empty");
   static const std::vector<std::string_view> top_keys{
       "frame",     "start",     "heading_deg", "risks",        "risk_distance",
       "corridor",  "vehicle",   "optimizer",   "sensor",       "risk_updates", "simulation",
-      "start_state", "risk_classes"};
+      "start_state", "risk_classes", "global_path"};
   if (!root.IsMap()) {
     throw Error(fmt::format("the top level must be a mapping with keys {}, got {}", join(top_keys), kind(root)));
   }
   const MapReader top(root, "", top_keys);
 
   Scenario scenario;
-  read_frame(top, scenario);
+  read_frame(top, scenario, folder);
   PlanningProblem& problem = scenario.problem;
   const auto classes = top.has("risk_classes") ? read_risk_classes(top.get("risk_classes"))
                                                 : std::map<std::string, RiskClass, std::less<>>{};
@@ -586,7 +675,7 @@ std::string one_line(std::string message) {
 
 Scenario parse_scenario(std::string_view text, std::string_view source) {
   try {
-    Scenario scenario = read_scenario(text);
+    Scenario scenario = read_scenario(text, std::filesystem::path(source).parent_path());
     scenario.source = source;
     return scenario;
   } catch (const Error& e) {

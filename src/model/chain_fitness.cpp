@@ -20,13 +20,16 @@ constexpr std::size_t margin_groups = 8;
 constexpr std::size_t first_curvature = 0, first_heading = 8, first_clearance = 16, order_slot = 24, steer_slot = 25;
 constexpr int grid_intervals = 64;  // uniform samples of each segment for its limits
 constexpr int risk_nodes = 24;      // Gauss-Legendre nodes of each segment for the risk
-constexpr double knot_merge_share = 1e-9;  // risks this close in x (share of the span) share a knot
+// Risks closer than this along the global path share a knot, as a share of the vehicle's least
+// turning radius 1 / k_max: between two knots that close, any change of offset turns far past k_max.
+constexpr double knot_merge_turning_share = 0.25;
 // A segment whose speed |B'| dips below this share of its largest on the grid slows inside: its
 // curvature can spike between grid points, which a grid of fine_intervals samples.
 constexpr double speed_dip_share = 0.05;
 constexpr int fine_intervals = 1024;
 constexpr double ladder_end = 1e-6;  // the ladders' last step towards an end, in u
-constexpr double margin_buffer = 1e-7;  // added to every margin COBYLA follows (a share of its limit)
+constexpr double margin_buffer = 1e-7;
+constexpr double margin_cap = 1e6;     // the largest margin the score gives (a share of its limit)  // added to every margin COBYLA follows (a share of its limit)
 
 /// A quintic's x or y in the power basis, c[0] + c[1] u + ... + c[5] u^5, from its Bernstein
 /// coefficients.
@@ -56,31 +59,59 @@ struct Local {
   Vec2 at;  ///< the point, m
 };
 
+/// The limits' quantities at one u of the curve (x(u), y(u)), from a = x and b = y with their
+/// first three u-derivatives.
+Local local_of(const double (&a)[4], const double (&b)[4], double wheelbase) {
+  const double d = a[1] * a[1] + b[1] * b[1], n = a[1] * b[2] - b[1] * a[2];
+  const double speed = std::sqrt(d);
+  Local l{std::abs(n) / (d * speed), 0.0, 0.0, d, {a[0], b[0]}};
+  const double den = speed + a[1];
+  l.half_tan = den > 0.0 ? std::abs(b[1]) / den : (b[1] == 0.0 && a[1] == 0.0 ? 0.0 : 1e300);
+  if (wheelbase > 0.0) {  // docs/model.md §3.4
+    const double dn = a[1] * b[3] - b[1] * a[3], dd = 2.0 * (a[1] * a[2] + b[1] * b[2]);
+    const double m = dn * d - 1.5 * n * dd;
+    l.steer = std::abs(wheelbase * m / (d * d * d + wheelbase * wheelbase * n * n));
+  }
+  return l;
+}
+
+/// The same of a curve given in a road's Frenet frame (x = s, y = d), in the plane (§13).
+Local local_on(const Road& road, const double (&a)[4], const double (&b)[4], double wheelbase) {
+  FrenetJet jet;
+  std::copy(a, a + 4, jet.s), std::copy(b, b + 4, jet.d);
+  const CartesianJet c = road.map(jet);
+  Local l{std::abs(c.curvature), c.half_tan, 0.0, c.speed * c.speed, c.position};
+  if (wheelbase > 0.0)
+    l.steer = std::abs(wheelbase * c.curvature_rate / (1.0 + wheelbase * wheelbase * c.curvature * c.curvature));
+  return l;
+}
+
+/// One segment of the chain, in the path frame, or in a road's Frenet frame where `road` is set.
 struct Segment {
   Poly5 x, y;
+  const Road* road = nullptr;
   Local local(double u, double wheelbase) const {
     double a[4], b[4];
     x.at(u, a), y.at(u, b);
-    const double d = a[1] * a[1] + b[1] * b[1], n = a[1] * b[2] - b[1] * a[2];
-    const double speed = std::sqrt(d);
-    Local l{std::abs(n) / (d * speed), 0.0, 0.0, d, {a[0], b[0]}};
-    const double den = speed + a[1];
-    l.half_tan = den > 0.0 ? std::abs(b[1]) / den : (b[1] == 0.0 && a[1] == 0.0 ? 0.0 : 1e300);
-    if (wheelbase > 0.0) {  // docs/model.md §3.4
-      const double dn = a[1] * b[3] - b[1] * a[3], dd = 2.0 * (a[1] * a[2] + b[1] * b[2]);
-      const double m = dn * d - 1.5 * n * dd;
-      l.steer = std::abs(wheelbase * m / (d * d * d + wheelbase * wheelbase * n * n));
-    }
+    Local l = road ? local_on(*road, a, b, wheelbase) : local_of(a, b, wheelbase);
     if (!(l.k == l.k)) l.k = 1e300;  // a stop (B' = 0): a cusp
     if (!(l.steer == l.steer)) l.steer = 1e300;
     return l;
   }
+  /// The point at u and |dP/du|, in the plane.
+  std::pair<Vec2, double> point(double u) const {
+    double a[4], b[4];
+    x.at(u, a), y.at(u, b);
+    if (!road) return {{a[0], b[0]}, std::sqrt(a[1] * a[1] + b[1] * b[1])};
+    const Local l = local_on(*road, a, b, 0.0);
+    return {l.at, std::sqrt(l.speed2)};
+  }
 };
 
-Segment segment_of(const std::vector<Vec2>& p) {
+Segment segment_of(const std::vector<Vec2>& p, const Road* road) {
   double bx[6], by[6];
   for (int i = 0; i < 6; ++i) bx[i] = p[i].x, by[i] = p[i].y;
-  return {Poly5(bx), Poly5(by)};
+  return {Poly5(bx), Poly5(by), road};
 }
 
 /// The largest f on [a, b] by golden-section search (to ~1e-9 of b - a in u), f unimodal there;
@@ -104,14 +135,14 @@ double golden_max(const F& f, double a, double b, double at_least) {
 /// lobe_share of the largest refined between its neighbours (a lower sample may sit beside the
 /// higher peak, up to a few per cent on a curvature lobe).
 template <class F>
-double peak_of(const std::vector<double>& values, const F& f) {
-  constexpr double lobe_share = 0.9;
-  const double h = 1.0 / grid_intervals, top = *std::max_element(values.begin(), values.end());
+double peak_of(const std::vector<double>& values, const F& f, double lobe_share = 0.9) {
+  const int intervals = static_cast<int>(values.size()) - 1;
+  const double h = 1.0 / intervals, top = *std::max_element(values.begin(), values.end());
   double best = top;
-  for (int j = 0; j <= grid_intervals; ++j) {
+  for (int j = 0; j <= intervals; ++j) {
     const double v = values[j];
-    if (!(v >= lobe_share * top) || (j > 0 && v < values[j - 1]) || (j < grid_intervals && v < values[j + 1])) continue;
-    best = golden_max(f, std::max(0, j - 1) * h, std::min(grid_intervals, j + 1) * h, best);
+    if (!(v >= lobe_share * top) || (j > 0 && v < values[j - 1]) || (j < intervals && v < values[j + 1])) continue;
+    best = golden_max(f, std::max(0, j - 1) * h, std::min(intervals, j + 1) * h, best);
   }
   return best;
 }
@@ -131,11 +162,18 @@ ChainFitness::ChainFitness(const PlanningProblem& problem) : problem_(problem), 
     field_scale_.push_back(RiskField(r, radius_.back(), problem.risk_distance).value(r.position));
   }
   std::vector<double> xs;
-  for (const RiskPoint& r : problem.risks) xs.push_back(r.position.x);
+  for (const RiskPoint& r : problem.risks) xs.push_back(along_m(problem, r.position));
   std::sort(xs.begin(), xs.end());
-  const double merge = knot_merge_share * xs.back();
-  for (double x : xs)
-    if (knot_x_.empty() || x - knot_x_.back() > merge) knot_x_.push_back(x);
+  const double merge = knot_merge_turning_share / k_max_;
+  // Clusters of risks, each closer than `merge` to the one before, at their mean abscissa.
+  for (std::size_t i = 0, count = 0; i < xs.size(); ++i) {
+    if (i > 0 && xs[i] - xs[i - 1] <= merge) {
+      ++count;
+      knot_x_.back() += (xs[i] - knot_x_.back()) / static_cast<double>(count);
+    } else {
+      knot_x_.push_back(xs[i]), count = 1;
+    }
+  }
   const double tan_heading = std::tan(problem.vehicle.max_heading_rad);
   for (double x : knot_x_) {
     bounds_.lower.push_back(problem.corridor ? -problem.corridor->right_m : -x * tan_heading);
@@ -143,8 +181,23 @@ ChainFitness::ChainFitness(const PlanningProblem& problem) : problem_(problem), 
   }
   for (std::size_t s = 0; s <= knot_x_.size(); ++s)
     for (int i = 0; i < 4; ++i) bounds_.lower.push_back(0.0), bounds_.upper.push_back(1.0);
+  // The exit: back on the global path within the last knot's distance, and on a road before its end.
+  double exit_max = knot_x_.back();
+  if (problem.road) exit_max = std::min(exit_max, problem.road->end_s() - knot_x_.back());
   bounds_.lower.push_back(detail::min_gap_share * knot_x_.back());
-  bounds_.upper.push_back(knot_x_.back());
+  bounds_.upper.push_back(exit_max);
+  if (!(exit_max > bounds_.lower.back()))
+    throw Error(fmt::format("global_path: ends {:.3g} m past the last risk (s = {:.6g} m); the path needs room to rejoin it",
+                            exit_max, knot_x_.back()));
+}
+
+double ChainFitness::field_at(Vec2 p) const {
+  double field = 0.0;
+  for (std::size_t r = 0; r < problem_.risks.size(); ++r) {
+    const Vec2 d = p - problem_.risks[r].position;
+    field += field_scale_[r] * std::exp(-problem_.risks[r].decay * std::sqrt(d.x * d.x + d.y * d.y));
+  }
+  return field;
 }
 
 ChainParams ChainFitness::to_params(const std::vector<double>& g) const {
@@ -178,7 +231,11 @@ std::vector<Knot> ChainFitness::knots(const ChainParams& p) const {
   return knots;
 }
 
-KnotChain ChainFitness::chain(const ChainParams& p) const { return KnotChain(knots(p), p.shapes); }
+KnotChain ChainFitness::chain(const ChainParams& p) const {
+  if (!(p.exit_length_m > 0.0) || !std::isfinite(p.exit_length_m))
+    throw_field_error("exit_length_m", p.exit_length_m, "must be > 0 and finite: the path rejoins the global path past the last risk");
+  return KnotChain(knots(p), p.shapes);
+}
 
 Evaluation ChainFitness::evaluate(const ChainParams& params) const {
   Evaluation e;
@@ -202,12 +259,24 @@ Evaluation ChainFitness::evaluate(const ChainParams& params) const {
     if (h > bounds_.upper[i] || h < bounds_.lower[i])
       broken("corridor", std::abs(h), bound, std::max(detail::excess(std::abs(h), std::max(bound, 1e-9)), detail::boundary_violation));
   }
-  m.length_m = c.length();
+  std::vector<double> distances(problem_.risks.size());
+  if (problem_.road) {
+    dense_report(c, m, distances);
+  } else {
+    m.length_m = c.length();
+    m.max_curvature = c.max_abs_curvature().value;
+    m.max_heading_rad = c.max_abs_heading().value;
+    m.max_steer_rate_rad_s = vehicle.speed_mps * c.max_abs_steer_change(vehicle.wheelbase_m).value;
+    m.risk = 0.0;
+    for (std::size_t i = 0; i < problem_.risks.size(); ++i) {
+      const RiskPoint& r = problem_.risks[i];
+      distances[i] = c.min_distance_to(r.position).value;
+      const RiskField field(r, radius_[i], problem_.risk_distance);
+      for (const BezierCurve& q : c.segments()) m.risk += field.path_risk(q);
+    }
+  }
   m.travel_time_s = m.length_m / vehicle.speed_mps;
-  m.max_curvature = c.max_abs_curvature().value;
   m.max_lateral_accel_mps2 = lateral_accel(vehicle, m.max_curvature);
-  m.max_heading_rad = c.max_abs_heading().value;
-  m.max_steer_rate_rad_s = vehicle.speed_mps * c.max_abs_steer_change(vehicle.wheelbase_m).value;
   if (!(m.max_curvature <= k_max_)) broken("max_curvature", m.max_curvature, k_max_, detail::excess(m.max_curvature, k_max_));
   if (!(m.max_heading_rad <= vehicle.max_heading_rad))
     broken("max_heading", m.max_heading_rad * rad_to_deg, vehicle.max_heading_rad * rad_to_deg,
@@ -217,19 +286,52 @@ Evaluation ChainFitness::evaluate(const ChainParams& params) const {
            detail::excess(m.max_steer_rate_rad_s, *vehicle.max_steer_rate_rad_s));
   // Fit3 for every risk; min_distance_m is the distance to the risk whose circle is nearest.
   double least_room = INFINITY;
-  m.risk = 0.0;
   for (std::size_t i = 0; i < problem_.risks.size(); ++i) {
-    const RiskPoint& r = problem_.risks[i];
-    const double radius = keep_out_m(r, vehicle), d = c.min_distance_to(r.position).value;
+    const double radius = radius_[i], d = distances[i];
     if (!(d - radius >= least_room)) least_room = d - radius, m.min_distance_m = d;
     if (!(d > radius)) {
       broken("min_distance", d, radius, detail::clearance_violation(d, radius));
       if (problem_.risks.size() > 1) e.violations.back().risk = static_cast<int>(i);
     }
-    const RiskField field(r, radius, problem_.risk_distance);
-    for (const BezierCurve& q : c.segments()) m.risk += field.path_risk(q);
   }
   return e;
+}
+
+void ChainFitness::dense_report(const KnotChain& chain, PathMetrics& m, std::vector<double>& distances) const {
+  static const detail::GaussLegendreRule rule = detail::gauss_legendre(risk_nodes);
+  constexpr int intervals = 2048, risk_pieces = 16;
+  const Vehicle& vehicle = problem_.vehicle;
+  const double wheelbase = vehicle.wheelbase_m;
+  std::fill(distances.begin(), distances.end(), INFINITY);
+  m = PathMetrics{};
+  double k_top = 0.0, t_top = 0.0, steer_top = 0.0;
+  std::vector<double> k(intervals + 1), t(intervals + 1), st(intervals + 1), room(intervals + 1);
+  for (std::size_t g = 0; g < chain.shapes().size(); ++g) {
+    const Segment seg = segment_of(segment_control_points(chain.knots()[g], chain.knots()[g + 1], chain.shapes()[g]), road());
+    for (int j = 0; j <= intervals; ++j) {
+      const Local l = seg.local(static_cast<double>(j) / intervals, wheelbase);
+      k[j] = l.k, t[j] = l.half_tan, st[j] = l.steer;
+    }
+    const auto at = [&](double u) { return seg.local(u, wheelbase); };
+    k_top = std::max(k_top, peak_of(k, [&](double u) { return at(u).k; }, 0.5));
+    t_top = std::max(t_top, peak_of(t, [&](double u) { return at(u).half_tan; }, 0.5));
+    steer_top = std::max(steer_top, peak_of(st, [&](double u) { return at(u).steer; }, 0.5));
+    for (std::size_t r = 0; r < distances.size(); ++r) {
+      const auto closeness = [&](double u) { return -distance(seg.point(u).first, problem_.risks[r].position); };
+      for (int j = 0; j <= intervals; ++j) room[j] = closeness(static_cast<double>(j) / intervals);
+      distances[r] = std::min(distances[r], -peak_of(room, closeness, 1.0));
+    }
+    for (int piece = 0; piece < risk_pieces; ++piece) {
+      for (std::size_t n = 0; n < rule.nodes.size(); ++n) {
+        const auto [p, speed] = seg.point((piece + rule.nodes[n]) / risk_pieces);
+        m.length_m += rule.weights[n] * speed / risk_pieces;
+        m.risk += rule.weights[n] * field_at(p) * speed / risk_pieces;
+      }
+    }
+  }
+  m.max_curvature = k_top;
+  m.max_heading_rad = 2.0 * std::atan(t_top);
+  m.max_steer_rate_rad_s = vehicle.speed_mps * steer_top;
 }
 
 Score ChainFitness::score(const std::vector<double>& genes) const {
@@ -261,7 +363,7 @@ Score ChainFitness::score(const std::vector<double>& genes) const {
   const std::size_t segments = p.shapes.size();
   for (std::size_t g = 0; g < segments; ++g) {
     const std::vector<Vec2> points = segment_control_points(knots[g], knots[g + 1], p.shapes[g]);
-    const Segment seg = segment_of(points);
+    const Segment seg = segment_of(points, road());
     double min_speed2 = INFINITY, max_speed2 = 0.0;
     for (int j = 0; j <= grid_intervals; ++j) {
       const Local l = seg.local(static_cast<double>(j) / grid_intervals, wheelbase);
@@ -296,15 +398,8 @@ Score ChainFitness::score(const std::vector<double>& genes) const {
     s.margins[first_heading + slot] = std::max(s.margins[first_heading + slot], seg_t / half_tan_limit - 1.0);
     k_all = std::max(k_all, seg_k), heading_all = std::max(heading_all, seg_t), steer_all = std::max(steer_all, seg_s);
     for (std::size_t n = 0; n < rule.nodes.size(); ++n) {
-      double a[4], b[4];
-      seg.x.at(rule.nodes[n], a), seg.y.at(rule.nodes[n], b);
-      const Vec2 at{a[0], b[0]};
-      double field = 0.0;
-      for (std::size_t r = 0; r < problem_.risks.size(); ++r) {
-        const Vec2 d = at - problem_.risks[r].position;
-        field += field_scale_[r] * std::exp(-problem_.risks[r].decay * std::sqrt(d.x * d.x + d.y * d.y));
-      }
-      risk += rule.weights[n] * field * std::sqrt(a[1] * a[1] + b[1] * b[1]);
+      const auto [at, speed] = seg.point(rule.nodes[n]);
+      risk += rule.weights[n] * field_at(at) * speed;
     }
   }
   for (std::size_t r = 0; r < room2.size(); ++r) {
@@ -322,7 +417,8 @@ Score ChainFitness::score(const std::vector<double>& genes) const {
   s.violation = violation;
   // COBYLA approaches a limit from either side; margin_buffer inside, its answer stays within
   // what the exact report checks (the limits themselves decide the violation).
-  for (double& m : s.margins) m += margin_buffer;
+  // Capped at margin_cap: a cusp's 1e300 would overflow COBYLA's linear algebra into NaN.
+  for (double& m : s.margins) m = std::min(m + margin_buffer, margin_cap);
   s.margin = violation > 0.0 ? violation : *std::max_element(s.margins.begin(), s.margins.end());
   return s;
 }

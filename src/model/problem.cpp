@@ -32,7 +32,7 @@ void at_most(const std::string& field, double value, double hi, const char* why)
 
 /// One risk's checks (`at`: its field name, risks[i]); `radius` its keep-out radius, `start` the
 /// start of the path.
-void validate_risk(const RiskPoint& risk, const std::string& at, double radius, Vec2 start) {
+void validate_risk(const RiskPoint& risk, const std::string& at, double radius, Vec2 start, double along) {
   const Vec2 r = risk.position;
   require_finite(at + ".position.x", r.x);
   require_finite(at + ".position.y", r.y);
@@ -49,9 +49,9 @@ void validate_risk(const RiskPoint& risk, const std::string& at, double radius, 
     throw Error(fmt::format("{}.decay = {} with keep-out radius {} m: decay x radius = {:g} must be <= {:g} (the "
                             "field would overflow)", at, risk.decay, radius, risk.decay * radius, max_decay_radius));
   }
-  if (!(r.x > 0.0)) {
+  if (!(along > 0.0)) {
     throw Error(fmt::format("{}.position = ({}, {}) m in the path frame: the risk must lie ahead of the start "
-                            "along the global path (x > 0)", at, r.x, r.y));
+                            "along the global path (x > 0, or s > 0 along a road that bends)", at, r.x, r.y));
   }
   const double from_start = distance(r, start);
   if (from_start <= radius) {
@@ -87,36 +87,48 @@ void validate(const PlanningProblem& problem) {
   at_most("start_state.curvature", s.curvature, max_curvature_limit, "1/m");
   for (std::size_t i = 0; i < problem.risks.size(); ++i) {
     const RiskPoint& risk = problem.risks[i];
-    validate_risk(risk, fmt::format("risks[{}]", i), keep_out_m(risk, problem.vehicle), {0.0, s.offset_m});
+    validate_risk(risk, fmt::format("risks[{}]", i), keep_out_m(risk, problem.vehicle), {0.0, s.offset_m},
+                  along_m(problem, risk.position));
   }
-  if (problem.risks.size() > 1) {  // the knot chain (docs/model.md §12)
+  const double theta = problem.vehicle.max_heading_rad;
+  // Within the heading limit a path from the start on a straight global path stays in the cone
+  // |y| <= x tan(theta); a keep-out circle that meets both of its edges cuts it, and no path passes.
+  const auto blocks_the_cone = [&](const RiskPoint& risk, double radius) {
+    return !(risk.position.x * std::sin(theta) + std::abs(risk.position.y) * std::cos(theta) > radius);
+  };
+  const auto too_close = [&](std::size_t i, double radius) {
+    const Vec2 r = problem.risks[i].position;
+    return Error(fmt::format("risks[{}].position = ({}, {}) m: too close to avoid; within the heading limit of {} deg "
+                             "no path can keep the vehicle circle clear of the risk centre (keep-out radius {} m)",
+                             i, r.x, r.y, theta * rad_to_deg, radius));
+  };
+  const bool chain = problem.risks.size() > 1 || problem.road || problem.risks.front().radius_m;
+  if (chain) {  // the knot chain (docs/model.md §12, §13)
     if (!s.on_global_path())
-      throw Error("start_state: a path past several risks starts on the global path (offset, heading and curvature 0)");
+      throw Error(fmt::format("start_state: a path {} starts on the global path (offset, heading and curvature 0)",
+                              problem.road ? "along a road that bends" : "past several risks, or past a risk with its own radius_m,"));
+    for (std::size_t i = 0; i < problem.risks.size() && !problem.road; ++i) {
+      const double radius = keep_out_m(problem.risks[i], problem.vehicle);
+      if (blocks_the_cone(problem.risks[i], radius)) throw too_close(i, radius);
+    }
     return;
   }
-  const RiskPoint& risk = problem.risks.front();
-  if (risk.radius_m)  // the keep-out of one risk is R_V (paper §3); per-risk radii are the chain's (§12)
-    throw_field_error("risks[0].radius_m", *risk.radius_m, "is for several risks; with one, set vehicle.radius_m");
   if (!s.on_global_path()) return;  // off the global path the tent below does not apply
-  // Within the heading limit the path stays under the tent y <= min(x, 2 x_r - x) tan(theta_max)
-  // (and over its mirror); it can pass above the circle only if the circle lies strictly below the
-  // tent, and below only if strictly above its mirror.
-  const Vec2 r = risk.position;
-  const double radius = problem.vehicle.radius_m, theta = problem.vehicle.max_heading_rad;
-  const double best_clearance = r.x * std::sin(theta) + std::abs(r.y) * std::cos(theta);
-  if (!(best_clearance > radius)) {
-    throw Error(fmt::format("risks[0].position = ({}, {}) m: too close to avoid; within the heading limit of {} deg "
-                            "no path can keep the vehicle circle (vehicle.radius_m = {}) clear of the risk centre",
-                            r.x, r.y, theta * rad_to_deg, radius));
-  }
+  // The paper's path stays under the tent y <= min(x, 2 x_r - x) tan(theta_max) (and over its
+  // mirror); the cone above is its first half.
+  if (blocks_the_cone(problem.risks.front(), problem.vehicle.radius_m)) throw too_close(0, problem.vehicle.radius_m);
 }
 
 double keep_out_m(const RiskPoint& risk, const Vehicle& vehicle) { return risk.radius_m.value_or(vehicle.radius_m); }
 
 const RiskPoint& single_risk(const PlanningProblem& problem) {
   if (problem.risks.size() != 1)
-    throw Error(fmt::format("risks: {} given; the paper's planner avoids exactly one (the library's plan_chain "
-                            "plans past several, docs/model.md §12; the command line does not yet)", problem.risks.size()));
+    throw Error(fmt::format("risks: {} given; the paper's planner avoids exactly one (plan_chain plans past several, "
+                            "docs/model.md §12)", problem.risks.size()));
+  if (problem.risks.front().radius_m)
+    throw_field_error("risks[0].radius_m", *problem.risks.front().radius_m,
+                      "the paper's planner keeps the vehicle's radius_m from its one risk; plan_chain honours a risk's own");
+  if (problem.road) throw Error("global_path: the paper's planner runs along a straight global path; plan_chain follows a road that bends");
   return problem.risks.front();
 }
 

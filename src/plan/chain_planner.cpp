@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <functional>
 
 #include "detail/random.hpp"
 #include "optimize/detail/multistart.hpp"
@@ -96,9 +97,10 @@ std::vector<std::vector<double>> starts_of(std::vector<std::pair<std::vector<dou
 /// them; the segments take the paper's shape (shares 0.1 and 0.45) and the exit the span of the
 /// last segment. A beam search over the knots in order (the knots not yet chosen stay at their
 /// first choice) keeps the `width` best patterns; returns the best `count` of them (unit genes of
-/// the symmetric stage, best first).
+/// the symmetric stage, best first). Stops at the knot where `out_of_time`.
 std::vector<std::vector<double>> patterned_starts(const ChainFitness& fitness, const ScoreFunction& symmetric_score,
-                                                  std::size_t dimension, std::size_t width, std::size_t count) {
+                                                  std::size_t dimension, std::size_t width, std::size_t count,
+                                                  const std::function<bool()>& out_of_time) {
   constexpr double margin_m = 0.3, first_share = 0.1, second_share = 0.45;
   const PlanningProblem& problem = fitness.problem();
   const Bounds& genes = fitness.bounds();
@@ -132,7 +134,7 @@ std::vector<std::vector<double>> patterned_starts(const ChainFitness& fitness, c
   base.back() = std::clamp((last_span - genes.lower.back()) / (genes.upper.back() - genes.lower.back()), 0.0, 1.0);
   std::vector<std::pair<std::vector<double>, Score>> beam = {{base, symmetric_score(base)}};
   const auto by_score = [](const auto& a, const auto& b) { return better(a.second, b.second); };
-  for (std::size_t k = 0; k < knots; ++k) {
+  for (std::size_t k = 0; k < knots && !out_of_time(); ++k) {
     std::vector<std::pair<std::vector<double>, Score>> next;
     for (const auto& [u, score] : beam) {
       next.push_back({u, score});
@@ -162,16 +164,26 @@ MultistartParams chain_search(const OptimizerSettings& settings, std::size_t n) 
   local.polish_evaluations = static_cast<int>(std::ceil(local.polish_evaluations * per_gene));
   local.first_step = fast.local_step_share;
   local.polish_step = fast.polish_step_share;
-  local.max_time_ms = settings.time_budget_ms;
   return local;
 }
 
 }  // namespace
 
+bool needs_chain(const PlanningProblem& problem) {
+  return problem.risks.size() > 1 || problem.road || (problem.risks.size() == 1 && problem.risks.front().radius_m);
+}
+
 ChainPlanResult plan_chain(const PlanningProblem& problem, const OptimizerSettings& settings) {
   validate(settings);
   const ChainFitness fitness(problem);
   const auto start = Clock::now();
+  // Anytime planning (settings.time_budget_ms): each stage gets what is left, and ends with the best so far.
+  const auto elapsed_ms = [&] { return std::chrono::duration<double, std::milli>(Clock::now() - start).count(); };
+  const std::function<bool()> out_of_time = [&] { return settings.time_budget_ms > 0.0 && elapsed_ms() >= settings.time_budget_ms; };
+  const auto with_time_left = [&](MultistartParams p) {
+    if (settings.time_budget_ms > 0.0) p.max_time_ms = std::max(1e-3, settings.time_budget_ms - elapsed_ms());
+    return p;
+  };
   const UnitBox box{fitness.bounds()};
   const Bounds unit = box.unit();
   const std::size_t knots = fitness.knot_x_m().size(), n = unit.dimension();
@@ -194,7 +206,7 @@ ChainPlanResult plan_chain(const PlanningProblem& problem, const OptimizerSettin
   const ScoreFunction symmetric_score = [&](const std::vector<double>& r) { return score(symmetric.full(r)); };
   detail::Random random(settings.iga.seed);
   std::vector<std::pair<std::vector<double>, Score>> samples;
-  for (int i = 0; i < settings.fast.samples * static_cast<int>(knots + 1); ++i) {
+  for (int i = 0; i < settings.fast.samples * static_cast<int>(knots + 1) && !(i % 64 == 63 && out_of_time()); ++i) {
     std::vector<double> r(m);
     for (double& v : r) v = random.uniform();
     const Score s = symmetric_score(r);
@@ -202,18 +214,24 @@ ChainPlanResult plan_chain(const PlanningProblem& problem, const OptimizerSettin
   }
   const Bounds symmetric_cube{std::vector<double>(m, 0.0), std::vector<double>(m, 1.0)};
   const std::size_t start_count = static_cast<std::size_t>(settings.fast.starts);
-  std::vector<std::vector<double>> starts = patterned_starts(fitness, symmetric_score, m, 2 * start_count, (start_count + 1) / 2);
+  std::vector<std::vector<double>> starts =
+      patterned_starts(fitness, symmetric_score, m, 2 * start_count, (start_count + 1) / 2, out_of_time);
   for (std::vector<double>& u : starts_of(samples, fitness.bounds(), knots, start_count - starts.size()))
     starts.push_back(std::move(u));
-  const OptimizerResult first = detail::multistart(symmetric_score, symmetric_cube, starts, chain_search(settings, m));
-  const MultistartParams local = chain_search(settings, n);
-  MultistartParams polish = local;
+  const OptimizerResult first =
+      detail::multistart(symmetric_score, symmetric_cube, starts, with_time_left(chain_search(settings, m)));
+  MultistartParams polish = chain_search(settings, n);
   polish.first_evaluations = std::max(6, polish.polish_evaluations);
   polish.first_step = polish.polish_step;
-  OptimizerResult run = detail::multistart(score, unit, {symmetric.full(first.best)}, polish);
-  if (better(first.best_score, run.best_score)) run.best = symmetric.full(first.best), run.best_score = first.best_score;
-  run.history.insert(run.history.begin(), first.history.begin(), first.history.end());
-  run.generations += first.generations;
+  OptimizerResult run = first;
+  run.best = symmetric.full(first.best);
+  if (!out_of_time()) {
+    const OptimizerResult free = detail::multistart(score, unit, {run.best}, with_time_left(polish));
+    if (better(free.best_score, run.best_score)) run.best = free.best, run.best_score = free.best_score;
+    run.history.insert(run.history.end(), free.history.begin(), free.history.end());
+    run.generations += free.generations;
+    run.converged = free.converged;
+  }
 
   ChainPlanResult result;
   result.optimizer = run;
@@ -224,11 +242,11 @@ ChainPlanResult plan_chain(const PlanningProblem& problem, const OptimizerSettin
   PlanningProblem tight = problem;
   std::vector<double> from = run.best;
   Evaluation last = result.evaluation;
-  for (int round = 0; round < 4 && !result.evaluation.feasible() && run.best_score.feasible(); ++round) {
+  for (int round = 0; round < 4 && !result.evaluation.feasible() && run.best_score.feasible() && !out_of_time(); ++round) {
     try {
       tight = tightened(tight, problem, fitness.chain(fitness.to_params(box.to_genes(from))), last);
       const ChainFitness strict(tight);
-      const OptimizerResult again = detail::multistart(unit_score(strict), unit, {from}, polish);
+      const OptimizerResult again = detail::multistart(unit_score(strict), unit, {from}, with_time_left(polish));
       if (!again.best_score.feasible()) break;
       from = again.best;
     } catch (const Error&) {
@@ -246,6 +264,7 @@ ChainPlanResult plan_chain(const PlanningProblem& problem, const OptimizerSettin
     if (e.feasible()) result.params = p, result.evaluation = e;
   }
   result.optimizer.evaluations = used;
+  if (out_of_time()) result.optimizer.converged = false;
   result.runtime_ms = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
   result.status = result.evaluation.feasible() ? PlanStatus::planned : PlanStatus::infeasible;
   for (const Violation& v : result.evaluation.violations) result.reasons.push_back(v.describe());

@@ -9,6 +9,7 @@
 
 #include "riskpath/geometry/path_sample.hpp"
 #include "riskpath/geometry/bezier.hpp"
+#include "riskpath/geometry/road.hpp"
 #include "riskpath/geometry/vec2.hpp"
 
 namespace riskpath {
@@ -51,6 +52,10 @@ class KnotChain {
   double max_abs_offset() const;
   /// Samples at fixed arc-length spacing (m, > 0), the first and last knots included.
   std::vector<PathSample> sample(double spacing) const;
+  /// The chain as a curve in the Frenet frame of `road` (x = s, y = d; docs/model.md §13), sampled
+  /// in the plane every `spacing` m (> 0) of its own arc length, the ends included; each sample
+  /// with its road station, its heading relative to the road.
+  std::vector<PathSample> sample_on(const Road& road, double spacing) const;
 
  private:
   std::vector<Knot> knots_;

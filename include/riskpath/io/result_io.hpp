@@ -40,13 +40,15 @@ struct ScenarioWaypoint {
   double t_s = 0.0;        ///< time along the path at the planned speed, s
   double speed_mps = 0.0;  ///< the planned speed, m/s
   std::optional<GeoPoint> geo;  ///< lon/lat, geodetic scenarios only
+  std::optional<RoadStation> road;  ///< the arc length along the road and the offset d, where it bends
 };
 
 /// The samples of a path (the paper's two quintics, or a chain past several risks) every
 /// options.spacing_m: what every output below writes. Throws Error naming options.spacing_field
 /// where the spacing is not > 0 or would give more than max_output_waypoints.
 std::vector<PathSample> output_samples(const AvoidancePath& path, const OutputOptions& options);
-std::vector<PathSample> output_samples(const KnotChain& chain, const OutputOptions& options);
+/// A chain on a straight global path, or on `road` where it bends (KnotChain::sample_on).
+std::vector<PathSample> output_samples(const KnotChain& chain, const std::optional<Road>& road, const OutputOptions& options);
 
 /// A path's samples (output_samples) in the scenario's frame.
 std::vector<ScenarioWaypoint> scenario_waypoints(const Scenario& scenario, const std::vector<PathSample>& samples);
@@ -65,8 +67,9 @@ nlohmann::json frame_json(const Scenario& scenario);
 /// The `limits` key of every result: the vehicle's limits (k_max, heading, R_V, a_y, v, model).
 nlohmann::json limits_json(const Vehicle& vehicle);
 /// The keys every result of a scenario has, path or not (plan, evaluate, compare): `frame`,
-/// `limits` and `risk` (its position, peak, decay and distance convention), or where there are
-/// several, `risks` (each with its keep-out radius_m).
+/// `limits` and `risk` (its position, peak, decay and distance convention), or where the problem
+/// is the chain's (needs_chain), `risks` (each with its keep-out radius_m); where the global path bends, `global_path`
+/// (the road every metre, path frame, and `global_path_geodetic` where geodetic).
 nlohmann::json context_json(const Scenario& scenario);
 /// A start state {offset_m, heading_deg, curvature}, as the scenario key `start_state` gives it.
 nlohmann::json start_state_json(const StartState& state);
@@ -91,7 +94,8 @@ nlohmann::json chain_evaluation_to_json(const Scenario& scenario, const ChainPar
                                         const OutputOptions& options);
 /// Waypoints (output_samples) as CSV: s,x,y,heading_deg,curvature in the path frame,
 /// s,x,y,yaw_rad,curvature,t_s,speed_mps in the scenario's (`frame`); + lon_deg,lat_deg for
-/// geodetic scenarios.
+/// geodetic scenarios; + road_s_m,offset_m where the global path bends (heading_deg then from the
+/// road's direction).
 std::string waypoints_csv(const Scenario& scenario, const std::vector<PathSample>& samples, WaypointFrame frame);
 /// GeoJSON FeatureCollection: the path LineString ([lon, lat]) of `samples` with its `risk`, the
 /// global path, the risk points with their keep-out radii. Coordinates to 6 decimals (~0.1 m, RFC

@@ -1,7 +1,7 @@
 #pragma once
-// The fitness of a knot chain past several risks on a straight global path (docs/model.md §12):
-// the summed field of every risk, every limit over the whole chain, and clearance from every
-// risk's keep-out circle.
+// The fitness of a knot chain past several risks (docs/model.md §12), on a straight global path or
+// in the Frenet frame of a road that bends (§13): the summed field of every risk, every limit over
+// the whole chain in the plane, and clearance from every risk's keep-out circle.
 
 #include <vector>
 
@@ -20,7 +20,8 @@ struct ChainParams {
 };
 
 /// Wires a problem with one or more risks into a fitness over ChainParams: an inner knot at each
-/// risk's abscissa (risks within 1e-9 of the span of each other share one), the chain from the
+/// risk's abscissa (its arc length along a road that bends; risks closer than a quarter of the
+/// vehicle's least turning radius 1 / k_max along it share one, at their mean), the chain from the
 /// start on the global path through them and back onto it `exit_length_m` past the last.
 class ChainFitness {
  public:
@@ -50,6 +51,11 @@ class ChainFitness {
 
  private:
   std::vector<Knot> knots(const ChainParams& params) const;  // chain()'s knots; throws as chain()
+  const Road* road() const { return problem_.road ? &*problem_.road : nullptr; }
+  double field_at(Vec2 p) const;  // the summed field at p (path frame)
+  // The report's metrics and each risk's least distance on a road: dense samples of each segment
+  // mapped to the plane, every lobe refined; the risk and length by composite Gauss-Legendre.
+  void dense_report(const KnotChain& chain, PathMetrics& m, std::vector<double>& distances) const;
 
   PlanningProblem problem_;
   double k_max_;

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "riskpath/geometry/avoidance_path.hpp"
+#include "riskpath/geometry/road.hpp"
 #include "riskpath/model/risk_field.hpp"
 #include "riskpath/model/vehicle.hpp"
 #include "riskpath/optimize/optimizer.hpp"
@@ -31,11 +32,18 @@ struct PlanningProblem {
   /// The vehicle's offset, heading and curvature at the start, relative to the global path
   /// (docs/model.md §2.5); default on it, the paper's case.
   StartState start_state;
+  /// The global path where it bends (docs/model.md §13), in the path frame: s = 0 at the origin,
+  /// heading +X there. Absent: the straight +X axis, the paper's. A road is planned by the knot
+  /// chain (plan_chain), in its Frenet frame.
+  std::optional<Road> road;
 };
+
+/// How far along the global path `p` lies, m: its arc length s on the road, or its x on a straight one.
+inline double along_m(const PlanningProblem& problem, Vec2 p) { return problem.road ? problem.road->project(p).x : p.x; }
 
 /// Throws Error if the problem is malformed or no path can avoid the risk (the start inside the
 /// vehicle circle, the risk behind or abreast the start, or, from the global path, the circle
-/// blocking every heading within the heading limit).
+/// blocking every heading within the heading limit); with a road, if a risk lies past its end.
 void validate(const PlanningProblem& problem);
 
 /// The keep-out radius of a risk: its own radius_m, else the vehicle's, m.
