@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <random>
 #include <tuple>
 #include <vector>
 
@@ -103,6 +104,54 @@ TEST(ChainPlannerTest, ATimeBudgetCutsThePlanShortAndSaysSo) {
   EXPECT_TRUE(full.optimizer.converged);
   EXPECT_FALSE(cut.optimizer.converged);
   EXPECT_LT(cut.optimizer.evaluations, full.optimizer.evaluations / 2);
+}
+
+// Property sweep (issue #16): random problems with 1 to 4 risks, on a straight global path or on
+// a road bending either way (radius 30 to 200 m). Every planned path re-checked every 2 cm in the
+// plane: clear of every keep-out circle, within the heading limit from the road's direction, and
+// within k_max by the curvature of three neighbouring points.
+TEST(ChainPlannerTest, RandomRisksOnStraightAndBendingRoadsPlanWithinEveryLimit) {
+  std::mt19937_64 rng(20261218);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  int planned = 0;
+  for (int trial = 0; trial < 12; ++trial) {
+    PlanningProblem p;
+    const bool bends = trial % 3 != 0;
+    if (bends) {
+      const double radius = 30.0 + 170.0 * unit(rng), side = unit(rng) < 0.5 ? 1.0 : -1.0;
+      std::vector<Vec2> v;
+      for (int i = -5; i <= 120; ++i) v.push_back({radius * std::sin(i / radius), side * radius * (1 - std::cos(i / radius))});
+      p.road.emplace(v, Vec2{0, 0});
+    }
+    const int risks = 1 + trial % 4;
+    for (int i = 0; i < risks; ++i) {
+      const double s = 12.0 + 14.0 * i + 6.0 * unit(rng), d = -3.0 + 6.0 * unit(rng);
+      const Vec2 at = p.road ? p.road->to_cartesian(s, d) : Vec2{s, d};
+      p.risks.push_back({at, 0.5 + 2.0 * unit(rng), 0.02 + 0.1 * unit(rng)});
+    }
+    if (risks == 1 && !p.road) p.risks.front().radius_m = 2.7;  // the chain's (one risk alone is the paper's)
+    const ChainPlanResult r = plan_chain(p, OptimizerSettings{});
+    if (r.status != PlanStatus::planned) {
+      ADD_FAILURE() << "trial " << trial << ": " << (r.reasons.empty() ? "" : r.reasons[0]);
+      continue;
+    }
+    ++planned;
+    const KnotChain chain = ChainFitness(p).chain(r.params);
+    const std::vector<PathSample> w = p.road ? chain.sample_on(*p.road, 0.02) : chain.sample(0.02);
+    const double k_max = max_curvature(p.vehicle);
+    double worst_k = 0.0;
+    for (std::size_t i = 1; i + 1 < w.size(); ++i) {
+      for (const RiskPoint& risk : p.risks)
+        EXPECT_GT(distance(w[i].position, risk.position), keep_out_m(risk, p.vehicle) - 1e-9) << "trial " << trial;
+      EXPECT_LE(std::abs(w[i].heading), p.vehicle.max_heading_rad + 1e-9) << "trial " << trial;
+      const Vec2 a = w[i - 1].position, b = w[i].position, c = w[i + 1].position;
+      const double area2 = std::abs(cross(b - a, c - a));
+      worst_k = std::max(worst_k, 2.0 * area2 / (distance(a, b) * distance(b, c) * distance(a, c)));
+    }
+    EXPECT_LE(worst_k, k_max * 1.01) << "trial " << trial;
+    EXPECT_NEAR(w.back().road ? w.back().road->offset_m : w.back().position.y, 0.0, 1e-9) << "trial " << trial;
+  }
+  EXPECT_EQ(planned, 12);
 }
 
 TEST(ChainPlannerTest, SameSeedSameResult) {

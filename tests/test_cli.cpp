@@ -5,6 +5,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <array>
 #include <atomic>
 #include <csignal>
 #include <cstdlib>
@@ -835,6 +836,63 @@ TEST_F(CliTest, OneRiskWithItsOwnRadiusIsPlannedByTheChain) {
   for (const json& p : j.at("waypoints"))
     EXPECT_GT(std::hypot(p.at("x").get<double>() - 15.0, p.at("y").get<double>() - 1.0), 4.0 - 1e-9);
   expect_one_line_error(run_cli(fmt::format("plan {} --algorithm iga", quoted(scenario))), "this scenario is planned by fast");
+}
+
+// Issue #16: a risk on a bend of a lon/lat road given as a GeoJSON file. Re-checked independently
+// from the waypoints (every 5 cm): clearance, curvature from three points, the direction of
+// travel against the road's direction from its own polyline, the corridor, back on the road.
+TEST_F(CliTest, PlansAlongACurvedGeodeticRoad) {
+  const fs::path out = dir_ / "bend.json", geojson = dir_ / "bend.geojson";
+  const CliRun run = run_cli(fmt::format("plan {} -q --spacing 0.05 --out {} --geojson {}",
+                                         source("examples/curved-road-geodetic.yaml"), quoted(out), quoted(geojson)));
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const json j = json::parse(read_text(out));
+  const json& road = j.at("global_path");
+  ASSERT_GT(road.size(), 100u);
+  const double k_max = j.at("limits").at("max_curvature").get<double>();
+  const json& risk = j.at("risks").at(0);
+  const double rx = risk["position"][0], ry = risk["position"][1], radius = risk["radius_m"];
+  const json& w = j.at("waypoints");
+  const auto at = [&](std::size_t i) { return std::array<double, 2>{w[i].at("x").get<double>(), w[i].at("y").get<double>()}; };
+  double worst_heading_deg = 0.0, worst_k = 0.0;
+  for (std::size_t i = 1; i + 1 < w.size(); ++i) {
+    const auto a = at(i - 1), b = at(i), c = at(i + 1);
+    EXPECT_GT(std::hypot(b[0] - rx, b[1] - ry), radius - 1e-9) << i;
+    EXPECT_LE(std::abs(w[i].at("offset_m").get<double>()), 8.0 + 1e-9) << i;  // the corridor
+    // Menger curvature of three neighbours.
+    const double ab = std::hypot(b[0] - a[0], b[1] - a[1]), bc = std::hypot(c[0] - b[0], c[1] - b[1]);
+    const double ac = std::hypot(c[0] - a[0], c[1] - a[1]);
+    const double area2 = std::abs((b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]));
+    worst_k = std::max(worst_k, 2.0 * area2 / (ab * bc * ac));
+    // The direction of travel against the road's at its nearest polyline point.
+    std::size_t n = 1;
+    double best = INFINITY;
+    for (std::size_t r = 1; r + 1 < road.size(); ++r) {
+      const double d = std::hypot(road[r][0].get<double>() - b[0], road[r][1].get<double>() - b[1]);
+      if (d < best) best = d, n = r;
+    }
+    const double travel = std::atan2(c[1] - a[1], c[0] - a[0]);
+    const double along = std::atan2(road[n + 1][1].get<double>() - road[n - 1][1].get<double>(),
+                                    road[n + 1][0].get<double>() - road[n - 1][0].get<double>());
+    worst_heading_deg = std::max(worst_heading_deg, std::abs(std::remainder(travel - along, 2 * std::numbers::pi)) * 180 / std::numbers::pi);
+  }
+  EXPECT_LE(worst_k, k_max * 1.01);
+  EXPECT_LE(worst_heading_deg, 45.0 + 1.0);  // the road's direction from 1 m chords
+  EXPECT_GT(worst_heading_deg, 5.0);          // it did leave the road
+  EXPECT_NEAR(w.back().at("offset_m").get<double>(), 0.0, 1e-9);
+  EXPECT_NEAR(w.back().at("road_s_m").get<double>(), j.at("chain").at("knots").back().at("x_m").get<double>(), 1e-9);
+  // The GeoJSON: the road as the global path, in lon/lat.
+  const json g = json::parse(read_text(geojson));
+  const json& global_path = g.at("features")[1];
+  EXPECT_EQ(global_path.at("properties").at("name"), "global_path");
+  EXPECT_EQ(global_path.at("geometry").at("coordinates").size(), road.size());
+  EXPECT_NEAR(global_path["geometry"]["coordinates"].back()[0].get<double>(), 108.2698754, 2e-6);  // the file's last point
+}
+
+TEST_F(CliTest, GlobalPathAndHeadingAreExclusive) {
+  const fs::path scenario = dir_ / "both.yaml";
+  write_text(scenario, read_text(fs::path(RISKPATH_SOURCE_DIR) / "examples/curved-road-geodetic.yaml") + "heading_deg: 0\n");
+  expect_one_line_error(run_cli(fmt::format("plan {}", quoted(scenario))), "give either global_path");
 }
 
 }  // namespace

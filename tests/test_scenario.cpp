@@ -528,4 +528,39 @@ TEST(ScenarioTest, ToString) {
 }
 
 }  // namespace
+// Issue #16: a road that bends, as [x, y] points: the path frame's origin is the start projected
+// onto it, +X the road's direction there, and the risks are converted with it.
+TEST(ScenarioTest, GlobalPathInTheLocalFrame) {
+  const Scenario s = parse_scenario(R"yaml(
+start: [2, 0.5]
+global_path: [[0, 0], [10, 0], [20, 10], [30, 20]]
+risks: [{position: [15, 6], peak: 1, decay: 0.05}]
+vehicle: {wheelbase_m: 3, max_lateral_accel_g: 0.4, speed_mps: 4, radius_m: 2.7}
+)yaml");
+  ASSERT_TRUE(s.problem.road.has_value());
+  const Road& road = *s.problem.road;
+  // The start projects onto the origin: it lies on the road's normal there, 0.5 m and more off.
+  const Vec2 start = s.plane.to_path({2, 0.5});
+  EXPECT_NEAR(start.x, 0.0, 1e-6);
+  EXPECT_GT(start.y, 0.5);  // the spline dips below y = 0 between its first two points
+  EXPECT_NEAR(road.at(0.0).position.x, 0.0, 1e-9);  // s = 0 at the path frame's origin
+  EXPECT_NEAR(road.at(0.0).heading_rad, 0.0, 1e-9);
+  const Vec2 back = s.plane.from_path(road.at(road.end_s()).position);
+  EXPECT_NEAR(back.x, 30.0, 1e-6);
+  EXPECT_NEAR(back.y, 20.0, 1e-6);
+  const Vec2 risk = s.plane.from_path(s.problem.risks[0].position);
+  EXPECT_NEAR(risk.x, 15.0, 1e-9);
+  EXPECT_NEAR(risk.y, 6.0, 1e-9);
+}
+
+TEST(ScenarioTest, BadGlobalPathsNameTheKey) {
+  const std::string base = "start: [0, 0]\nrisks: [{position: [15, 6], peak: 1, decay: 0.05}]\n"
+                           "vehicle: {wheelbase_m: 3, max_lateral_accel_g: 0.4, speed_mps: 4, radius_m: 2.7}\n";
+  expect_error(base + "global_path: [[0, 0]]\n", {"global_path: 1 points given, at least 2"});
+  expect_error(base + "global_path: [[0, 0], [10, 0], [0, 0.5]]\n", {"global_path[1]: the road turns by"});
+  expect_error(base + "global_path: [[0, 0], [30, 0]]\nheading_deg: 10\n", {"give either global_path"});
+  expect_error(base + "global_path: road.geojson\n", {"global_path: expected a list of [x, y] points (frame local)"});
+  expect_error(base + "global_path: [[0, 0], [15, 0]]\n", {"global_path: ends", "past the last risk"});
+}
+
 }  // namespace riskpath

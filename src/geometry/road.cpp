@@ -111,10 +111,11 @@ Road::Road(const std::vector<Vec2>& vertices, Vec2 origin, const char* field) : 
     }
   }
   const double total = knots.back().s;
+  table_step_m_ = total / std::ceil(total / table_step);  // a whole number of steps end to end
   std::size_t j = 1;
   double previous_heading = 0.0;
   for (int e = 0;; ++e) {
-    const double target = std::min(e * table_step, total);
+    const double target = std::min(e * table_step_m_, total);
     while (j + 1 < knots.size() && knots[j].s < target) ++j;
     const Knot& a = knots[j - 1];
     const Knot& b = knots[j];
@@ -131,7 +132,7 @@ Road::Road(const std::vector<Vec2>& vertices, Vec2 origin, const char* field) : 
     const double k = (px[1] * py[2] - py[1] * px[2]) / (v2 * std::sqrt(v2));
     table_.push_back({{px[0], py[0]}, heading, k});
     max_abs_curvature_ = std::max(max_abs_curvature_, std::abs(k));
-    if (target >= total) break;
+    if (target >= total || e * table_step_m_ >= total * (1.0 - 1e-12)) break;
   }
   end_s_ = total;
   begin_s_ = 0.0;

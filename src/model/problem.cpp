@@ -103,6 +103,13 @@ void validate(const PlanningProblem& problem) {
                              i, r.x, r.y, theta * rad_to_deg, radius));
   };
   const bool chain = problem.risks.size() > 1 || problem.road || problem.risks.front().radius_m;
+  if (problem.road) {  // room past the last risk to rejoin the road
+    double last = 0.0;
+    for (const RiskPoint& r : problem.risks) last = std::max(last, along_m(problem, r.position));
+    if (!(problem.road->end_s() - last > 1e-9 * last))
+      throw Error(fmt::format("global_path: ends {:.3g} m past the last risk (s = {:.6g} m); the path needs room to rejoin it",
+                              problem.road->end_s() - last, last));
+  }
   if (chain) {  // the knot chain (docs/model.md §12, §13)
     if (!s.on_global_path())
       throw Error(fmt::format("start_state: a path {} starts on the global path (offset, heading and curvature 0)",
