@@ -134,7 +134,7 @@ if(RISKPATH_BUILD_CLI)
   install(FILES ${RISKPATH_PLOT_SCRIPTS} DESTINATION ${CMAKE_INSTALL_DATADIR}/riskpath)
   if(RISKPATH_WITH_COMPARE)
     add_executable(riskpath-compare tools/riskpath_compare.cpp tools/cli.cpp tools/process.cpp tools/outputs.cpp
-      tools/cmd_compare.cpp tools/cmd_bench.cpp tools/bench_suite.cpp tools/plot.cpp)
+      tools/cmd_compare.cpp tools/cmd_bench.cpp tools/bench_suite.cpp tools/bench_chain_suite.cpp tools/plot.cpp)
     target_link_libraries(riskpath-compare PRIVATE riskpath_compare CLI11::CLI11 fmt::fmt)
     target_include_directories(riskpath-compare PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
     target_compile_definitions(riskpath-compare PRIVATE ${RISKPATH_CLI_DEFINITIONS})

@@ -3,6 +3,8 @@
 // array in the path frame or the scenario's own. Bad input raises ValueError with the CLI's
 // one-line message; "no feasible path" is a status. The GIL is released while planning.
 #include <cmath>
+#include <functional>
+#include <memory>
 #include <numbers>
 #include <optional>
 #include <string>
@@ -34,19 +36,19 @@ Scenario scenario_of(const py::object& scenario) {
 /// nlohmann JSON as Python objects (through the json module: one conversion, one place).
 py::object to_python(const nlohmann::json& j) { return py::module_::import("json").attr("loads")(j.dump()); }
 
-/// One plan or evaluation of a scenario.
+/// A planned or evaluated path's samples every spacing_m (output_samples of its curve or chain).
+using Sampler = std::function<std::vector<PathSample>(const OutputOptions&)>;
+
+/// One plan or evaluation of a scenario: the paper's curve, or a chain (several risks, a road).
 class Result {
  public:
-  Result(Scenario scenario, AvoidanceParams params, Evaluation evaluation, nlohmann::json json)
-      : scenario_(std::move(scenario)), params_(params), evaluation_(std::move(evaluation)), json_(std::move(json)) {}
+  Result(Scenario scenario, nlohmann::json params, Sampler sampler, Evaluation evaluation, nlohmann::json json)
+      : scenario_(std::move(scenario)), params_(std::move(params)), sampler_(std::move(sampler)),
+        evaluation_(std::move(evaluation)), json_(std::move(json)) {}
 
   std::string status() const { return json_.at("status").get<std::string>(); }
   py::object risk() const { return evaluation_.feasible() ? py::cast(evaluation_.metrics.risk) : py::none(); }
-  py::dict params() const {
-    py::dict d;
-    d["x1"] = params_.x1, d["x2"] = params_.x2, d["x3"] = params_.x3, d["x4"] = params_.x4, d["h"] = params_.h;
-    return d;
-  }
+  py::object params() const { return to_python(params_); }
   py::object metrics() const { return to_python(metrics_of()); }
   py::object violations() const { return to_python(metrics_of().at("violations")); }
   py::object closest() const { return json_.contains("closest") ? to_python(json_.at("closest")) : py::none(); }
@@ -55,27 +57,28 @@ class Result {
   std::string to_json() const { return json_.dump(2); }
 
   /// Waypoints every `spacing_m` of arc: s, x, y, yaw_rad, curvature, t_s, speed_mps (and lon_deg,
-  /// lat_deg in a geodetic scenario). frame "path": the path frame (x along the global
-  /// path, yaw from it); "scenario": as scenario_waypoints (io/result_io.hpp), the CLI's --frame.
+  /// lat_deg in a geodetic scenario; road_s_m, offset_m along a road that bends). frame "path":
+  /// the path frame (x along the global path at the start, yaw from it); "scenario": as
+  /// scenario_waypoints (io/result_io.hpp), the CLI's --frame.
   py::array waypoints(double spacing_m, const std::string& frame) const {
     if (frame != "path" && frame != "scenario")
       throw Error(fmt::format("frame = \"{}\": must be \"path\" or \"scenario\"", frame));
     const OutputOptions options{spacing_m, "spacing_m", frame == "scenario" ? WaypointFrame::scenario : WaypointFrame::path};
-    const AvoidancePath path = path_of(scenario_.problem, params_);
+    const std::vector<PathSample> samples = sampler_(options);
     std::vector<ScenarioWaypoint> points;
     if (options.frame == WaypointFrame::scenario) {
-      points = scenario_waypoints(scenario_, output_samples(path, options));
+      points = scenario_waypoints(scenario_, samples);
     } else {
       const double speed = scenario_.problem.vehicle.speed_mps;
-      require_greater("spacing_m", spacing_m, 0.0);
-      for (const PathSample& p : path.sample(spacing_m)) {
+      for (const PathSample& p : samples) {
         const std::optional<GeoPoint> geo = scenario_.geo ? std::optional(scenario_.geo->from_path(p.position)) : std::nullopt;
-        points.push_back({p.s, p.position, p.heading, p.curvature, p.s / speed, speed, geo});
+        points.push_back({p.s, p.position, p.yaw_rad(), p.curvature, p.s / speed, speed, geo, p.road});
       }
     }
-    const bool geodetic = scenario_.geo.has_value();
+    const bool geodetic = scenario_.geo.has_value(), road = scenario_.problem.road.has_value();
     std::vector<std::string> names = {"s", "x", "y", "yaw_rad", "curvature", "t_s", "speed_mps"};
     if (geodetic) names.insert(names.end(), {"lon_deg", "lat_deg"});
+    if (road) names.insert(names.end(), {"road_s_m", "offset_m"});
     py::list fields;
     for (const std::string& n : names) fields.append(py::make_tuple(n, "f8"));
     py::array out(py::dtype::from_args(fields), std::vector<py::ssize_t>{static_cast<py::ssize_t>(points.size())});
@@ -83,6 +86,7 @@ class Result {
     for (const ScenarioWaypoint& w : points) {
       *r++ = w.s, *r++ = w.position.x, *r++ = w.position.y, *r++ = w.yaw_rad, *r++ = w.curvature, *r++ = w.t_s, *r++ = w.speed_mps;
       if (geodetic) *r++ = w.geo->lon_deg, *r++ = w.geo->lat_deg;
+      if (road) *r++ = w.road->s_m, *r++ = w.road->offset_m;
     }
     return out;
   }
@@ -94,10 +98,23 @@ class Result {
   }
 
   Scenario scenario_;
-  AvoidanceParams params_;
+  nlohmann::json params_;
+  Sampler sampler_;
   Evaluation evaluation_;
   nlohmann::json json_;
 };
+
+/// The sampler of a chain (on the scenario's road where it bends).
+Sampler chain_sampler(const Scenario& s, const ChainParams& params) {
+  const auto chain = std::make_shared<const KnotChain>(ChainFitness(s.problem).chain(params));
+  const std::optional<Road> road = s.problem.road;
+  return [chain, road](const OutputOptions& o) { return output_samples(*chain, road, o); };
+}
+
+Sampler curve_sampler(const Scenario& s, const AvoidanceParams& params) {
+  const auto path = std::make_shared<const AvoidancePath>(path_of(s.problem, params));
+  return [path](const OutputOptions& o) { return output_samples(*path, o); };
+}
 
 Result plan_scenario(const py::object& scenario, std::optional<std::uint64_t> seed, std::optional<std::string> algorithm,
                      std::optional<double> time_budget_ms) {
@@ -109,13 +126,26 @@ Result plan_scenario(const py::object& scenario, std::optional<std::uint64_t> se
     switch_algorithm(s.optimizer, *algorithm == "fast" ? Algorithm::fast : Algorithm::iga);  // as the CLI's --algorithm
   }
   if (time_budget_ms) s.optimizer.time_budget_ms = *time_budget_ms;
+  if (needs_chain(s.problem)) {
+    if (s.optimizer.algorithm != Algorithm::fast)
+      throw Error("algorithm = \"iga\": the paper's GA plans past one risk on a straight road; this scenario is planned by fast");
+    ChainPlanResult r;
+    {
+      const py::gil_scoped_release release;
+      r = plan_chain(s.problem, s.optimizer);
+    }
+    nlohmann::json j = chain_plan_to_json(s, r, OutputOptions{});
+    Sampler sampler = chain_sampler(s, r.params);
+    return Result(std::move(s), chain_params_json(r.params), std::move(sampler), r.evaluation, std::move(j));
+  }
   PlanResult r;
   {
     const py::gil_scoped_release release;
     r = plan(s.problem, s.optimizer);
   }
   nlohmann::json j = plan_to_json(s, r, OutputOptions{});
-  return Result(std::move(s), r.params, r.evaluation, std::move(j));
+  Sampler sampler = curve_sampler(s, r.params);
+  return Result(std::move(s), params_json(r.params), std::move(sampler), r.evaluation, std::move(j));
 }
 
 AvoidanceParams params_of(const py::object& params) {
@@ -132,10 +162,19 @@ AvoidanceParams params_of(const py::object& params) {
 
 Result evaluate_scenario(const py::object& scenario, const py::object& params) {
   Scenario s = scenario_of(scenario);
+  if (needs_chain(s.problem)) {
+    const ChainFitness fitness(s.problem);
+    const ChainParams p = fitness.to_params(params.cast<std::vector<double>>());
+    const Evaluation e = fitness.evaluate(p);
+    nlohmann::json j = chain_evaluation_to_json(s, p, e, OutputOptions{});
+    Sampler sampler = chain_sampler(s, p);
+    return Result(std::move(s), chain_params_json(p), std::move(sampler), e, std::move(j));
+  }
   const AvoidanceParams p = params_of(params);
   const Evaluation e = Fitness(s.problem).evaluate(p);
   nlohmann::json j = evaluation_to_json(s, p, e, OutputOptions{});
-  return Result(std::move(s), p, e, std::move(j));
+  Sampler sampler = curve_sampler(s, p);
+  return Result(std::move(s), params_json(p), std::move(sampler), e, std::move(j));
 }
 
 }  // namespace
@@ -154,7 +193,8 @@ PYBIND11_MODULE(riskpath, m) {
   py::class_<Result>(m, "Result", "One plan or evaluation (riskpath.plan, riskpath.evaluate).")
       .def_property_readonly("status", &Result::status, "\"ok\" or \"infeasible\"")
       .def_property_readonly("risk", &Result::risk, "the path's risk; None where infeasible")
-      .def_property_readonly("params", &Result::params, "x1, x2, x3, x4, h, m (the closest candidate where infeasible)")
+      .def_property_readonly("params", &Result::params,
+                             "x1, x2, x3, x4, h, m; a chain's offsets_m, shapes, exit_length_m (the closest candidate where infeasible)")
       .def_property_readonly("metrics", &Result::metrics, "the exact report, as the result JSON's metrics")
       .def_property_readonly("violations", &Result::violations, "the broken limits; empty where planned")
       .def_property_readonly("closest", &Result::closest, "where no path was planned: the closest candidate")
@@ -167,5 +207,6 @@ PYBIND11_MODULE(riskpath, m) {
         py::arg("time_budget_ms") = py::none(),
         "Plans the scenario (a YAML/JSON file or a dict in the same schema). The GIL is released while planning.");
   m.def("evaluate", &evaluate_scenario, py::arg("scenario"), py::arg("params"),
-        "The exact report of one curve: params as a dict (x1, x2, x3, x4, h) or a sequence of five.");
+        "The exact report of one curve: params as a dict (x1, x2, x3, x4, h) or a sequence of five; past several "
+        "risks or along a road, the chain's genes (each knot's offset, each segment's p1..p4, the exit length).");
 }

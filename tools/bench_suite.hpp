@@ -22,4 +22,13 @@ struct SuiteArgs {
 
 int run_bench_suite(const SuiteArgs& args);
 
+/// Whether the suite's scenarios are the chain's (needs_chain: several risks, roads that bend);
+/// throws Error where they are of both kinds.
+bool is_chain_suite(const std::string& dir);
+/// `riskpath bench --suite DIR` on chain scenarios (bench_chain_suite.cpp): plan_chain against the
+/// suite's best-known values, overall, by the number of risks and by the road; no CMA-ES (its
+/// problem is the paper's five genes). `--refresh-best-known`: plan_chain with a large budget over
+/// seeds 1..refresh_seeds, and the previous entry.
+int run_bench_chain_suite(const SuiteArgs& args);
+
 }  // namespace riskpath::cli

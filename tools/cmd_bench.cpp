@@ -187,7 +187,7 @@ Command add_bench(CLI::App& app) {
             }
             suite->out = args->out;
             suite->quiet = args->quiet;
-            return run_bench_suite(*suite);
+            return is_chain_suite(suite->dir) ? run_bench_chain_suite(*suite) : run_bench_suite(*suite);
           }};
 }
 

@@ -10,6 +10,10 @@
 //     // path.sample(0.1): waypoints every 0.1 m; result.evaluation.metrics.risk: its risk
 //   }
 //
+// Several risks, a road that bends or a risk with its own keep-out radius are the chain's
+// (needs_chain): plan_chain(scenario.problem, scenario.optimizer) plans it, and
+// output_samples(ChainFitness(problem).chain(result.params), problem.road, options) samples it.
+//
 // Errors are riskpath::Error (error.hpp), one line naming the field, its value and the bound.
 
 #include "riskpath/error.hpp"
@@ -18,6 +22,7 @@
 #include "riskpath/io/scenario.hpp"
 #include "riskpath/model/infeasibility.hpp"
 #include "riskpath/model/problem.hpp"
+#include "riskpath/plan/chain_planner.hpp"
 #include "riskpath/plan/planner.hpp"
 
 namespace riskpath {

@@ -133,3 +133,32 @@ def test_two_threads_plan_at_once_as_one_after_the_other():
     for t in threads:
         t.join()
     assert results == sequential
+
+
+def test_several_risks_are_planned_by_the_chain_as_the_cli_plans_them():
+    two = os.path.join(SOURCE, "examples", "two-risks.yaml")
+    r = riskpath.plan(two, seed=1)
+    assert r.status == "ok"
+    assert len(r.params["offsets_m"]) == 2 and len(r.params["shapes"]) == 3
+    cli = os.environ.get("RISKPATH_CLI")
+    if cli:
+        out = subprocess.run([cli, "plan", two, "--seed", "1", "-q"], capture_output=True, check=True, text=True)
+        assert json.loads(out.stdout)["metrics"]["risk"] == r.risk
+    w = r.waypoints(0.05)
+    risks = json.loads(r.to_json())["risks"]
+    for risk in risks:  # clear of every keep-out circle
+        d = np.hypot(w["x"] - risk["position"][0], w["y"] - risk["position"][1])
+        assert d.min() > risk["radius_m"] - 1e-9
+    # The chain's genes back through evaluate give the same report.
+    p = r.params
+    genes = list(p["offsets_m"]) + [s[k] for s in p["shapes"] for k in ("p1", "p2", "p3", "p4")] + [p["exit_length_m"]]
+    assert riskpath.evaluate(two, genes).risk == pytest.approx(r.risk, rel=1e-12)
+
+
+def test_a_road_that_bends_gives_road_stations_in_the_waypoints():
+    r = riskpath.plan(os.path.join(SOURCE, "examples", "curved-road-geodetic.yaml"), seed=1)
+    assert r.status == "ok"
+    w = r.waypoints(0.5, frame="scenario")
+    assert {"road_s_m", "offset_m", "lon_deg", "lat_deg"} <= set(w.dtype.names)
+    assert np.all(np.diff(w["road_s_m"]) > 0)
+    assert abs(w["offset_m"][-1]) < 1e-9 and np.abs(w["offset_m"]).max() <= 8.0 + 1e-9  # the corridor

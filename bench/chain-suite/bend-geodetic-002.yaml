@@ -1,0 +1,65 @@
+# chain suite: bend-geodetic (scripts/make-chain-suite)
+frame: geodetic
+start: {lon_deg: -3.7038, lat_deg: 40.4168}
+global_path:
+  - {lon_deg: -3.70380000, lat_deg: 40.41671002}
+  - {lon_deg: -3.70380000, lat_deg: 40.41672801}
+  - {lon_deg: -3.70380000, lat_deg: 40.41674601}
+  - {lon_deg: -3.70380000, lat_deg: 40.41676401}
+  - {lon_deg: -3.70380000, lat_deg: 40.41678200}
+  - {lon_deg: -3.70380000, lat_deg: 40.41680000}
+  - {lon_deg: -3.70380000, lat_deg: 40.41681800}
+  - {lon_deg: -3.70380000, lat_deg: 40.41683599}
+  - {lon_deg: -3.70380000, lat_deg: 40.41685399}
+  - {lon_deg: -3.70380000, lat_deg: 40.41687199}
+  - {lon_deg: -3.70380000, lat_deg: 40.41688998}
+  - {lon_deg: -3.70380014, lat_deg: 40.41690798}
+  - {lon_deg: -3.70380061, lat_deg: 40.41692597}
+  - {lon_deg: -3.70380142, lat_deg: 40.41694396}
+  - {lon_deg: -3.70380257, lat_deg: 40.41696193}
+  - {lon_deg: -3.70380405, lat_deg: 40.41697989}
+  - {lon_deg: -3.70380587, lat_deg: 40.41699784}
+  - {lon_deg: -3.70380802, lat_deg: 40.41701576}
+  - {lon_deg: -3.70381050, lat_deg: 40.41703366}
+  - {lon_deg: -3.70381332, lat_deg: 40.41705152}
+  - {lon_deg: -3.70381647, lat_deg: 40.41706936}
+  - {lon_deg: -3.70381996, lat_deg: 40.41708716}
+  - {lon_deg: -3.70382377, lat_deg: 40.41710492}
+  - {lon_deg: -3.70382792, lat_deg: 40.41712264}
+  - {lon_deg: -3.70383240, lat_deg: 40.41714031}
+  - {lon_deg: -3.70383721, lat_deg: 40.41715793}
+  - {lon_deg: -3.70384234, lat_deg: 40.41717549}
+  - {lon_deg: -3.70384780, lat_deg: 40.41719300}
+  - {lon_deg: -3.70385359, lat_deg: 40.41721045}
+  - {lon_deg: -3.70385971, lat_deg: 40.41722784}
+  - {lon_deg: -3.70386615, lat_deg: 40.41724515}
+  - {lon_deg: -3.70387291, lat_deg: 40.41726240}
+  - {lon_deg: -3.70387999, lat_deg: 40.41727957}
+  - {lon_deg: -3.70388739, lat_deg: 40.41729666}
+  - {lon_deg: -3.70389511, lat_deg: 40.41731367}
+  - {lon_deg: -3.70390315, lat_deg: 40.41733059}
+  - {lon_deg: -3.70391150, lat_deg: 40.41734743}
+  - {lon_deg: -3.70392016, lat_deg: 40.41736417}
+  - {lon_deg: -3.70392914, lat_deg: 40.41738082}
+  - {lon_deg: -3.70393843, lat_deg: 40.41739737}
+  - {lon_deg: -3.70394802, lat_deg: 40.41741382}
+  - {lon_deg: -3.70395792, lat_deg: 40.41743016}
+  - {lon_deg: -3.70396813, lat_deg: 40.41744639}
+  - {lon_deg: -3.70397863, lat_deg: 40.41746251}
+  - {lon_deg: -3.70398944, lat_deg: 40.41747852}
+  - {lon_deg: -3.70400054, lat_deg: 40.41749441}
+  - {lon_deg: -3.70401194, lat_deg: 40.41751017}
+  - {lon_deg: -3.70402363, lat_deg: 40.41752581}
+  - {lon_deg: -3.70403562, lat_deg: 40.41754132}
+  - {lon_deg: -3.70404789, lat_deg: 40.41755671}
+  - {lon_deg: -3.70406045, lat_deg: 40.41757195}
+  - {lon_deg: -3.70407329, lat_deg: 40.41758706}
+  - {lon_deg: -3.70408641, lat_deg: 40.41760203}
+  - {lon_deg: -3.70409981, lat_deg: 40.41761686}
+  - {lon_deg: -3.70411348, lat_deg: 40.41763154}
+  - {lon_deg: -3.70412743, lat_deg: 40.41764607}
+  - {lon_deg: -3.70414165, lat_deg: 40.41766044}
+  - {lon_deg: -3.70415613, lat_deg: 40.41767467}
+risks:
+  - {position: {lon_deg: -3.70383488, lat_deg: 40.41696495}, peak: 1.024, decay: 0.111, radius_m: 3.54}
+vehicle: {wheelbase_m: 3.12, max_lateral_accel_g: 0.52, speed_mps: 4.65, radius_m: 1.08, max_heading_deg: 50}

@@ -1,0 +1,65 @@
+# chain suite: bend-geodetic (scripts/make-chain-suite)
+frame: geodetic
+start: {lon_deg: 108.2689, lat_deg: 34.5297}
+global_path:
+  - {lon_deg: 108.26890000, lat_deg: 34.52961002}
+  - {lon_deg: 108.26890000, lat_deg: 34.52962801}
+  - {lon_deg: 108.26890000, lat_deg: 34.52964601}
+  - {lon_deg: 108.26890000, lat_deg: 34.52966401}
+  - {lon_deg: 108.26890000, lat_deg: 34.52968200}
+  - {lon_deg: 108.26890000, lat_deg: 34.52970000}
+  - {lon_deg: 108.26890000, lat_deg: 34.52971800}
+  - {lon_deg: 108.26890000, lat_deg: 34.52973599}
+  - {lon_deg: 108.26890013, lat_deg: 34.52975399}
+  - {lon_deg: 108.26890056, lat_deg: 34.52977198}
+  - {lon_deg: 108.26890130, lat_deg: 34.52978997}
+  - {lon_deg: 108.26890235, lat_deg: 34.52980794}
+  - {lon_deg: 108.26890370, lat_deg: 34.52982591}
+  - {lon_deg: 108.26890536, lat_deg: 34.52984385}
+  - {lon_deg: 108.26890732, lat_deg: 34.52986178}
+  - {lon_deg: 108.26890958, lat_deg: 34.52987967}
+  - {lon_deg: 108.26891215, lat_deg: 34.52989755}
+  - {lon_deg: 108.26891502, lat_deg: 34.52991539}
+  - {lon_deg: 108.26891820, lat_deg: 34.52993319}
+  - {lon_deg: 108.26892168, lat_deg: 34.52995096}
+  - {lon_deg: 108.26892546, lat_deg: 34.52996868}
+  - {lon_deg: 108.26892954, lat_deg: 34.52998636}
+  - {lon_deg: 108.26893392, lat_deg: 34.53000399}
+  - {lon_deg: 108.26893859, lat_deg: 34.53002157}
+  - {lon_deg: 108.26894357, lat_deg: 34.53003910}
+  - {lon_deg: 108.26894885, lat_deg: 34.53005656}
+  - {lon_deg: 108.26895442, lat_deg: 34.53007396}
+  - {lon_deg: 108.26896028, lat_deg: 34.53009130}
+  - {lon_deg: 108.26896644, lat_deg: 34.53010856}
+  - {lon_deg: 108.26897290, lat_deg: 34.53012576}
+  - {lon_deg: 108.26897964, lat_deg: 34.53014287}
+  - {lon_deg: 108.26898667, lat_deg: 34.53015991}
+  - {lon_deg: 108.26899400, lat_deg: 34.53017687}
+  - {lon_deg: 108.26900161, lat_deg: 34.53019374}
+  - {lon_deg: 108.26900950, lat_deg: 34.53021052}
+  - {lon_deg: 108.26901769, lat_deg: 34.53022720}
+  - {lon_deg: 108.26902615, lat_deg: 34.53024379}
+  - {lon_deg: 108.26903489, lat_deg: 34.53026029}
+  - {lon_deg: 108.26904392, lat_deg: 34.53027667}
+  - {lon_deg: 108.26905322, lat_deg: 34.53029296}
+  - {lon_deg: 108.26906280, lat_deg: 34.53030913}
+  - {lon_deg: 108.26907265, lat_deg: 34.53032520}
+  - {lon_deg: 108.26908277, lat_deg: 34.53034114}
+  - {lon_deg: 108.26909316, lat_deg: 34.53035697}
+  - {lon_deg: 108.26910382, lat_deg: 34.53037268}
+  - {lon_deg: 108.26911475, lat_deg: 34.53038826}
+  - {lon_deg: 108.26912594, lat_deg: 34.53040372}
+  - {lon_deg: 108.26913740, lat_deg: 34.53041904}
+  - {lon_deg: 108.26914911, lat_deg: 34.53043423}
+  - {lon_deg: 108.26916108, lat_deg: 34.53044929}
+  - {lon_deg: 108.26917330, lat_deg: 34.53046421}
+  - {lon_deg: 108.26918577, lat_deg: 34.53047898}
+  - {lon_deg: 108.26919850, lat_deg: 34.53049361}
+  - {lon_deg: 108.26921147, lat_deg: 34.53050809}
+  - {lon_deg: 108.26922469, lat_deg: 34.53052241}
+  - {lon_deg: 108.26923815, lat_deg: 34.53053659}
+  - {lon_deg: 108.26925185, lat_deg: 34.53055061}
+  - {lon_deg: 108.26926578, lat_deg: 34.53056447}
+risks:
+  - {position: {lon_deg: 108.26888803, lat_deg: 34.52980769}, peak: 2.556, decay: 0.182, radius_m: 2.03}
+vehicle: {wheelbase_m: 2.74, max_lateral_accel_g: 0.29, speed_mps: 7.94, radius_m: 2.6, max_heading_deg: 60}

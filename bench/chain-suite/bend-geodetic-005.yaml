@@ -1,0 +1,79 @@
+# chain suite: bend-geodetic (scripts/make-chain-suite)
+frame: geodetic
+start: {lon_deg: 24.9384, lat_deg: 60.1699}
+global_path:
+  - {lon_deg: 24.93840000, lat_deg: 60.16981002}
+  - {lon_deg: 24.93840000, lat_deg: 60.16982801}
+  - {lon_deg: 24.93840000, lat_deg: 60.16984601}
+  - {lon_deg: 24.93840000, lat_deg: 60.16986401}
+  - {lon_deg: 24.93840000, lat_deg: 60.16988200}
+  - {lon_deg: 24.93840000, lat_deg: 60.16990000}
+  - {lon_deg: 24.93840000, lat_deg: 60.16991800}
+  - {lon_deg: 24.93840000, lat_deg: 60.16993599}
+  - {lon_deg: 24.93840000, lat_deg: 60.16995399}
+  - {lon_deg: 24.93840000, lat_deg: 60.16997199}
+  - {lon_deg: 24.93839984, lat_deg: 60.16998998}
+  - {lon_deg: 24.93839896, lat_deg: 60.17000797}
+  - {lon_deg: 24.93839728, lat_deg: 60.17002595}
+  - {lon_deg: 24.93839481, lat_deg: 60.17004390}
+  - {lon_deg: 24.93839156, lat_deg: 60.17006183}
+  - {lon_deg: 24.93838752, lat_deg: 60.17007971}
+  - {lon_deg: 24.93838270, lat_deg: 60.17009755}
+  - {lon_deg: 24.93837709, lat_deg: 60.17011533}
+  - {lon_deg: 24.93837071, lat_deg: 60.17013304}
+  - {lon_deg: 24.93836355, lat_deg: 60.17015068}
+  - {lon_deg: 24.93835562, lat_deg: 60.17016824}
+  - {lon_deg: 24.93834692, lat_deg: 60.17018571}
+  - {lon_deg: 24.93833746, lat_deg: 60.17020308}
+  - {lon_deg: 24.93832724, lat_deg: 60.17022034}
+  - {lon_deg: 24.93831626, lat_deg: 60.17023749}
+  - {lon_deg: 24.93830453, lat_deg: 60.17025451}
+  - {lon_deg: 24.93829206, lat_deg: 60.17027141}
+  - {lon_deg: 24.93827885, lat_deg: 60.17028816}
+  - {lon_deg: 24.93826491, lat_deg: 60.17030477}
+  - {lon_deg: 24.93825025, lat_deg: 60.17032122}
+  - {lon_deg: 24.93823486, lat_deg: 60.17033751}
+  - {lon_deg: 24.93821877, lat_deg: 60.17035362}
+  - {lon_deg: 24.93820197, lat_deg: 60.17036956}
+  - {lon_deg: 24.93818448, lat_deg: 60.17038531}
+  - {lon_deg: 24.93816629, lat_deg: 60.17040087}
+  - {lon_deg: 24.93814743, lat_deg: 60.17041623}
+  - {lon_deg: 24.93812791, lat_deg: 60.17043138}
+  - {lon_deg: 24.93810772, lat_deg: 60.17044632}
+  - {lon_deg: 24.93808688, lat_deg: 60.17046103}
+  - {lon_deg: 24.93806540, lat_deg: 60.17047551}
+  - {lon_deg: 24.93804329, lat_deg: 60.17048975}
+  - {lon_deg: 24.93802057, lat_deg: 60.17050375}
+  - {lon_deg: 24.93799723, lat_deg: 60.17051751}
+  - {lon_deg: 24.93797330, lat_deg: 60.17053100}
+  - {lon_deg: 24.93794877, lat_deg: 60.17054423}
+  - {lon_deg: 24.93792368, lat_deg: 60.17055720}
+  - {lon_deg: 24.93789802, lat_deg: 60.17056988}
+  - {lon_deg: 24.93787181, lat_deg: 60.17058229}
+  - {lon_deg: 24.93784507, lat_deg: 60.17059441}
+  - {lon_deg: 24.93781779, lat_deg: 60.17060623}
+  - {lon_deg: 24.93779001, lat_deg: 60.17061776}
+  - {lon_deg: 24.93776173, lat_deg: 60.17062898}
+  - {lon_deg: 24.93773296, lat_deg: 60.17063989}
+  - {lon_deg: 24.93770372, lat_deg: 60.17065049}
+  - {lon_deg: 24.93767402, lat_deg: 60.17066077}
+  - {lon_deg: 24.93764388, lat_deg: 60.17067072}
+  - {lon_deg: 24.93761330, lat_deg: 60.17068034}
+  - {lon_deg: 24.93758232, lat_deg: 60.17068963}
+  - {lon_deg: 24.93755093, lat_deg: 60.17069858}
+  - {lon_deg: 24.93751916, lat_deg: 60.17070719}
+  - {lon_deg: 24.93748702, lat_deg: 60.17071545}
+  - {lon_deg: 24.93745452, lat_deg: 60.17072336}
+  - {lon_deg: 24.93742169, lat_deg: 60.17073092}
+  - {lon_deg: 24.93738853, lat_deg: 60.17073811}
+  - {lon_deg: 24.93735506, lat_deg: 60.17074495}
+  - {lon_deg: 24.93732130, lat_deg: 60.17075142}
+  - {lon_deg: 24.93728726, lat_deg: 60.17075752}
+  - {lon_deg: 24.93725297, lat_deg: 60.17076325}
+  - {lon_deg: 24.93721843, lat_deg: 60.17076861}
+  - {lon_deg: 24.93718367, lat_deg: 60.17077359}
+  - {lon_deg: 24.93714869, lat_deg: 60.17077820}
+risks:
+  - {position: {lon_deg: 24.93833759, lat_deg: 60.17011027}, peak: 1.794, decay: 0.145}
+  - {position: {lon_deg: 24.93821380, lat_deg: 60.17030525}, peak: 3.283, decay: 0.088}
+vehicle: {wheelbase_m: 3.04, max_lateral_accel_g: 0.52, speed_mps: 4.72, radius_m: 1.01, max_heading_deg: 45}
