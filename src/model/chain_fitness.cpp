@@ -29,7 +29,8 @@ constexpr double speed_dip_share = 0.05;
 constexpr int fine_intervals = 1024;
 constexpr double ladder_end = 1e-6;  // the ladders' last step towards an end, in u
 constexpr double margin_buffer = 1e-7;
-constexpr double margin_cap = 1e6;     // the largest margin the score gives (a share of its limit)  // added to every margin COBYLA follows (a share of its limit)
+constexpr double margin_cap = 1e6;
+constexpr double road_buffer = 1e-4;   // along a road: the score's limits this share inside the report's     // the largest margin the score gives (a share of its limit)  // added to every margin COBYLA follows (a share of its limit)
 
 /// A quintic's x or y in the power basis, c[0] + c[1] u + ... + c[5] u^5, from its Bernstein
 /// coefficients.
@@ -354,9 +355,13 @@ Score ChainFitness::score(const std::vector<double>& genes) const {
     if (p.offsets_m[i] > bounds_.upper[i] || p.offsets_m[i] < bounds_.lower[i]) violation += 1.0;
 
   const std::vector<Knot> knots = this->knots(p);
-  const double half_tan_limit = std::tan(0.5 * vehicle.max_heading_rad);
+  // Along a road the sampled limits can miss the dense report's by ~1e-5 (the road's curvature
+  // rate steps at its vertices); the score keeps road_buffer inside every limit there.
+  const double inside = problem_.road ? 1.0 - road_buffer : 1.0;
+  const double k_limit = k_max_ * inside;
+  const double half_tan_limit = std::tan(0.5 * vehicle.max_heading_rad) * inside;
   const double wheelbase = vehicle.max_steer_rate_rad_s ? vehicle.wheelbase_m : 0.0;
-  const double steer_limit = vehicle.max_steer_rate_rad_s ? *vehicle.max_steer_rate_rad_s / vehicle.speed_mps : 0.0;
+  const double steer_limit = vehicle.max_steer_rate_rad_s ? inside * *vehicle.max_steer_rate_rad_s / vehicle.speed_mps : 0.0;
   std::vector<double> room2(problem_.risks.size(), INFINITY);  // least squared distance, per risk
   double k_all = 0.0, heading_all = 0.0, steer_all = 0.0, risk = 0.0;
   std::vector<double> k(grid_intervals + 1), t(grid_intervals + 1), st(grid_intervals + 1);
@@ -394,7 +399,7 @@ Score ChainFitness::score(const std::vector<double>& genes) const {
       seg_k = golden_max(k_at, static_cast<double>(fine_top) / fine_intervals, (fine_top + 1.0) / fine_intervals, seg_k);
     }
     const std::size_t slot = group_of(g, segments);
-    s.margins[first_curvature + slot] = std::max(s.margins[first_curvature + slot], seg_k / k_max_ - 1.0);
+    s.margins[first_curvature + slot] = std::max(s.margins[first_curvature + slot], seg_k / k_limit - 1.0);
     s.margins[first_heading + slot] = std::max(s.margins[first_heading + slot], seg_t / half_tan_limit - 1.0);
     k_all = std::max(k_all, seg_k), heading_all = std::max(heading_all, seg_t), steer_all = std::max(steer_all, seg_s);
     for (std::size_t n = 0; n < rule.nodes.size(); ++n) {
@@ -403,12 +408,12 @@ Score ChainFitness::score(const std::vector<double>& genes) const {
     }
   }
   for (std::size_t r = 0; r < room2.size(); ++r) {
-    const double radius = radius_[r], d = std::sqrt(room2[r]);
+    const double radius = radius_[r] / inside, d = std::sqrt(room2[r]);
     const std::size_t slot = first_clearance + group_of(r, room2.size());
     s.margins[slot] = std::max(s.margins[slot], 1.0 - d / radius);
     violation += detail::clearance_violation(d, radius);
   }
-  violation += detail::excess(k_all, k_max_) + detail::excess(heading_all, half_tan_limit);
+  violation += detail::excess(k_all, k_limit) + detail::excess(heading_all, half_tan_limit);
   if (wheelbase > 0.0) {
     s.margins[steer_slot] = steer_all / steer_limit - 1.0;
     violation += detail::excess(steer_all, steer_limit);

@@ -72,6 +72,9 @@ PlanningProblem tightened(const PlanningProblem& problem, const PlanningProblem&
   return p;
 }
 
+/// Escalation rounds of plan_chain where nothing feasible is found (each 4x the samples, 2x the starts).
+constexpr int escalation_rounds = 2;
+
 /// Starts for the multistart: the best sample of each pattern of sides first, then the best
 /// others, `count` in all (Deb's rule; `samples` sorted here).
 std::vector<std::vector<double>> starts_of(std::vector<std::pair<std::vector<double>, Score>>& samples,
@@ -92,9 +95,9 @@ std::vector<std::vector<double>> starts_of(std::vector<std::pair<std::vector<dou
   return starts;
 }
 
-/// Structured starts of the first stage: each inner knot passes its risks on the left, on the
-/// right (just outside their keep-out circles), or stays on the global path where that clears
-/// them; the segments take the paper's shape (shares 0.1 and 0.45) and the exit the span of the
+/// Structured starts of the first stage: each inner knot passes its risks (at their offset d
+/// from the road where it bends) on the left, on the right (just outside their keep-out circles),
+/// or stays on the global path where that clears them; the segments take the paper's shape (shares 0.1 and 0.45) and the exit the span of the
 /// last segment. A beam search over the knots in order (the knots not yet chosen stay at their
 /// first choice) keeps the `width` best patterns; returns the best `count` of them (unit genes of
 /// the symmetric stage, best first). Stops at the knot where `out_of_time`.
@@ -112,13 +115,14 @@ std::vector<std::vector<double>> patterned_starts(const ChainFitness& fitness, c
     double left = -INFINITY, right = INFINITY;
     bool road_clear = true;
     for (const RiskPoint& r : problem.risks) {
+      const Vec2 at = problem.road ? problem.road->project(r.position) : r.position;  // (s, d)
       const auto nearest = std::min_element(knot_x.begin(), knot_x.end(), [&](double a, double b) {
-        return std::abs(a - r.position.x) < std::abs(b - r.position.x);
+        return std::abs(a - at.x) < std::abs(b - at.x);
       });
       if (static_cast<std::size_t>(nearest - knot_x.begin()) != k) continue;
       const double radius = keep_out_m(r, problem.vehicle) + margin_m;
-      left = std::max(left, r.position.y + radius), right = std::min(right, r.position.y - radius);
-      road_clear = road_clear && std::abs(r.position.y) > radius;
+      left = std::max(left, at.y + radius), right = std::min(right, at.y - radius);
+      road_clear = road_clear && std::abs(at.y) > radius;
     }
     const auto unit = [&](double h) {
       return std::clamp((h - genes.lower[k]) / (genes.upper[k] - genes.lower[k]), 0.0, 1.0);
@@ -206,20 +210,35 @@ ChainPlanResult plan_chain(const PlanningProblem& problem, const OptimizerSettin
   const ScoreFunction symmetric_score = [&](const std::vector<double>& r) { return score(symmetric.full(r)); };
   detail::Random random(settings.iga.seed);
   std::vector<std::pair<std::vector<double>, Score>> samples;
-  for (int i = 0; i < settings.fast.samples * static_cast<int>(knots + 1) && !(i % 64 == 63 && out_of_time()); ++i) {
-    std::vector<double> r(m);
-    for (double& v : r) v = random.uniform();
-    const Score s = symmetric_score(r);
-    samples.push_back({std::move(r), s});
-  }
   const Bounds symmetric_cube{std::vector<double>(m, 0.0), std::vector<double>(m, 1.0)};
   const std::size_t start_count = static_cast<std::size_t>(settings.fast.starts);
-  std::vector<std::vector<double>> starts =
+  const std::vector<std::vector<double>> patterned =
       patterned_starts(fitness, symmetric_score, m, 2 * start_count, (start_count + 1) / 2, out_of_time);
-  for (std::vector<double>& u : starts_of(samples, fitness.bounds(), knots, start_count - starts.size()))
-    starts.push_back(std::move(u));
-  const OptimizerResult first =
-      detail::multistart(symmetric_score, symmetric_cube, starts, with_time_left(chain_search(settings, m)));
+  // Where nothing feasible is found, escalation as the fast planner's (run_fast): rounds of 4x the
+  // samples and 2x the starts, each with twice the evaluations, before the planner says no.
+  OptimizerResult first;
+  std::size_t sample_count = static_cast<std::size_t>(settings.fast.samples) * (knots + 1), starts_now = start_count;
+  MultistartParams search = chain_search(settings, m);
+  for (int round = 0; round <= escalation_rounds; ++round) {
+    while (samples.size() < sample_count && !(samples.size() % 64 == 63 && out_of_time())) {
+      std::vector<double> r(m);
+      for (double& v : r) v = random.uniform();
+      const Score s = symmetric_score(r);
+      samples.push_back({std::move(r), s});
+    }
+    std::vector<std::vector<double>> starts = round == 0 ? patterned : std::vector<std::vector<double>>{};
+    for (std::vector<double>& u : starts_of(samples, fitness.bounds(), knots, starts_now - starts.size()))
+      starts.push_back(std::move(u));
+    const OptimizerResult found = detail::multistart(symmetric_score, symmetric_cube, starts, with_time_left(search));
+    if (first.best.empty() || better(found.best_score, first.best_score)) {
+      const std::int64_t evaluations = first.evaluations;
+      first = found;
+      first.evaluations += evaluations;
+    }
+    if (first.best_score.feasible() || out_of_time()) break;
+    sample_count *= 4, starts_now *= 2;
+    search.first_evaluations = 2 * chain_search(settings, m).first_evaluations;
+  }
   MultistartParams polish = chain_search(settings, n);
   polish.first_evaluations = std::max(6, polish.polish_evaluations);
   polish.first_step = polish.polish_step;
