@@ -164,7 +164,14 @@ Result evaluate_scenario(const py::object& scenario, const py::object& params) {
   Scenario s = scenario_of(scenario);
   if (needs_chain(s.problem)) {
     const ChainFitness fitness(s.problem);
-    const ChainParams p = fitness.to_params(params.cast<std::vector<double>>());
+    if (!py::isinstance<py::sequence>(params) || py::isinstance<py::str>(params))
+      throw Error("params: the chain's genes as a sequence of numbers (each knot's offset, each segment's p1..p4, the exit length)");
+    const std::vector<double> genes = params.cast<std::vector<double>>();
+    for (std::size_t i = 0; i < genes.size(); ++i) {
+      require_finite(fmt::format("params[{}]", i), genes[i]);
+      if (!(std::abs(genes[i]) <= 1e6)) throw_field_error(fmt::format("params[{}]", i), genes[i], "must be within +-1e6 m");
+    }
+    const ChainParams p = fitness.to_params(genes);
     const Evaluation e = fitness.evaluate(p);
     nlohmann::json j = chain_evaluation_to_json(s, p, e, OutputOptions{});
     Sampler sampler = chain_sampler(s, p);

@@ -128,16 +128,20 @@ TEST(ChainFitnessTest, BadRisksNameTheField) {
 }
 
 // Regression (hostile run): two risks 1 cm apart along the path each had a knot, and the segment
-// between them could change offset only by turning far past k_max; no seed planned. Risks closer
-// than a quarter of the least turning radius share a knot at their mean abscissa.
+// between them could change offset only by turning far past k_max; no seed planned. A cluster of
+// risks spanning at most a quarter of the least turning radius shares a knot at their mean abscissa.
 TEST(ChainFitnessTest, RisksCloserThanAQuarterTurningRadiusShareAKnot) {
   PlanningProblem p = paper_vehicle();
   const double quarter = 0.25 / max_curvature(p.vehicle);
-  p.risks = {{{15, 1}, 1.0, 0.05}, {{15.01, 1}, 1.0, 0.05}, {{15.01 + 0.9 * quarter, -1}, 1.0, 0.05}, {{30, 0}, 1.0, 0.05}};
+  p.risks = {{{15, 1}, 1.0, 0.05}, {{15.01, 1}, 1.0, 0.05}, {{15.01 + 0.9 * quarter, -1}, 1.0, 0.05},
+             {{15.01 + 1.8 * quarter, 1}, 1.0, 0.05}, {{30, 0}, 1.0, 0.05}};
   const ChainFitness f(p);
-  ASSERT_EQ(f.knot_x_m().size(), 2u);
+  ASSERT_EQ(f.knot_x_m().size(), 3u);
   EXPECT_NEAR(f.knot_x_m()[0], (15 + 15.01 + 15.01 + 0.9 * quarter) / 3, 1e-12);
-  EXPECT_EQ(f.knot_x_m()[1], 30.0);
+  // The fourth is within a quarter of the third but not of the cluster's first: a row of risks
+  // each close to the one before does not collapse into one knot (a review found it did).
+  EXPECT_NEAR(f.knot_x_m()[1], 15.01 + 1.8 * quarter, 1e-12);
+  EXPECT_EQ(f.knot_x_m()[2], 30.0);
 }
 
 TEST(ChainFitnessTest, AnExitOfNoLengthNamesTheField) {

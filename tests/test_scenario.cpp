@@ -561,6 +561,7 @@ TEST(ScenarioTest, BadGlobalPathsNameTheKey) {
   expect_error(base + "global_path: [[0, 0], [30, 0]]\nheading_deg: 10\n", {"give either global_path"});
   expect_error(base + "global_path: road.geojson\n", {"global_path: expected a list of [x, y] points (frame local)"});
   expect_error(base + "global_path: [[0, 0], [15, 0]]\n", {"global_path: ends", "past the last risk"});
+  expect_error(base + "global_path: [[0, 30], [40, 30]]\n", {"start: 30 m from global_path"});
 }
 
 }  // namespace riskpath

@@ -34,19 +34,6 @@ namespace {
 
 constexpr double inf = std::numeric_limits<double>::infinity();
 
-std::vector<fs::path> yaml_files(const std::string& dir) {
-  std::vector<fs::path> files;
-  for (const auto& entry : fs::directory_iterator(dir))
-    if (entry.is_regular_file() && entry.path().extension() == ".yaml") files.push_back(entry.path());
-  std::sort(files.begin(), files.end());
-  if (files.empty()) throw Error(fmt::format("--suite {}: no *.yaml scenario files", dir));
-  return files;
-}
-
-double ms_since(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-}
-
 /// The chain planner with a large budget, for best-known values: 4x the samples, 2x the starts,
 /// 2x the first round's evaluations, 3x the polish.
 FastParams large_chain_planner() {
@@ -127,7 +114,8 @@ int refresh(const SuiteArgs& args, const std::vector<fs::path>& files, const std
 }
 
 struct Group {
-  int runs = 0, false_infeasible = 0, verdicts = 0;
+  int runs = 0, false_infeasible = 0;
+  int planned_without_known = 0;  ///< plans of scenarios with no feasible best known: the file is stale
   std::vector<double> gaps, times_ms;
 };
 
@@ -182,7 +170,7 @@ int bench(const SuiteArgs& args, const std::vector<fs::path>& files, const std::
                                      std::string(scenario.problem.road ? "road that bends" : "straight road")}) {
         Group& g = groups[key];
         if (!feasible) {
-          ++g.verdicts;
+          g.planned_without_known += planned;
           continue;
         }
         ++g.runs;
@@ -205,6 +193,12 @@ int bench(const SuiteArgs& args, const std::vector<fs::path>& files, const std::
     table += row(key, g) + "\n";
     summary[key] = group_json(g);
   }
+  if (groups["all"].planned_without_known > 0)
+    table += fmt::format("\n{} runs planned a scenario the best-known file has no path for: refresh it\n",
+                         groups["all"].planned_without_known);
+  std::sort(runs.begin(), runs.end(), [](const json& a, const json& b) {
+    return std::pair(a["scenario"].get<std::string>(), a["seed"].get<int>()) < std::pair(b["scenario"].get<std::string>(), b["seed"].get<int>());
+  });
   outputs.stage("the table", table);
   if (!args.out.empty()) outputs.stage("--out", json({{"groups", summary}, {"runs", runs}}).dump(1) + "\n");
   outputs.commit();
@@ -215,7 +209,7 @@ int bench(const SuiteArgs& args, const std::vector<fs::path>& files, const std::
 
 bool is_chain_suite(const std::string& dir) {
   if (!fs::is_directory(dir)) return false;
-  const std::vector<fs::path> files = yaml_files(dir);
+  const std::vector<fs::path> files = suite_files(dir);
   const bool chain = needs_chain(load_scenario(files.front()).problem);
   for (const fs::path& f : files)
     if (needs_chain(load_scenario(f).problem) != chain)
@@ -225,7 +219,7 @@ bool is_chain_suite(const std::string& dir) {
 }
 
 int run_bench_chain_suite(const SuiteArgs& args) {
-  const std::vector<fs::path> files = yaml_files(args.dir);
+  const std::vector<fs::path> files = suite_files(args.dir);
   const std::string known = args.best_known.empty() ? (fs::path(args.dir) / "best_known.json").string() : args.best_known;
   return args.refresh ? refresh(args, files, known) : bench(args, files, known);
 }

@@ -1,8 +1,11 @@
 #pragma once
-// Statistics shared by `riskpath bench` on one scenario and on a suite (cmd_bench.cpp, bench_suite.cpp).
+// Statistics and helpers shared by `riskpath bench` on one scenario and on a suite (cmd_bench.cpp,
+// bench_suite.cpp, bench_chain_suite.cpp).
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
+#include <filesystem>
 #include <cstddef>
 #include <cstdint>
 #include <string>
@@ -11,7 +14,26 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "riskpath/error.hpp"
+
 namespace riskpath::cli {
+
+/// The scenario files of a suite: every regular *.yaml in `dir`, in name order; Error where there is none.
+inline std::vector<std::filesystem::path> suite_files(const std::string& dir) {
+  namespace fs = std::filesystem;
+  if (!fs::is_directory(dir)) throw Error(fmt::format("--suite {}: not a directory", dir));
+  std::vector<fs::path> files;
+  for (const auto& entry : fs::directory_iterator(dir))
+    if (entry.is_regular_file() && entry.path().extension() == ".yaml") files.push_back(entry.path());
+  std::sort(files.begin(), files.end());
+  if (files.empty()) throw Error(fmt::format("--suite {}: no *.yaml scenario files", dir));
+  return files;
+}
+
+/// Wall time since `start`, ms.
+inline double ms_since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+}
 
 /// The q-quantile (q in [0, 1]) of `v` (not empty), interpolated linearly between order
 /// statistics; +inf entries (runs that found no path) sort last and make the quantiles that

@@ -45,16 +45,6 @@ constexpr double below_best_share = 1e-9;          // a risk this far below best
 constexpr int worst_listed = 10;
 constexpr int equal_time_attempts = 4;             // CMA-ES runs to match one planner run's wall time
 
-std::vector<fs::path> suite_files(const std::string& dir) {
-  if (!fs::is_directory(dir)) throw Error(fmt::format("--suite {}: not a directory", dir));
-  std::vector<fs::path> files;
-  for (const auto& entry : fs::directory_iterator(dir))
-    if (entry.is_regular_file() && entry.path().extension() == ".yaml") files.push_back(entry.path());
-  std::sort(files.begin(), files.end());
-  if (files.empty()) throw Error(fmt::format("--suite {}: no *.yaml scenario files", dir));
-  return files;
-}
-
 std::string best_known_file(const SuiteArgs& args) {
   return args.best_known.empty() ? (fs::path(args.dir) / "best_known.json").string() : args.best_known;
 }
@@ -72,10 +62,6 @@ json read_json(const std::string& file) {
   } catch (const json::exception& e) {
     throw Error(fmt::format("{}: not valid JSON ({})", file, e.what()));
   }
-}
-
-double ms_since(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
 }
 
 // ---- best known ------------------------------------------------------------------------------

@@ -230,7 +230,7 @@ struct Outcome {
   bool planned = false;
   std::vector<std::string> reasons;  ///< the broken limits of the closest candidate, where not planned
   std::string argument;         ///< the proof that no path exists, where there is one
-  std::vector<PathSample> samples;  ///< the path every --spacing, where planned
+  std::function<std::vector<PathSample>()> samples;  ///< the path every --spacing, where planned
   PathMetrics metrics;
   std::int64_t evaluations = 0;
   double runtime_ms = 0.0;
@@ -239,13 +239,21 @@ struct Outcome {
 
 /// Plans the scenario: the paper's two quintics (plan), or a chain (plan_chain) where the problem
 /// is the chain's (several risks, a road that bends, a risk with its own keep-out radius).
+/// Throws Error where the scenario asks the paper's GA for a problem of the chain's.
+void require_its_planner(const Scenario& scenario) {
+  if (needs_chain(scenario.problem) && scenario.optimizer.algorithm != Algorithm::fast)
+    throw Error(fmt::format("optimizer.algorithm = {}: the paper's GA plans past one risk on a straight road, with the "
+                            "vehicle's keep-out radius; this scenario is planned by fast", to_string(scenario.optimizer.algorithm)));
+}
+
 Outcome plan_scenario(const Scenario& scenario, const OutputOptions& options) {
+  require_its_planner(scenario);
   Outcome o;
   if (!needs_chain(scenario.problem)) {
     const auto r = std::make_shared<const PlanResult>(plan(scenario.problem, scenario.optimizer));
     o.result = [&scenario, r](const OutputOptions& opt) { return plan_to_json(scenario, *r, opt); };
     o.planned = r->status == PlanStatus::planned;
-    if (o.planned) o.samples = output_samples(path_of(scenario.problem, r->params), options);
+    o.samples = [&scenario, r, options] { return output_samples(path_of(scenario.problem, r->params), options); };
     o.reasons = r->reasons, o.argument = r->argument, o.metrics = r->evaluation.metrics;
     o.evaluations = r->optimizer.evaluations, o.runtime_ms = r->runtime_ms, o.converged = r->converged;
     return o;
@@ -253,7 +261,9 @@ Outcome plan_scenario(const Scenario& scenario, const OutputOptions& options) {
   const auto r = std::make_shared<const ChainPlanResult>(plan_chain(scenario.problem, scenario.optimizer));
   o.result = [&scenario, r](const OutputOptions& opt) { return chain_plan_to_json(scenario, *r, opt); };
   o.planned = r->status == PlanStatus::planned;
-  if (o.planned) o.samples = output_samples(ChainFitness(scenario.problem).chain(r->params), scenario.problem.road, options);
+  o.samples = [&scenario, r, options] {
+    return output_samples(ChainFitness(scenario.problem).chain(r->params), scenario.problem.road, options);
+  };
   o.reasons = r->reasons, o.metrics = r->evaluation.metrics;
   o.evaluations = r->optimizer.evaluations, o.runtime_ms = r->runtime_ms, o.converged = r->optimizer.converged;
   return o;
@@ -265,9 +275,7 @@ int run_plan(const CommonArgs& args, const PlanOverrides& overrides) {
   Run run = load(args);
   OptimizerSettings& settings = run.scenario.optimizer;
   overrides.apply(settings);
-  if (needs_chain(run.scenario.problem) && settings.algorithm != Algorithm::fast)
-    throw Error(fmt::format("optimizer.algorithm = {}: the paper's GA plans past one risk on a straight road, with the "
-                            "vehicle's keep-out radius; this scenario is planned by fast", to_string(settings.algorithm)));
+  require_its_planner(run.scenario);
   log(args, fmt::format("{}: planning with {}{}", run.name, describe(settings),
                         run.scenario.problem.risks.size() > 1 ? fmt::format(", past {} risks", run.scenario.problem.risks.size()) : ""));
 
@@ -284,7 +292,8 @@ int run_plan(const CommonArgs& args, const PlanOverrides& overrides) {
                              skipped.empty() ? "" : fmt::format(" (not written, an earlier file there removed:{})", skipped));
     return exit_infeasible;
   }
-  stage_outputs(outputs, run, o.result, &o.samples, o.metrics.risk);
+  const std::vector<PathSample> samples = o.samples();
+  stage_outputs(outputs, run, o.result, &samples, o.metrics.risk);
   outputs.commit();
   log(args, fmt::format("{}: planned, {}, {} evaluations, {:.1f} ms{}", run.name,
                         metrics_summary(run.scenario.problem, o.metrics), o.evaluations, o.runtime_ms,

@@ -143,7 +143,7 @@ Road::Road(const std::vector<Vec2>& vertices, Vec2 origin, const char* field) : 
 RoadPoint Road::at(double s) const {
   const double last = static_cast<double>(table_.size() - 1) * table_step_m_;
   const double r = s - begin_s_;
-  if (r <= 0.0 || r >= last || table_.size() == 1) {
+  if (r <= 0.0 || r >= last) {
     const Entry& e = r <= 0.0 ? table_.front() : table_.back();
     const double past = r <= 0.0 ? r : r - last;
     RoadPoint p{e.position, e.heading_rad, 0.0, 0.0};

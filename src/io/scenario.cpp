@@ -230,14 +230,15 @@ std::vector<GeoPoint> read_geojson_line(const std::filesystem::path& file, const
   std::ifstream in(file);
   const nlohmann::json doc = nlohmann::json::parse(in, nullptr, false);
   if (doc.is_discarded()) throw Error(fmt::format("{}: {}: not valid JSON", field, file.string()));
-  const auto line_of = [](const nlohmann::json& g) -> const nlohmann::json* {
-    return g.is_object() && g.value("type", "") == "LineString" && g.contains("coordinates") ? &g["coordinates"] : nullptr;
+  const auto is = [](const nlohmann::json& g, const char* type) {
+    return g.is_object() && g.contains("type") && g["type"].is_string() && g["type"].get<std::string>() == type;
+  };
+  const auto line_of = [&](const nlohmann::json& g) -> const nlohmann::json* {
+    return is(g, "LineString") && g.contains("coordinates") ? &g["coordinates"] : nullptr;
   };
   const nlohmann::json* coordinates = line_of(doc);
-  if (!coordinates && doc.is_object() && doc.value("type", "") == "Feature" && doc.contains("geometry"))
-    coordinates = line_of(doc["geometry"]);
-  if (!coordinates && doc.is_object() && doc.value("type", "") == "FeatureCollection" && doc.contains("features") &&
-      doc["features"].is_array()) {
+  if (!coordinates && is(doc, "Feature") && doc.contains("geometry")) coordinates = line_of(doc["geometry"]);
+  if (!coordinates && is(doc, "FeatureCollection") && doc.contains("features") && doc["features"].is_array()) {
     for (const nlohmann::json& f : doc["features"])
       if (f.is_object() && f.contains("geometry") && (coordinates = line_of(f["geometry"]))) break;
   }
@@ -255,6 +256,16 @@ std::vector<GeoPoint> read_geojson_line(const std::filesystem::path& file, const
   return points;
 }
 
+/// The most the start may lie off the road it is projected onto, m.
+constexpr double max_start_offset_m = 20.0;
+
+void check_start_near(const Road& road, Vec2 start) {
+  const double off = std::abs(road.project(start).y);
+  if (!(off <= max_start_offset_m))
+    throw Error(fmt::format("start: {:.3g} m from global_path; avoidance starts where the start projects onto the road, "
+                            "at most {} m off it", off, max_start_offset_m));
+}
+
 /// `global_path:` as the road's points in the path frame of `frame`'s choosing: [x, y] points
 /// (local), {lon_deg, lat_deg} points or the name of a GeoJSON file (geodetic; relative to the
 /// scenario's folder). The path frame's origin is `start` projected onto the road, +X the road's
@@ -267,7 +278,10 @@ void read_global_path(const YAML::Node& node, const YAML::Node& start, Scenario&
     if (node.size() > max_points) throw Error(fmt::format("{}: {} points given, at most {}", field, node.size(), max_points));
     std::vector<Vec2> user;
     for (std::size_t i = 0; i < node.size(); ++i) user.push_back(read_local_point(node[i], fmt::format("{}[{}]", field, i)));
-    const RoadPoint at = Road(user, read_local_point(start, "start"), field).at(0.0);
+    const Vec2 from = read_local_point(start, "start");
+    const Road probe(user, from, field);
+    check_start_near(probe, from);
+    const RoadPoint at = probe.at(0.0);
     scenario.plane = PlaneFrame{at.position, at.heading_rad};
     scenario.heading_deg = at.heading_rad * 180.0 / std::numbers::pi;
     std::vector<Vec2> path;
@@ -289,7 +303,9 @@ void read_global_path(const YAML::Node& node, const YAML::Node& start, Scenario&
   const GeoFrame probe(read_geo_point(start, "start"), 0.0);
   std::vector<Vec2> local;
   for (GeoPoint p : points) local.push_back(probe.to_path(p));
-  const RoadPoint at = Road(local, {0.0, 0.0}, field).at(0.0);
+  const Road road(local, {0.0, 0.0}, field);
+  check_start_near(road, {0.0, 0.0});
+  const RoadPoint at = road.at(0.0);
   const double azimuth = std::fmod(360.0 - at.heading_rad * 180.0 / std::numbers::pi, 360.0);  // CW from north
   scenario.geo.emplace(probe.from_path(at.position), azimuth < 0.0 ? azimuth + 360.0 : azimuth);
   scenario.heading_deg = scenario.geo->azimuth_deg();

@@ -28,9 +28,9 @@ constexpr double knot_merge_turning_share = 0.25;
 constexpr double speed_dip_share = 0.05;
 constexpr int fine_intervals = 1024;
 constexpr double ladder_end = 1e-6;  // the ladders' last step towards an end, in u
-constexpr double margin_buffer = 1e-7;
-constexpr double margin_cap = 1e6;
-constexpr double road_buffer = 1e-4;   // along a road: the score's limits this share inside the report's     // the largest margin the score gives (a share of its limit)  // added to every margin COBYLA follows (a share of its limit)
+constexpr double margin_buffer = 1e-7;  // added to every margin COBYLA follows (a share of its limit)
+constexpr double margin_cap = 1e6;      // the largest margin the score gives (a share of its limit)
+constexpr double road_buffer = 1e-4;    // along a road: the score's limits this share inside the report's
 
 /// A quintic's x or y in the power basis, c[0] + c[1] u + ... + c[5] u^5, from its Bernstein
 /// coefficients.
@@ -166,13 +166,13 @@ ChainFitness::ChainFitness(const PlanningProblem& problem) : problem_(problem), 
   for (const RiskPoint& r : problem.risks) xs.push_back(along_m(problem, r.position));
   std::sort(xs.begin(), xs.end());
   const double merge = knot_merge_turning_share / k_max_;
-  // Clusters of risks, each closer than `merge` to the one before, at their mean abscissa.
-  for (std::size_t i = 0, count = 0; i < xs.size(); ++i) {
-    if (i > 0 && xs[i] - xs[i - 1] <= merge) {
+  // Clusters of risks spanning at most `merge`, each at its members' mean abscissa.
+  for (std::size_t i = 0, count = 0, first = 0; i < xs.size(); ++i) {
+    if (i > 0 && xs[i] - xs[first] <= merge) {
       ++count;
       knot_x_.back() += (xs[i] - knot_x_.back()) / static_cast<double>(count);
     } else {
-      knot_x_.push_back(xs[i]), count = 1;
+      knot_x_.push_back(xs[i]), count = 1, first = i;
     }
   }
   const double tan_heading = std::tan(problem.vehicle.max_heading_rad);
@@ -185,11 +185,8 @@ ChainFitness::ChainFitness(const PlanningProblem& problem) : problem_(problem), 
   // The exit: back on the global path within the last knot's distance, and on a road before its end.
   double exit_max = knot_x_.back();
   if (problem.road) exit_max = std::min(exit_max, problem.road->end_s() - knot_x_.back());
-  bounds_.lower.push_back(detail::min_gap_share * knot_x_.back());
+  bounds_.lower.push_back(detail::min_gap_share * knot_x_.back());  // validate() leaves room past the last risk
   bounds_.upper.push_back(exit_max);
-  if (!(exit_max > bounds_.lower.back()))
-    throw Error(fmt::format("global_path: ends {:.3g} m past the last risk (s = {:.6g} m); the path needs room to rejoin it",
-                            exit_max, knot_x_.back()));
 }
 
 double ChainFitness::field_at(Vec2 p) const {

@@ -102,7 +102,6 @@ void validate(const PlanningProblem& problem) {
                              "no path can keep the vehicle circle clear of the risk centre (keep-out radius {} m)",
                              i, r.x, r.y, theta * rad_to_deg, radius));
   };
-  const bool chain = problem.risks.size() > 1 || problem.road || problem.risks.front().radius_m;
   if (problem.road) {  // room past the last risk to rejoin the road
     double last = 0.0;
     for (const RiskPoint& r : problem.risks) last = std::max(last, along_m(problem, r.position));
@@ -110,7 +109,7 @@ void validate(const PlanningProblem& problem) {
       throw Error(fmt::format("global_path: ends {:.3g} m past the last risk (s = {:.6g} m); the path needs room to rejoin it",
                               problem.road->end_s() - last, last));
   }
-  if (chain) {  // the knot chain (docs/model.md §12, §13)
+  if (needs_chain(problem)) {  // the knot chain (docs/model.md §12, §13)
     if (!s.on_global_path())
       throw Error(fmt::format("start_state: a path {} starts on the global path (offset, heading and curvature 0)",
                               problem.road ? "along a road that bends" : "past several risks, or past a risk with its own radius_m,"));

@@ -109,20 +109,22 @@ std::vector<std::vector<double>> patterned_starts(const ChainFitness& fitness, c
   const Bounds& genes = fitness.bounds();
   const std::vector<double>& knot_x = fitness.knot_x_m();
   const std::size_t knots = knot_x.size();
+  // Each risk at (s, d): along the road where it bends.
+  std::vector<Vec2> at;
+  for (const RiskPoint& r : problem.risks) at.push_back(problem.road ? problem.road->project(r.position) : r.position);
   // Each knot's choices of offset, as unit genes.
   std::vector<std::vector<double>> choices(knots);
   for (std::size_t k = 0; k < knots; ++k) {
     double left = -INFINITY, right = INFINITY;
     bool road_clear = true;
-    for (const RiskPoint& r : problem.risks) {
-      const Vec2 at = problem.road ? problem.road->project(r.position) : r.position;  // (s, d)
+    for (std::size_t i = 0; i < problem.risks.size(); ++i) {
       const auto nearest = std::min_element(knot_x.begin(), knot_x.end(), [&](double a, double b) {
-        return std::abs(a - at.x) < std::abs(b - at.x);
+        return std::abs(a - at[i].x) < std::abs(b - at[i].x);
       });
       if (static_cast<std::size_t>(nearest - knot_x.begin()) != k) continue;
-      const double radius = keep_out_m(r, problem.vehicle) + margin_m;
-      left = std::max(left, at.y + radius), right = std::min(right, at.y - radius);
-      road_clear = road_clear && std::abs(at.y) > radius;
+      const double radius = keep_out_m(problem.risks[i], problem.vehicle) + margin_m;
+      left = std::max(left, at[i].y + radius), right = std::min(right, at[i].y - radius);
+      road_clear = road_clear && std::abs(at[i].y) > radius;
     }
     const auto unit = [&](double h) {
       return std::clamp((h - genes.lower[k]) / (genes.upper[k] - genes.lower[k]), 0.0, 1.0);
@@ -172,10 +174,6 @@ MultistartParams chain_search(const OptimizerSettings& settings, std::size_t n) 
 }
 
 }  // namespace
-
-bool needs_chain(const PlanningProblem& problem) {
-  return problem.risks.size() > 1 || problem.road || (problem.risks.size() == 1 && problem.risks.front().radius_m);
-}
 
 ChainPlanResult plan_chain(const PlanningProblem& problem, const OptimizerSettings& settings) {
   validate(settings);
@@ -230,14 +228,10 @@ ChainPlanResult plan_chain(const PlanningProblem& problem, const OptimizerSettin
     for (std::vector<double>& u : starts_of(samples, fitness.bounds(), knots, starts_now - starts.size()))
       starts.push_back(std::move(u));
     const OptimizerResult found = detail::multistart(symmetric_score, symmetric_cube, starts, with_time_left(search));
-    if (first.best.empty() || better(found.best_score, first.best_score)) {
-      const std::int64_t evaluations = first.evaluations;
-      first = found;
-      first.evaluations += evaluations;
-    }
+    if (first.best.empty() || better(found.best_score, first.best_score)) first = found;
     if (first.best_score.feasible() || out_of_time()) break;
+    if (round == 0) search.first_evaluations *= 2;
     sample_count *= 4, starts_now *= 2;
-    search.first_evaluations = 2 * chain_search(settings, m).first_evaluations;
   }
   MultistartParams polish = chain_search(settings, n);
   polish.first_evaluations = std::max(6, polish.polish_evaluations);

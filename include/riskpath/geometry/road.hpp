@@ -37,10 +37,10 @@ struct CartesianJet {
 };
 
 /// A road through the vertices of a polyline: a natural cubic spline in the chord length of the
-/// vertices (C2, so that its curvature is continuous), then tabulated by arc length every
-/// `table_step_m`. Position and heading between table entries are cubic Hermite in s, the
-/// curvature linear (its rate constant in each step). s = 0 at `origin_s`; the road runs on
-/// straight past both ends of the polyline.
+/// vertices (C2, so that its curvature is continuous), then tabulated by arc length about every
+/// 0.1 m (a whole number of steps end to end). Position and heading between table entries are
+/// cubic Hermite in s, the curvature linear (its rate constant in each step). s = 0 where `origin`
+/// projects onto it; the road runs on straight past both ends of the polyline.
 class Road {
  public:
   /// At least two vertices, consecutive ones at least 1e-3 m apart, all finite; no turn of more
@@ -48,8 +48,9 @@ class Road {
   /// naming `field` otherwise.
   Road(const std::vector<Vec2>& vertices, Vec2 origin, const char* field = "global_path");
 
-  double begin_s() const { return begin_s_; }  ///< the first vertex's s, m (<= 0)
-  double end_s() const { return end_s_; }      ///< the last vertex's s, m (>= 0)
+  /// The first vertex's s, m (> 0 only where the origin projects before the first vertex).
+  double begin_s() const { return begin_s_; }
+  double end_s() const { return end_s_; }      ///< the last vertex's s, m
   RoadPoint at(double s) const;                ///< past the ends: straight on
   /// The road point nearest to `p`: its s and the signed offset d (> 0 left of the road), m.
   Vec2 project(Vec2 p) const;
@@ -57,7 +58,7 @@ class Road {
   Vec2 to_cartesian(double s, double d) const;
   /// A curve in the Frenet frame at one u, in the plane (docs/model.md §13).
   CartesianJet map(const FrenetJet& jet) const;
-  /// The road sampled every `spacing_m` from begin_s() to end_s(), both included.
+  /// The road sampled from begin_s() to end_s(), both included, in equal steps of at most `spacing_m`.
   std::vector<Vec2> polyline(double spacing_m) const;
   /// Largest |curvature| of the road, 1/m.
   double max_abs_curvature() const { return max_abs_curvature_; }

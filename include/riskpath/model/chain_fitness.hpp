@@ -20,8 +20,8 @@ struct ChainParams {
 };
 
 /// Wires a problem with one or more risks into a fitness over ChainParams: an inner knot at each
-/// risk's abscissa (its arc length along a road that bends; risks closer than a quarter of the
-/// vehicle's least turning radius 1 / k_max along it share one, at their mean), the chain from the
+/// risk's abscissa (its arc length along a road that bends; a cluster of risks spanning at most a
+/// quarter of the vehicle's least turning radius 1 / k_max along it shares one, at their mean), the chain from the
 /// start on the global path through them and back onto it `exit_length_m` past the last.
 class ChainFitness {
  public:

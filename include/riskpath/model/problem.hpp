@@ -38,6 +38,13 @@ struct PlanningProblem {
   std::optional<Road> road;
 };
 
+/// Whether the problem is the knot chain's (docs/model.md §12, §13): several risks, a road that
+/// bends, or a risk with a keep-out radius of its own. Otherwise the paper's planner (plan) takes
+/// it, its keep-out R_V.
+inline bool needs_chain(const PlanningProblem& problem) {
+  return problem.risks.size() > 1 || problem.road || (problem.risks.size() == 1 && problem.risks.front().radius_m);
+}
+
 /// How far along the global path `p` lies, m: its arc length s on the road, or its x on a straight one.
 inline double along_m(const PlanningProblem& problem, Vec2 p) { return problem.road ? problem.road->project(p).x : p.x; }
 

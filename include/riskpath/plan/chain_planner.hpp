@@ -23,10 +23,6 @@ struct ChainPlanResult {
   std::vector<std::string> reasons;  ///< the broken limits, one line each; empty when planned
 };
 
-/// Whether the problem is the chain's: several risks, a road that bends, or a risk with a keep-out
-/// radius of its own. Otherwise the paper's planner (plan) takes it, its keep-out R_V.
-bool needs_chain(const PlanningProblem& problem);
-
 /// Plans a chain past the problem's risks with the fast planner's settings (samples x the knots
 /// + 1, starts, rounds, polish, seed). Throws Error on a malformed problem or settings.
 ChainPlanResult plan_chain(const PlanningProblem& problem, const OptimizerSettings& settings);
