@@ -819,6 +819,9 @@ TEST_F(CliTest, NoPathPastSeveralRisksCarriesTheClosestAndExitsTwo) {
   EXPECT_NE(run.err.find("min distance to risks[0] "), std::string::npos) << run.err;
   EXPECT_NE(run.err.find("its keep-out radius 3.5 m"), std::string::npos) << run.err;
   EXPECT_EQ(j["closest"]["metrics"].at("violations")[0].at("risk"), 0);
+  // The fire's 3.5 m circle covers the 2 m corridor where the path passes it: proven.
+  EXPECT_EQ(j.at("argument").get<std::string>().rfind("proven: the keep-out circle of risks[0]", 0), 0u) << j["argument"];
+  EXPECT_NE(run.err.find("(proven: "), std::string::npos) << run.err;
 }
 
 // A hostile run found a class's radius_m refused for a one-risk scenario (the paper's planner keeps

@@ -6,6 +6,9 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <optional>
+#include <string>
+#include <vector>
 
 #include "detail/random.hpp"
 #include "riskpath/geometry/avoidance_path.hpp"
@@ -88,6 +91,30 @@ TEST(InfeasibilityTest, ARiskTooCloseToTurnAsideIsProvenByTheReach) {
   EXPECT_NE(argument->find("than arc-straight-arc"), std::string::npos) << *argument;
   p.vehicle.speed_mps = 4.0;  // the paper's vehicle: planned (test_planner.cpp)
   EXPECT_FALSE(infeasibility_argument(p));
+}
+
+// Issue #16: a chain's "no feasible path" carries a proof where a keep-out circle covers the
+// corridor's whole width at the risk's station, on a straight road and along a bend.
+TEST(InfeasibilityTest, AKeepOutCircleAcrossTheCorridorIsAProof) {
+  PlanningProblem p;
+  p.risks = {{{12, 0.5}, 1.0, 0.1, 3.0}, {{30, -2}, 1.0, 0.1}};
+  p.corridor = Corridor{1.5, 2.0};  // the farthest corner (12, -2) lies 2.5 m from the centre
+  const std::optional<std::string> proof = corridor_blocked_argument(p);
+  ASSERT_TRUE(proof.has_value());
+  EXPECT_EQ(proof->rfind("proven: the keep-out circle of risks[0] (radius 3 m)", 0), 0u) << *proof;
+  p.corridor = Corridor{1.5, 2.6};  // now (12, -2.6) lies 3.1 m away: a path can pass there
+  EXPECT_FALSE(corridor_blocked_argument(p).has_value());
+  p.corridor.reset();
+  EXPECT_FALSE(corridor_blocked_argument(p).has_value());
+  // Along a road bending left (radius 40 m): the cross-section at the risk's station.
+  std::vector<Vec2> arc;
+  for (int i = 0; i <= 60; ++i) arc.push_back({40 * std::sin(i / 40.0), 40 * (1 - std::cos(i / 40.0))});
+  p.road.emplace(arc, Vec2{0, 0});
+  p.risks = {{p.road->to_cartesian(20, 0.0), 1.0, 0.1, 3.0}, {p.road->to_cartesian(40, 0.0), 1.0, 0.1}};
+  p.corridor = Corridor{2.0, 2.0};
+  ASSERT_TRUE(corridor_blocked_argument(p).has_value());
+  p.corridor = Corridor{2.0, 3.5};
+  EXPECT_FALSE(corridor_blocked_argument(p).has_value());
 }
 
 }  // namespace

@@ -264,7 +264,7 @@ Outcome plan_scenario(const Scenario& scenario, const OutputOptions& options) {
   o.samples = [&scenario, r, options] {
     return output_samples(ChainFitness(scenario.problem).chain(r->params), scenario.problem.road, options);
   };
-  o.reasons = r->reasons, o.metrics = r->evaluation.metrics;
+  o.reasons = r->reasons, o.argument = r->argument, o.metrics = r->evaluation.metrics;
   o.evaluations = r->optimizer.evaluations, o.runtime_ms = r->runtime_ms, o.converged = r->optimizer.converged;
   return o;
 }

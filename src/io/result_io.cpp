@@ -360,6 +360,7 @@ json chain_plan_to_json(const Scenario& scenario, const ChainPlanResult& result,
   } else {
     out["reasons"] = result.reasons;
     out["closest"] = {{"params", chain_params_json(result.params)}, {"metrics", metrics_json(result.evaluation)}};
+    if (!result.argument.empty()) out["argument"] = result.argument;
   }
   out["optimizer"] = optimizer_json(scenario, result.optimizer);
   out["runtime_ms"] = number_or_null(result.runtime_ms);

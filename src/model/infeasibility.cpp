@@ -39,4 +39,23 @@ std::optional<std::string> infeasibility_argument(const PlanningProblem& problem
                      lower, upper);
 }
 
+std::optional<std::string> corridor_blocked_argument(const PlanningProblem& problem) {
+  if (!problem.corridor) return std::nullopt;
+  constexpr double margin = 1e-9;  // a proof only beyond rounding, m
+  const Corridor& c = *problem.corridor;
+  for (std::size_t i = 0; i < problem.risks.size(); ++i) {
+    const RiskPoint& r = problem.risks[i];
+    const double s = along_m(problem, r.position), radius = keep_out_m(r, problem.vehicle);
+    // The cross-section at s, from d = -right to d = left: a straight segment, inside the circle
+    // (convex) where both its ends are.
+    const auto at = [&](double d) { return problem.road ? problem.road->to_cartesian(s, d) : Vec2{s, d}; };
+    const double far = std::max(distance(at(c.left_m), r.position), distance(at(-c.right_m), r.position));
+    if (far < radius - margin)
+      return fmt::format("proven: the keep-out circle of risks[{}] (radius {} m) covers the corridor's whole width "
+                         "({} m left to {} m right) where the path passes it (s = {:.6g} m): its farthest point there is "
+                         "{:.6g} m from the risk centre", i, radius, c.left_m, c.right_m, s, far);
+  }
+  return std::nullopt;
+}
+
 }  // namespace riskpath

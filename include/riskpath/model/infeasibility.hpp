@@ -22,4 +22,10 @@ double reach_m(double x_risk_m, double k_max_per_m, double max_heading_rad);
 /// back to heading 0 on the global path over the same x_risk, so the reach bound holds for it.
 std::optional<std::string> infeasibility_argument(const PlanningProblem& problem);
 
+/// For any path within a corridor (the knot chain's, docs/model.md §12, §13): the argument that a
+/// risk's keep-out circle covers the corridor's whole width where the path passes the risk's
+/// station (its x, or its arc length along a road), so that every path enters it ("proven: ...");
+/// none without a corridor or where no circle does. Claims a proof only beyond 1e-9 m.
+std::optional<std::string> corridor_blocked_argument(const PlanningProblem& problem);
+
 }  // namespace riskpath

@@ -21,6 +21,8 @@ struct ChainPlanResult {
   OptimizerResult optimizer;  ///< evaluations, rounds
   double runtime_ms = 0.0;    ///< wall time, ms
   std::vector<std::string> reasons;  ///< the broken limits, one line each; empty when planned
+  /// Where no path exists, proven (corridor_blocked_argument): the proof; else empty.
+  std::string argument;
 };
 
 /// Plans a chain past the problem's risks with the fast planner's settings (samples x the knots
