@@ -126,9 +126,8 @@ Result plan_scenario(const py::object& scenario, std::optional<std::uint64_t> se
     switch_algorithm(s.optimizer, *algorithm == "fast" ? Algorithm::fast : Algorithm::iga);  // as the CLI's --algorithm
   }
   if (time_budget_ms) s.optimizer.time_budget_ms = *time_budget_ms;
+  require_planner_for(s.problem, s.optimizer);
   if (needs_chain(s.problem)) {
-    if (s.optimizer.algorithm != Algorithm::fast)
-      throw Error("algorithm = \"iga\": the paper's GA plans past one risk on a straight road; this scenario is planned by fast");
     ChainPlanResult r;
     {
       const py::gil_scoped_release release;

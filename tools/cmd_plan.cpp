@@ -239,15 +239,8 @@ struct Outcome {
 
 /// Plans the scenario: the paper's two quintics (plan), or a chain (plan_chain) where the problem
 /// is the chain's (several risks, a road that bends, a risk with its own keep-out radius).
-/// Throws Error where the scenario asks the paper's GA for a problem of the chain's.
-void require_its_planner(const Scenario& scenario) {
-  if (needs_chain(scenario.problem) && scenario.optimizer.algorithm != Algorithm::fast)
-    throw Error(fmt::format("optimizer.algorithm = {}: the paper's GA plans past one risk on a straight road, with the "
-                            "vehicle's keep-out radius; this scenario is planned by fast", to_string(scenario.optimizer.algorithm)));
-}
-
 Outcome plan_scenario(const Scenario& scenario, const OutputOptions& options) {
-  require_its_planner(scenario);
+  require_planner_for(scenario.problem, scenario.optimizer);
   Outcome o;
   if (!needs_chain(scenario.problem)) {
     const auto r = std::make_shared<const PlanResult>(plan(scenario.problem, scenario.optimizer));
@@ -275,7 +268,7 @@ int run_plan(const CommonArgs& args, const PlanOverrides& overrides) {
   Run run = load(args);
   OptimizerSettings& settings = run.scenario.optimizer;
   overrides.apply(settings);
-  require_its_planner(run.scenario);
+  require_planner_for(run.scenario.problem, settings);
   log(args, fmt::format("{}: planning with {}{}", run.name, describe(settings),
                         run.scenario.problem.risks.size() > 1 ? fmt::format(", past {} risks", run.scenario.problem.risks.size()) : ""));
 

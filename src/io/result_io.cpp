@@ -290,6 +290,27 @@ json geojson_line(const std::vector<GeoPoint>& points) {
   return {{"type", "MultiLineString"}, {"coordinates", std::move(parts)}};
 }
 
+/// The result JSON of a plan of either family (PlanResult, ChainPlanResult): the path where
+/// planned (`add_path`), else the reasons, the closest candidate (its params `closest_params` and
+/// metrics: by how much it breaks each limit) and the proof where one exists; then the optimiser.
+template <class Result, class AddPath>
+json plan_json(const Scenario& scenario, const Result& result, json closest_params, const AddPath& add_path,
+               const OutputOptions& options) {
+  check_spacing(options);
+  const bool planned = result.status == PlanStatus::planned;
+  json out = result_context(scenario, planned);
+  if (planned) {
+    add_path(out);
+  } else {
+    out["reasons"] = result.reasons;
+    out["closest"] = {{"params", std::move(closest_params)}, {"metrics", metrics_json(result.evaluation)}};
+    if (!result.argument.empty()) out["argument"] = result.argument;
+  }
+  out["optimizer"] = optimizer_json(scenario, result.optimizer);
+  out["runtime_ms"] = number_or_null(result.runtime_ms);
+  return out;
+}
+
 }  // namespace
 
 json number_or_null(double value) { return std::isfinite(value) ? json(value) : json(nullptr); }
@@ -352,19 +373,8 @@ json chain_params_json(const ChainParams& params) {
 }
 
 json chain_plan_to_json(const Scenario& scenario, const ChainPlanResult& result, const OutputOptions& options) {
-  check_spacing(options);
-  const bool planned = result.status == PlanStatus::planned;
-  json out = result_context(scenario, planned);
-  if (planned) {
-    add_chain(out, scenario, result.params, result.evaluation, options);
-  } else {
-    out["reasons"] = result.reasons;
-    out["closest"] = {{"params", chain_params_json(result.params)}, {"metrics", metrics_json(result.evaluation)}};
-    if (!result.argument.empty()) out["argument"] = result.argument;
-  }
-  out["optimizer"] = optimizer_json(scenario, result.optimizer);
-  out["runtime_ms"] = number_or_null(result.runtime_ms);
-  return out;
+  return plan_json(scenario, result, chain_params_json(result.params),
+                   [&](json& out) { add_chain(out, scenario, result.params, result.evaluation, options); }, options);
 }
 
 json chain_evaluation_to_json(const Scenario& scenario, const ChainParams& params, const Evaluation& evaluation,
@@ -376,20 +386,8 @@ json chain_evaluation_to_json(const Scenario& scenario, const ChainParams& param
 }
 
 json plan_to_json(const Scenario& scenario, const PlanResult& result, const OutputOptions& options) {
-  check_spacing(options);
-  const bool planned = result.status == PlanStatus::planned;
-  json out = result_context(scenario, planned);
-  if (planned) {
-    add_path(out, scenario, result.params, result.evaluation, options);
-  } else {
-    out["reasons"] = result.reasons;
-    // The candidate that breaks the limits least, and by how much (its metrics' violations).
-    out["closest"] = {{"params", params_json(result.params)}, {"metrics", metrics_json(result.evaluation)}};
-    if (!result.argument.empty()) out["argument"] = result.argument;
-  }
-  out["optimizer"] = optimizer_json(scenario, result.optimizer);
-  out["runtime_ms"] = number_or_null(result.runtime_ms);
-  return out;
+  return plan_json(scenario, result, params_json(result.params),
+                   [&](json& out) { add_path(out, scenario, result.params, result.evaluation, options); }, options);
 }
 
 json evaluation_to_json(const Scenario& scenario, const AvoidanceParams& params, const OutputOptions& options) {

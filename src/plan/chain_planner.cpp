@@ -5,6 +5,8 @@
 #include <cmath>
 #include <functional>
 
+#include <fmt/format.h>
+
 #include "detail/random.hpp"
 #include "optimize/detail/multistart.hpp"
 #include "plan/detail/archive.hpp"
@@ -175,6 +177,12 @@ MultistartParams chain_search(const OptimizerSettings& settings, std::size_t n) 
 }
 
 }  // namespace
+
+void require_planner_for(const PlanningProblem& problem, const OptimizerSettings& settings) {
+  if (needs_chain(problem) && settings.algorithm != Algorithm::fast)
+    throw Error(fmt::format("optimizer.algorithm = {}: the paper's GA plans past one risk on a straight road, with the "
+                            "vehicle's keep-out radius; this scenario is planned by fast", to_string(settings.algorithm)));
+}
 
 ChainPlanResult plan_chain(const PlanningProblem& problem, const OptimizerSettings& settings) {
   validate(settings);

@@ -25,6 +25,10 @@ struct ChainPlanResult {
   std::string argument;
 };
 
+/// Throws Error where `settings` ask the paper's GA (Algorithm::iga) for a problem of the chain's
+/// (needs_chain), which only the fast planner's search plans.
+void require_planner_for(const PlanningProblem& problem, const OptimizerSettings& settings);
+
 /// Plans a chain past the problem's risks with the fast planner's settings (samples x the knots
 /// + 1, starts, rounds, polish, seed). Throws Error on a malformed problem or settings.
 ChainPlanResult plan_chain(const PlanningProblem& problem, const OptimizerSettings& settings);
