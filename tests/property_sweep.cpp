@@ -16,17 +16,23 @@
 //    infeasibility_argument where it proves one; planned: no such argument (a proof it contradicts);
 //  - both: the result JSON (plan_to_json) holds no null (a NaN or infinity) and no non-finite
 //    number; a plan takes less than 10 s; 1 in 50 is planned twice and must be bit-identical.
+// A scenario still running after 120 s ends the sweep at once (exit 3), naming it: a plan that
+// never returns would otherwise hold CTest until its timeout without a word of which one.
 
+#include <atomic>
 #include <chrono>
+#include <condition_variable>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <exception>
+#include <mutex>
 #include <numbers>
 #include <random>
 #include <string>
 #include <string_view>
+#include <thread>
 #include <vector>
 
 #include <fmt/format.h>
@@ -46,6 +52,7 @@ using namespace riskpath;
 constexpr double deg = std::numbers::pi / 180.0;
 constexpr int samples = 20000;  // intervals per quintic: 20001 samples
 constexpr double max_plan_ms = 10000.0;
+constexpr auto max_scenario_time = std::chrono::seconds(120);
 
 struct Options {
   std::uint64_t count = 10000;
@@ -216,6 +223,58 @@ int usage(const char* why) {
 
 }  // namespace
 
+/// Ends the process (exit 3) where one scenario has run for longer than `max_scenario_time`,
+/// after printing which one and its YAML to stderr.
+class Watchdog {
+ public:
+  Watchdog(std::uint64_t seed, double iga_share) : seed_(seed), iga_share_(iga_share), thread_([this] { watch(); }) {}
+  ~Watchdog() {
+    {
+      const std::lock_guard<std::mutex> lock(mutex_);
+      done_ = true;
+    }
+    wake_.notify_one();
+    thread_.join();
+  }
+  Watchdog(const Watchdog&) = delete;
+  Watchdog& operator=(const Watchdog&) = delete;
+
+  /// Scenario `index` starts now.
+  void begin(std::uint64_t index) {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    index_ = index;
+    started_ = Clock::now();
+    running_ = true;
+  }
+
+ private:
+  using Clock = std::chrono::steady_clock;
+
+  void watch() {
+    std::unique_lock<std::mutex> lock(mutex_);
+    while (!wake_.wait_for(lock, std::chrono::seconds(1), [this] { return done_; })) {
+      if (!running_ || Clock::now() - started_ < max_scenario_time) continue;
+      std::fprintf(stderr,
+                   "riskpath_sweep: scenario %llu of seed %llu still running after %lld s (riskpath_sweep --seed %llu "
+                   "--start %llu --count 1):\n--- scenario YAML ---\n%s---\n",
+                   static_cast<unsigned long long>(index_), static_cast<unsigned long long>(seed_),
+                   static_cast<long long>(max_scenario_time.count()), static_cast<unsigned long long>(seed_),
+                   static_cast<unsigned long long>(index_), random_scenario(seed_, index_, iga_share_).c_str());
+      std::fflush(stderr);
+      std::_Exit(3);
+    }
+  }
+
+  const std::uint64_t seed_;
+  const double iga_share_;
+  std::mutex mutex_;
+  std::condition_variable wake_;
+  bool done_ = false, running_ = false;
+  std::uint64_t index_ = 0;
+  Clock::time_point started_;
+  std::thread thread_;  // last: starts once the rest is set
+};
+
 int main(int argc, char** argv) {
   Options o;
   for (int k = 1; k < argc; ++k) {
@@ -241,7 +300,9 @@ int main(int argc, char** argv) {
   const auto t0 = std::chrono::steady_clock::now();
   std::uint64_t planned = 0, infeasible = 0, rejected = 0, iga = 0, failures = 0, repeats = 0;
   double slowest_ms = 0.0;
+  Watchdog watchdog(o.seed, o.iga_share);
   for (std::uint64_t i = o.start; i < o.start + o.count; ++i) {
+    watchdog.begin(i);
     const std::string yaml = random_scenario(o.seed, i, o.iga_share);
     std::vector<std::string> bad;
     try {
