@@ -20,6 +20,7 @@ option(RISKPATH_SANITIZE "Build everything with AddressSanitizer + UndefinedBeha
 option(RISKPATH_FUZZ "Build the libFuzzer targets under fuzz/ (needs clang)" OFF)
 option(RISKPATH_WITH_COMPARE "Build the optimiser comparison (pagmo; riskpath compare)" ${PROJECT_IS_TOP_LEVEL})
 set(RISKPATH_SWEEP_COUNT 10000 CACHE STRING "Random scenarios of the property sweep run by CTest")
+set(RISKPATH_CHAIN_SWEEP_COUNT 60 CACHE STRING "Random scenarios of the chain's property sweep (--chain) run by CTest")
 include(cmake/reliability.cmake)
 option(RISKPATH_BUILD_BENCH "Build the micro-benchmarks (Google Benchmark)" ${PROJECT_IS_TOP_LEVEL})
 if(RISKPATH_BUILD_TESTS AND NOT RISKPATH_BUILD_CLI)

@@ -6,6 +6,8 @@
 #   -DRISKPATH_WITH_COMPARE=OFF  leaves out the pagmo-based comparison (riskpath compare), which
 #                            compiles slowly; the sanitizer and fuzz builds in .ci/run use it.
 #   RISKPATH_SWEEP_COUNT     random scenarios of the property sweep CTest runs (default 10000).
+#   RISKPATH_CHAIN_SWEEP_COUNT  random scenarios of its --chain part (several risks, bending roads;
+#                            default 60: each plan takes up to seconds).
 
 set(RISKPATH_SANITIZER_FLAGS -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
 
@@ -45,4 +47,6 @@ function(riskpath_add_sweep)
   target_compile_options(riskpath_sweep PRIVATE -Wall -Wextra -Wpedantic)
   add_test(NAME PropertySweep COMMAND riskpath_sweep --count ${RISKPATH_SWEEP_COUNT} --seed 1)
   set_tests_properties(PropertySweep PROPERTIES TIMEOUT 1200 COST 1000)  # long: start it first
+  add_test(NAME ChainPropertySweep COMMAND riskpath_sweep --chain --count ${RISKPATH_CHAIN_SWEEP_COUNT} --seed 1)
+  set_tests_properties(ChainPropertySweep PROPERTIES TIMEOUT 600 COST 900)
 endfunction()

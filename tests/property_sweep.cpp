@@ -1,6 +1,6 @@
 // Randomized property sweep (issue #7, docs/reliability.md): random valid scenarios, each planned
 // and independently re-checked. `riskpath_sweep --count N --seed S [--start I] [--iga-share P]
-// [--verbose]`; scenario i of seed S is the same on every machine, so a failure is reproduced by
+// [--chain] [--verbose]`; scenario i of seed S is the same on every machine, so a failure is reproduced by
 // `--seed S --start i --count 1`. Exits 1 on any violation and prints the failing scenario as YAML.
 //
 // Per scenario: the YAML goes through parse_scenario (so the parser and the frame transform are
@@ -16,6 +16,14 @@
 //    infeasibility_argument where it proves one; planned: no such argument (a proof it contradicts);
 //  - both: the result JSON (plan_to_json) holds no null (a NaN or infinity) and no non-finite
 //    number; a plan takes less than 10 s; 1 in 50 is planned twice and must be bit-identical.
+// `--chain`: random scenarios of several risks (some with their own keep-out radius), on straight
+// and bending roads (global_path), with and without a corridor, planned by plan_chain and checked
+// likewise: the chain starts on the path and rejoins it; 4001 samples per segment, mapped through
+// the road where it bends (Road::map, itself tested against finite differences in test_road):
+// |k| <= k_max, |heading from the road| <= limit, every risk's distance > its keep-out radius, the
+// offset within the corridor (each 1e-9 relative); the report never less extreme than the samples;
+// the risk (the summed field) within 1e-6 of an independent Simpson integral; infeasible results
+// carry reasons; the JSON (chain_plan_to_json) no null; 1 in 10 planned twice, bit-identical.
 // A scenario still running after 120 s ends the sweep at once (exit 3), naming it: a plan that
 // never returns would otherwise hold CTest until its timeout without a word of which one.
 
@@ -42,6 +50,8 @@
 #include "riskpath/geometry/avoidance_path.hpp"
 #include "riskpath/error.hpp"
 #include "riskpath/model/infeasibility.hpp"
+#include "riskpath/model/chain_fitness.hpp"
+#include "riskpath/plan/chain_planner.hpp"
 #include "riskpath/plan/planner.hpp"
 #include "riskpath/io/result_io.hpp"
 #include "riskpath/io/scenario.hpp"
@@ -60,6 +70,7 @@ struct Options {
   std::uint64_t start = 0;
   double iga_share = 0.15;
   bool verbose = false;
+  bool chain = false;  // --chain: the chain's scenarios (several risks, bending roads)
 };
 
 /// The project's generator (detail/random.hpp) with the draws the sweep needs.
@@ -210,6 +221,163 @@ std::vector<std::string> check_plan(const Scenario& sc, const PlanResult& r) {
   return bad;
 }
 
+constexpr int chain_samples = 4000;  // intervals per chain segment: 4001 samples
+
+/// Random chain scenario i of `seed` (--chain), as YAML text: 1 to 6 risks (one alone always with
+/// its own keep-out radius, so that the chain plans it), along a straight road at a random heading
+/// or a bending one through 6 vertices (turns up to 35 deg each), in the user's frame.
+std::string random_chain_scenario(std::uint64_t seed, std::uint64_t i) {
+  Draw d(seed * 0xC2B2AE3D27D4EB4Full + i + 1);
+  const double sx = d.uniform(-500, 500), sy = d.uniform(-500, 500);
+  double heading = d.uniform(-180, 180) * deg;
+  const bool bends = d.chance(0.4);
+  std::vector<Vec2> vertices{{sx, sy}};
+  std::string y = fmt::format("frame: local\nstart: [{:.17g}, {:.17g}]\n", sx, sy);
+  if (bends) {
+    y += "global_path:\n";
+    for (int k = 0; k < 6; ++k) {
+      if (k > 0) heading += d.uniform(-35, 35) * deg;
+      const double length = d.uniform(15, 40);
+      vertices.push_back(vertices.back() + length * Vec2{std::cos(heading), std::sin(heading)});
+    }
+    for (const Vec2& v : vertices) y += fmt::format("  - [{:.17g}, {:.17g}]\n", v.x, v.y);
+  } else {
+    y += fmt::format("heading_deg: {:.17g}\n", heading / deg);
+    vertices.push_back(vertices.back() + 1000.0 * Vec2{std::cos(heading), std::sin(heading)});
+  }
+  // A station s and offset o on the polyline, in the plane.
+  const auto at = [&](double s, double o) {
+    for (std::size_t k = 0; k + 1 < vertices.size(); ++k) {
+      const Vec2 a = vertices[k], b = vertices[k + 1], ab = b - a;
+      const double length = std::hypot(ab.x, ab.y);
+      if (s <= length || k + 2 == vertices.size()) {
+        const Vec2 t = (1.0 / length) * ab;
+        return a + s * t + o * Vec2{-t.y, t.x};
+      }
+      s -= length;
+    }
+    return vertices.back();
+  };
+  const int count = d.chance(0.15) ? 1 : d.integer(2, 6);
+  double s = 0.0;
+  y += "risks:\n";
+  for (int k = 0; k < count; ++k) {
+    s += d.uniform(k == 0 ? 8.0 : 3.0, 20.0);
+    const Vec2 r = at(s, d.chance(0.2) ? 0.0 : d.uniform(-8, 8));
+    y += fmt::format("  - {{position: [{:.17g}, {:.17g}], peak: {:.17g}, decay: {:.17g}", r.x, r.y, d.log_uniform(0.1, 10.0),
+                     d.log_uniform(0.005, 0.5));
+    if (count == 1 || d.chance(0.3)) y += fmt::format(", radius_m: {:.17g}", d.uniform(0.5, 4.0));
+    y += "}\n";
+  }
+  y += fmt::format("risk_distance: {}\n", d.chance(0.5) ? "edge" : "center");
+  if (d.chance(0.3)) y += fmt::format("corridor: {{left_m: {:.17g}, right_m: {:.17g}}}\n", d.uniform(2, 15), d.uniform(2, 15));
+  y += fmt::format("vehicle:\n  wheelbase_m: {:.17g}\n  max_lateral_accel_g: {:.17g}\n", d.uniform(1.0, 4.0), d.uniform(0.2, 0.8));
+  y += fmt::format("  speed_mps: {:.17g}\n  radius_m: {:.17g}\n", d.log_uniform(1.0, 12.0), d.uniform(0.3, 3.0));
+  if (d.chance(0.6)) y += fmt::format("  max_heading_deg: {:.17g}\n", d.uniform(20.0, 70.0));
+  if (d.chance(0.5)) y += fmt::format("  curvature_model: {}\n", d.chance(0.5) ? "paper" : "lateral_accel");
+  y += fmt::format("optimizer: {{seed: {}}}\n", d.bits() >> 1);
+  return y;
+}
+
+/// One sample of a chain's segment in the plane: position, |dP/du|, signed curvature, heading
+/// from the global path (the road's direction where it bends), offset from it.
+struct ChainPoint {
+  Vec2 position;
+  double speed = 0.0, curvature = 0.0, heading = 0.0, offset = 0.0;
+};
+
+ChainPoint chain_point(const BezierCurve& q, const BezierCurve& dq, const std::optional<Road>& road, double u) {
+  const Vec2 b = q.point(u), b1 = q.derivative(u), b2 = q.second_derivative(u);
+  if (!road) return {b, std::hypot(b1.x, b1.y), q.curvature(u), std::atan2(b1.y, b1.x), b.y};
+  const Vec2 b3 = dq.second_derivative(u);
+  FrenetJet jet;
+  jet.s[0] = b.x, jet.s[1] = b1.x, jet.s[2] = b2.x, jet.s[3] = b3.x;
+  jet.d[0] = b.y, jet.d[1] = b1.y, jet.d[2] = b2.y, jet.d[3] = b3.y;
+  const CartesianJet c = road->map(jet);
+  return {c.position, c.speed, c.curvature, c.relative_heading_rad, b.y};
+}
+
+std::vector<std::string> check_chain_plan(const Scenario& sc, const ChainPlanResult& r) {
+  std::vector<std::string> bad;
+  const PlanningProblem& p = sc.problem;
+  const Vehicle& v = p.vehicle;
+  const double k_max = max_curvature(v);
+  if (!(r.runtime_ms < max_plan_ms)) bad.push_back(fmt::format("plan took {} ms", r.runtime_ms));
+  if (r.status == PlanStatus::infeasible) {
+    if (r.reasons.empty()) bad.push_back("infeasible without reasons");
+    if (r.evaluation.violations.empty()) bad.push_back("infeasible, yet the evaluation has no violations");
+  } else {
+    const PathMetrics& m = r.evaluation.metrics;
+    if (!r.reasons.empty()) bad.push_back("planned, with reasons");
+    const KnotChain chain = ChainFitness(p).chain(r.params);
+    const std::vector<BezierCurve>& segments = chain.segments();
+    const Vec2 p0 = segments.front().point(0.0), p5 = segments.back().point(1.0);
+    if (!(std::abs(p0.x) <= 1e-9 && std::abs(p0.y) <= 1e-9)) bad.push_back(fmt::format("the chain starts at ({}, {}), not the start", p0.x, p0.y));
+    if (!(std::abs(p5.y) <= 1e-9)) bad.push_back(fmt::format("the chain ends {} m off the global path", p5.y));
+    double dense_k = 0.0, dense_heading = 0.0, dense_offset = 0.0, risk = 0.0;
+    std::vector<double> dense_d(p.risks.size(), INFINITY);
+    for (const BezierCurve& q : segments) {
+      const BezierCurve dq = q.derivative_curve();
+      double sum = 0.0;
+      for (int i = 0; i <= chain_samples; ++i) {
+        const double u = static_cast<double>(i) / chain_samples;
+        const ChainPoint c = chain_point(q, dq, p.road, u);
+        dense_k = std::max(dense_k, std::abs(c.curvature));
+        dense_heading = std::max(dense_heading, std::abs(c.heading));
+        dense_offset = std::max(dense_offset, std::abs(c.offset));
+        if (p.corridor && !(c.offset <= p.corridor->left_m * (1 + 1e-9) && -c.offset <= p.corridor->right_m * (1 + 1e-9)))
+          dense_offset = INFINITY;
+        double field = 0.0;
+        for (std::size_t k = 0; k < p.risks.size(); ++k) {
+          const RiskPoint& risk_point = p.risks[k];
+          const double keep_out = risk_point.radius_m.value_or(v.radius_m), dist = distance(c.position, risk_point.position);
+          dense_d[k] = std::min(dense_d[k], dist);
+          const double scale = risk_point.peak * (p.risk_distance == RiskDistance::edge ? std::exp(risk_point.decay * keep_out) : 1.0);
+          field += scale * std::exp(-risk_point.decay * dist);
+        }
+        sum += (i == 0 || i == chain_samples ? 1.0 : i % 2 ? 4.0 : 2.0) * field * c.speed;
+      }
+      risk += sum / (3.0 * chain_samples);
+    }
+    if (!(dense_k <= k_max * (1 + 1e-9))) bad.push_back(fmt::format("dense max |k| {:.17g} > k_max {:.17g}", dense_k, k_max));
+    if (!(dense_heading <= v.max_heading_rad * (1 + 1e-9)))
+      bad.push_back(fmt::format("dense max heading {:.17g} > limit {:.17g} rad", dense_heading, v.max_heading_rad));
+    if (!std::isfinite(dense_offset)) bad.push_back("the chain leaves the corridor");
+    for (std::size_t k = 0; k < p.risks.size(); ++k) {
+      const double keep_out = p.risks[k].radius_m.value_or(v.radius_m);
+      if (!(dense_d[k] > keep_out))
+        bad.push_back(fmt::format("dense min distance to risks[{}] {:.17g} <= its keep-out {:.17g}", k, dense_d[k], keep_out));
+    }
+    // The report's min_distance_m is the distance to the risk whose keep-out circle is nearest
+    // (it does not name which): its room to some risk's circle is no more than the samples' least.
+    double dense_room = INFINITY;
+    for (std::size_t k = 0; k < p.risks.size(); ++k) dense_room = std::min(dense_room, dense_d[k] - p.risks[k].radius_m.value_or(v.radius_m));
+    const bool room_reported = std::any_of(p.risks.begin(), p.risks.end(), [&](const RiskPoint& risk_point) {
+      return m.min_distance_m - risk_point.radius_m.value_or(v.radius_m) <= dense_room + 1e-9 * (1.0 + std::abs(dense_room));
+    });
+    if (!(dense_k <= m.max_curvature * (1 + 1e-9) + 1e-12))
+      bad.push_back(fmt::format("reported max |k| {:.17g} below the dense {:.17g}", m.max_curvature, dense_k));
+    if (!(dense_heading <= m.max_heading_rad * (1 + 1e-9) + 1e-12))
+      bad.push_back(fmt::format("reported max heading {:.17g} below the dense {:.17g}", m.max_heading_rad, dense_heading));
+    if (!room_reported)
+      bad.push_back(fmt::format("reported min distance {:.17g}: more room than the dense least, {:.17g} m", m.min_distance_m, dense_room));
+    if (!(std::abs(risk - m.risk) <= 1e-6 * std::abs(risk)))
+      bad.push_back(fmt::format("risk {:.17g}, independent Simpson integral {:.17g}", m.risk, risk));
+  }
+  check_json(chain_plan_to_json(sc, r, OutputOptions{0.25}), "", bad);
+  return bad;
+}
+
+bool same_chain(const ChainPlanResult& a, const ChainPlanResult& b) {
+  const auto shares = [](const ChainParams& p) {
+    std::vector<double> v;
+    for (const SegmentShape& s : p.shapes) v.insert(v.end(), {s.p1, s.p2, s.p3, s.p4});
+    return v;
+  };
+  return a.status == b.status && a.params.offsets_m == b.params.offsets_m && shares(a.params) == shares(b.params) &&
+         a.params.exit_length_m == b.params.exit_length_m && a.optimizer.evaluations == b.optimizer.evaluations;
+}
+
 bool same(const PlanResult& a, const PlanResult& b) {
   return a.status == b.status && a.params.x1 == b.params.x1 && a.params.x2 == b.params.x2 && a.params.x3 == b.params.x3 &&
          a.params.x4 == b.params.x4 && a.params.h == b.params.h &&
@@ -217,17 +385,20 @@ bool same(const PlanResult& a, const PlanResult& b) {
 }
 
 int usage(const char* why) {
-  std::fprintf(stderr, "riskpath_sweep: %s\nusage: riskpath_sweep [--count N] [--seed S] [--start I] [--iga-share P] [--verbose]\n", why);
+  std::fprintf(stderr, "riskpath_sweep: %s\nusage: riskpath_sweep [--count N] [--seed S] [--start I] [--iga-share P] [--chain] [--verbose]\n", why);
   return 2;
 }
 
-}  // namespace
+/// Scenario i of the sweep `o` asks for, as YAML text.
+std::string scenario_text(const Options& o, std::uint64_t i) {
+  return o.chain ? random_chain_scenario(o.seed, i) : random_scenario(o.seed, i, o.iga_share);
+}
 
 /// Ends the process (exit 3) where one scenario has run for longer than `max_scenario_time`,
 /// after printing which one and its YAML to stderr.
 class Watchdog {
  public:
-  Watchdog(std::uint64_t seed, double iga_share) : seed_(seed), iga_share_(iga_share), thread_([this] { watch(); }) {}
+  explicit Watchdog(const Options& options) : options_(options), thread_([this] { watch(); }) {}
   ~Watchdog() {
     {
       const std::lock_guard<std::mutex> lock(mutex_);
@@ -257,16 +428,15 @@ class Watchdog {
       std::fprintf(stderr,
                    "riskpath_sweep: scenario %llu of seed %llu still running after %lld s (riskpath_sweep --seed %llu "
                    "--start %llu --count 1):\n--- scenario YAML ---\n%s---\n",
-                   static_cast<unsigned long long>(index_), static_cast<unsigned long long>(seed_),
-                   static_cast<long long>(max_scenario_time.count()), static_cast<unsigned long long>(seed_),
-                   static_cast<unsigned long long>(index_), random_scenario(seed_, index_, iga_share_).c_str());
+                   static_cast<unsigned long long>(index_), static_cast<unsigned long long>(options_.seed),
+                   static_cast<long long>(max_scenario_time.count()), static_cast<unsigned long long>(options_.seed),
+                   static_cast<unsigned long long>(index_), scenario_text(options_, index_).c_str());
       std::fflush(stderr);
       std::_Exit(3);
     }
   }
 
-  const std::uint64_t seed_;
-  const double iga_share_;
+  const Options& options_;
   std::mutex mutex_;
   std::condition_variable wake_;
   bool done_ = false, running_ = false;
@@ -275,14 +445,16 @@ class Watchdog {
   std::thread thread_;  // last: starts once the rest is set
 };
 
+}  // namespace
+
 int main(int argc, char** argv) {
   Options o;
   for (int k = 1; k < argc; ++k) {
     const std::string_view a = argv[k];
     const auto value = [&]() -> const char* { return k + 1 < argc ? argv[++k] : nullptr; };
     const char* v = nullptr;
-    if (a == "--verbose") {
-      o.verbose = true;
+    if (a == "--verbose" || a == "--chain") {
+      (a == "--chain" ? o.chain : o.verbose) = true;
       continue;
     }
     if (a != "--count" && a != "--seed" && a != "--start" && a != "--iga-share") return usage("unknown option");
@@ -300,10 +472,10 @@ int main(int argc, char** argv) {
   const auto t0 = std::chrono::steady_clock::now();
   std::uint64_t planned = 0, infeasible = 0, rejected = 0, iga = 0, failures = 0, repeats = 0;
   double slowest_ms = 0.0;
-  Watchdog watchdog(o.seed, o.iga_share);
+  Watchdog watchdog(o);
   for (std::uint64_t i = o.start; i < o.start + o.count; ++i) {
     watchdog.begin(i);
-    const std::string yaml = random_scenario(o.seed, i, o.iga_share);
+    const std::string yaml = scenario_text(o, i);
     std::vector<std::string> bad;
     try {
       Scenario sc;
@@ -314,14 +486,22 @@ int main(int argc, char** argv) {
         if (o.verbose) std::fprintf(stderr, "scenario %llu rejected: %s\n", static_cast<unsigned long long>(i), e.what());
         continue;
       }
-      if (sc.optimizer.algorithm == Algorithm::iga) ++iga;
-      const PlanResult r = plan(sc.problem, sc.optimizer);
-      slowest_ms = std::max(slowest_ms, r.runtime_ms);
-      (r.status == PlanStatus::planned ? planned : infeasible) += 1;
-      bad = check_plan(sc, r);
-      if (i % 50 == 0) {
-        ++repeats;
-        if (!same(r, plan(sc.problem, sc.optimizer))) bad.push_back("the same seed planned twice differs");
+      // Plans the scenario, checks the result, and every `every`th scenario plans it again.
+      const auto run = [&](const auto& plan_it, const auto& check, const auto& same_as, std::uint64_t every) {
+        const auto r = plan_it();
+        slowest_ms = std::max(slowest_ms, r.runtime_ms);
+        (r.status == PlanStatus::planned ? planned : infeasible) += 1;
+        bad = check(sc, r);
+        if (i % every == 0) {
+          ++repeats;
+          if (!same_as(r, plan_it())) bad.push_back("the same seed planned twice differs");
+        }
+      };
+      if (o.chain) {
+        run([&] { return plan_chain(sc.problem, sc.optimizer); }, check_chain_plan, same_chain, 10);
+      } else {
+        if (sc.optimizer.algorithm == Algorithm::iga) ++iga;
+        run([&] { return plan(sc.problem, sc.optimizer); }, check_plan, same, 50);
       }
     } catch (const std::exception& e) {
       bad.push_back(fmt::format("exception: {}", e.what()));

@@ -297,7 +297,10 @@ Evaluation ChainFitness::evaluate(const ChainParams& params) const {
 
 void ChainFitness::dense_report(const KnotChain& chain, PathMetrics& m, std::vector<double>& distances) const {
   static const detail::GaussLegendreRule rule = detail::gauss_legendre(risk_nodes);
-  constexpr int intervals = 2048, risk_pieces = 16;
+  // Along a road the integrand has a kink at every step of its table (its curvature is linear in
+  // each), ~0.1 m apart: 64 pieces of Gauss-Legendre keep the risk within ~1e-7 of a converged
+  // integral, where 16 left 1.5e-6 (the chain sweep, seed 1, scenario 73).
+  const int intervals = 2048, risk_pieces = road() ? 64 : 16;
   const Vehicle& vehicle = problem_.vehicle;
   const double wheelbase = vehicle.wheelbase_m;
   std::fill(distances.begin(), distances.end(), INFINITY);
