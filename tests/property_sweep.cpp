@@ -159,15 +159,23 @@ void check_json(const nlohmann::json& j, const std::string& at, std::vector<std:
   }
 }
 
+/// The checks every result takes, of the paper's planner or the chain's: its plan time; where
+/// infeasible, its reasons and violations.
+template <class Result>
+void check_outcome(const Result& r, std::vector<std::string>& bad) {
+  if (!(r.runtime_ms < max_plan_ms)) bad.push_back(fmt::format("plan took {} ms", r.runtime_ms));
+  if (r.status != PlanStatus::infeasible) return;
+  if (r.reasons.empty()) bad.push_back("infeasible without reasons");
+  if (r.evaluation.violations.empty()) bad.push_back("infeasible, yet the evaluation has no violations");
+}
+
 std::vector<std::string> check_plan(const Scenario& sc, const PlanResult& r) {
   std::vector<std::string> bad;
   const PlanningProblem& p = sc.problem;
   const Vehicle& v = p.vehicle;
   const double k_max = max_curvature(v);
-  if (!(r.runtime_ms < max_plan_ms)) bad.push_back(fmt::format("plan took {} ms", r.runtime_ms));
+  check_outcome(r, bad);
   if (r.status == PlanStatus::infeasible) {
-    if (r.reasons.empty()) bad.push_back("infeasible without reasons");
-    if (r.evaluation.violations.empty()) bad.push_back("infeasible, yet the evaluation has no violations");
     if (r.argument != infeasibility_argument(p).value_or("")) bad.push_back("infeasible, its argument not the problem's");
   } else {
     const PathMetrics& m = r.evaluation.metrics;
@@ -302,11 +310,8 @@ std::vector<std::string> check_chain_plan(const Scenario& sc, const ChainPlanRes
   const PlanningProblem& p = sc.problem;
   const Vehicle& v = p.vehicle;
   const double k_max = max_curvature(v);
-  if (!(r.runtime_ms < max_plan_ms)) bad.push_back(fmt::format("plan took {} ms", r.runtime_ms));
-  if (r.status == PlanStatus::infeasible) {
-    if (r.reasons.empty()) bad.push_back("infeasible without reasons");
-    if (r.evaluation.violations.empty()) bad.push_back("infeasible, yet the evaluation has no violations");
-  } else {
+  check_outcome(r, bad);
+  if (r.status == PlanStatus::planned) {
     const PathMetrics& m = r.evaluation.metrics;
     if (!r.reasons.empty()) bad.push_back("planned, with reasons");
     const KnotChain chain = ChainFitness(p).chain(r.params);

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <random>
 
 #include "riskpath/error.hpp"
@@ -154,6 +155,31 @@ TEST(ChainFitnessTest, AnExitOfNoLengthNamesTheField) {
   } catch (const Error& e) {
     EXPECT_NE(std::string(e.what()).find("exit_length_m = 0: must be > 0"), std::string::npos) << e.what();
   }
+}
+
+TEST(ChainFitnessTest, ScoreSeesACurvaturePeakWithinTheFirstGridStepOfASegment) {
+  // Regression (chain suite on-path-002, seed 6): a last segment whose P1 lies 2% of its span
+  // from P0 turns to 0.0991 1/m at u = 0.0055, inside the grid's first step; the score passed it
+  // at the limit 0.0964 (its ladder samples were taken, not refined), the exact report did not.
+  PlanningProblem p;
+  p.vehicle.wheelbase_m = 2.69, p.vehicle.max_lateral_accel_mps2 = 0.58 * standard_gravity_mps2, p.vehicle.speed_mps = 7.68;
+  p.vehicle.radius_m = 1.34, p.vehicle.max_heading_rad = 60.0 * std::numbers::pi / 180.0;
+  p.risks = {{{8.685, -0.714}, 2.104, 0.124}, {{47.871, -0.852}, 0.551, 0.03}};
+  const ChainFitness fitness(p);
+  ChainParams params;
+  params.offsets_m = {1.7385138016266772, 0.4880001339999893};
+  params.shapes = {{0.07088209513655136, 0.5602514225276736, 0.4397700593535329, 0.9291195523823641},
+                   {0.05402430500895106, 0.6455254890113808, 0.3556556388810298, 0.9460698989307939},
+                   {0.021395992982185363, 0.797847874621729, 0.20174032932707459, 0.9786046663868941}};
+  params.exit_length_m = 5.965503835618101;
+  const Evaluation exact = fitness.evaluate(params);
+  ASSERT_FALSE(exact.feasible());
+  EXPECT_GT(exact.metrics.max_curvature, 1.02 * fitness.max_curvature());
+  const Score score = fitness.score(fitness.to_genes(params));
+  EXPECT_FALSE(score.feasible());
+  // The curvature margins, [0, 8) (one per group of segments): the largest is the report's.
+  const double largest = *std::max_element(score.margins.begin(), score.margins.begin() + 8);
+  EXPECT_NEAR(largest + 1.0, exact.metrics.max_curvature / fitness.max_curvature(), 1e-6);
 }
 
 }  // namespace

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <random>
 #include <tuple>
 #include <vector>
@@ -62,6 +63,18 @@ TEST(ChainPlannerTest, TwoRisksOnOppositeSidesPlanOnEverySeed) {
     EXPECT_TRUE(r.reasons.empty());
     expect_within_limits(r, problem);
   }
+}
+
+TEST(ChainPlannerTest, TwoRisksOnOppositeSidesFindTheBetterOfTwoMirroredBasins) {
+  // Regression (chain suite pair-opposite-007): passing both risks on the right (risk 51.75, the
+  // best known) and both on the left (58.32) are basins of much the same depth; the halving kept
+  // the left one on seeds 1, 2 and 4. The side moves (the first stage's answer mirrored, and each
+  // knot moved alone) reach the right one.
+  PlanningProblem p;
+  p.vehicle.wheelbase_m = 3.32, p.vehicle.max_lateral_accel_mps2 = 0.55 * standard_gravity_mps2;
+  p.vehicle.speed_mps = 6.74, p.vehicle.radius_m = 2.96, p.vehicle.max_heading_rad = std::numbers::pi / 3;
+  p.risks = {{{13.819, 1.018}, 2.537, 0.144}, {{32.461, -1.733}, 3.825, 0.162}};
+  for (const double risk : plan_every_seed(p, 4)) EXPECT_LT(risk, 1.06 * 51.75);
 }
 
 TEST(ChainPlannerTest, FiveRisksOnAlternatingSidesPlanOnEverySeed) {

@@ -148,6 +148,27 @@ double peak_of(const std::vector<double>& values, const F& f, double lobe_share 
   return best;
 }
 
+/// The largest f on a ladder towards one end of [0, 1] (`at_end`: towards 1, else 0): samples at
+/// 0.5, 0.25, ... grid steps from the end down to ladder_end; where the largest reaches
+/// `refine_from`, refined by golden section between its neighbours on the ladder (a short end leg
+/// turns the curve within a grid step, where the grid's own refinement need not look: it refines
+/// only its lobes within 0.9 of the segment's largest sample).
+template <class F>
+double ladder_peak(const F& f, bool at_end, double refine_from) {
+  std::vector<double> from_end{0.0};
+  for (double u = ladder_end; u < 0.5 / grid_intervals; u *= 2.0) from_end.push_back(u);
+  from_end.push_back(0.5 / grid_intervals), from_end.push_back(1.0 / grid_intervals);
+  const auto at = [&](double d) { return f(at_end ? 1.0 - d : d); };
+  std::size_t top = 0;
+  double best = -1.0;
+  for (std::size_t i = 0; i < from_end.size(); ++i) {
+    const double v = at(from_end[i]);
+    if (v > best) best = v, top = i;
+  }
+  if (!(best >= refine_from) || top == 0 || top + 1 == from_end.size()) return best;
+  return golden_max(at, from_end[top - 1], from_end[top + 1], best);
+}
+
 /// Fit4's gaps of a segment's shares: p1 - 0, p2 - p1, p4 - p3 and 1 - p4.
 std::array<double, 4> share_gaps(const SegmentShape& q) { return {q.p1, q.p2 - q.p1, q.p4 - q.p3, 1.0 - q.p4}; }
 
@@ -388,6 +409,7 @@ Score ChainFitness::score(const std::vector<double>& genes) const {
     // fine grid where the curve slows inside, where it turns sharply between grid points (its
     // largest curvature refined as above).
     for (double u = 0.5 / grid_intervals; u > ladder_end; u *= 0.5) take(seg.local(u, wheelbase)), take(seg.local(1.0 - u, wheelbase));
+    seg_k = std::max({seg_k, ladder_peak(k_at, false, 0.8 * k_limit), ladder_peak(k_at, true, 0.8 * k_limit)});
     if (!(min_speed2 > speed_dip_share * speed_dip_share * max_speed2)) {
       int fine_top = 0;
       double fine_k = -1.0;

@@ -163,6 +163,32 @@ std::vector<std::vector<double>> patterned_starts(const ChainFitness& fitness, c
   return starts;
 }
 
+/// The first stage's answer (unit genes of the symmetric stage) with its inner knots moved to the
+/// other side of the global path: all of them (its mirror image), then each alone where there are
+/// several. Two risks on opposite sides make basins of much the same depth, which the halving
+/// tells apart before either has converged (the chain suite's pair-opposite scenarios).
+std::vector<std::vector<double>> side_moves(const std::vector<double>& best, const Bounds& genes, std::size_t knots) {
+  const auto flipped = [&](std::size_t k) {
+    const double width = genes.upper[k] - genes.lower[k], h = genes.lower[k] + best[k] * width;
+    return std::clamp((-h - genes.lower[k]) / width, 0.0, 1.0);
+  };
+  std::vector<std::vector<double>> moves{best};
+  for (std::size_t k = 0; k < knots; ++k) moves.front()[k] = flipped(k);
+  for (std::size_t k = 0; k < knots && knots > 1; ++k) {
+    moves.push_back(best);
+    moves.back()[k] = flipped(k);
+  }
+  return moves;
+}
+
+/// The multistart's last round's evaluations per start over its first round's, for `starts`
+/// starts halved each round: growth^(rounds - 1).
+double last_round_factor(const MultistartParams& p, std::size_t starts) {
+  int rounds = 1;
+  for (std::size_t n = starts; n > 1; n = (n + 1) / 2) ++rounds;
+  return std::pow(p.growth, rounds - 1);
+}
+
 /// The fast planner's rounds and polish for n genes: COBYLA spends n + 1 evaluations on its first
 /// linear model, so the budgets, set for the paper's five genes, grow with the chain's.
 MultistartParams chain_search(const OptimizerSettings& settings, std::size_t n) {
@@ -242,6 +268,19 @@ ChainPlanResult plan_chain(const PlanningProblem& problem, const OptimizerSettin
     if (round == 0) search.first_evaluations *= 2;
     sample_count *= 4, starts_now *= 2;
   }
+  // Side moves: a local search from each, as long as the halving's last round, the best kept.
+  const std::vector<double> first_answer = first.best_score.feasible() ? symmetric.full(first.best) : std::vector<double>{};
+  if (first.best_score.feasible()) {
+    MultistartParams move = search;
+    move.first_evaluations = static_cast<int>(std::ceil(search.first_evaluations * last_round_factor(search, starts_now)));
+    for (const std::vector<double>& from : side_moves(first.best, fitness.bounds(), knots)) {
+      if (out_of_time()) break;
+      const OptimizerResult moved = detail::multistart(symmetric_score, symmetric_cube, {from}, with_time_left(move));
+      first.history.insert(first.history.end(), moved.history.begin(), moved.history.end());
+      first.generations += moved.generations;
+      if (better(moved.best_score, first.best_score)) first.best = moved.best, first.best_score = moved.best_score;
+    }
+  }
   MultistartParams polish = chain_search(settings, n);
   polish.first_evaluations = std::max(6, polish.polish_evaluations);
   polish.first_step = polish.polish_step;
@@ -278,7 +317,14 @@ ChainPlanResult plan_chain(const PlanningProblem& problem, const OptimizerSettin
     last = fitness.evaluate(p);
     if (last.feasible()) result.params = p, result.evaluation = last;
   }
-  // Failing that, the best archived candidate the exact report accepts.
+  // Failing that, the first stage's answer where the exact report accepts it (the later stages'
+  // best, and the archive's, can all lie where the score passed what the report rejects), or the
+  // best archived candidate it accepts.
+  if (!result.evaluation.feasible() && !first_answer.empty()) {
+    const ChainParams p = fitness.to_params(box.to_genes(first_answer));
+    const Evaluation e = fitness.evaluate(p);
+    if (e.feasible()) result.params = p, result.evaluation = e;
+  }
   for (const auto& [u, risk] : archive.entries()) {
     if (result.evaluation.feasible()) break;
     const ChainParams p = fitness.to_params(box.to_genes(u));
