@@ -273,13 +273,16 @@ ChainPlanResult plan_chain(const PlanningProblem& problem, const OptimizerSettin
   if (first.best_score.feasible()) {
     MultistartParams move = search;
     move.first_evaluations = static_cast<int>(std::ceil(search.first_evaluations * last_round_factor(search, starts_now)));
+    int feasible = 0;
     for (const std::vector<double>& from : side_moves(first.best, fitness.bounds(), knots)) {
       if (out_of_time()) break;
       const OptimizerResult moved = detail::multistart(symmetric_score, symmetric_cube, {from}, with_time_left(move));
-      first.history.insert(first.history.end(), moved.history.begin(), moved.history.end());
-      first.generations += moved.generations;
+      feasible += moved.best_score.feasible();
       if (better(moved.best_score, first.best_score)) first.best = moved.best, first.best_score = moved.best_score;
     }
+    // One record for them all: the best ever, and how many of the moves ended feasible.
+    first.history.push_back({first.best_score.objective, first.best_score.violation, feasible});
+    ++first.generations;
   }
   MultistartParams polish = chain_search(settings, n);
   polish.first_evaluations = std::max(6, polish.polish_evaluations);
