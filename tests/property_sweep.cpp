@@ -27,7 +27,6 @@
 // A scenario still running after 120 s ends the sweep at once (exit 3), naming it: a plan that
 // never returns would otherwise hold CTest until its timeout without a word of which one.
 
-#include <atomic>
 #include <chrono>
 #include <condition_variable>
 #include <cmath>
@@ -319,7 +318,8 @@ std::vector<std::string> check_chain_plan(const Scenario& sc, const ChainPlanRes
     const Vec2 p0 = segments.front().point(0.0), p5 = segments.back().point(1.0);
     if (!(std::abs(p0.x) <= 1e-9 && std::abs(p0.y) <= 1e-9)) bad.push_back(fmt::format("the chain starts at ({}, {}), not the start", p0.x, p0.y));
     if (!(std::abs(p5.y) <= 1e-9)) bad.push_back(fmt::format("the chain ends {} m off the global path", p5.y));
-    double dense_k = 0.0, dense_heading = 0.0, dense_offset = 0.0, risk = 0.0;
+    double dense_k = 0.0, dense_heading = 0.0, risk = 0.0;
+    bool in_corridor = true;
     std::vector<double> dense_d(p.risks.size(), INFINITY);
     for (const BezierCurve& q : segments) {
       const BezierCurve dq = q.derivative_curve();
@@ -329,9 +329,8 @@ std::vector<std::string> check_chain_plan(const Scenario& sc, const ChainPlanRes
         const ChainPoint c = chain_point(q, dq, p.road, u);
         dense_k = std::max(dense_k, std::abs(c.curvature));
         dense_heading = std::max(dense_heading, std::abs(c.heading));
-        dense_offset = std::max(dense_offset, std::abs(c.offset));
         if (p.corridor && !(c.offset <= p.corridor->left_m * (1 + 1e-9) && -c.offset <= p.corridor->right_m * (1 + 1e-9)))
-          dense_offset = INFINITY;
+          in_corridor = false;
         double field = 0.0;
         for (std::size_t k = 0; k < p.risks.size(); ++k) {
           const RiskPoint& risk_point = p.risks[k];
@@ -347,19 +346,23 @@ std::vector<std::string> check_chain_plan(const Scenario& sc, const ChainPlanRes
     if (!(dense_k <= k_max * (1 + 1e-9))) bad.push_back(fmt::format("dense max |k| {:.17g} > k_max {:.17g}", dense_k, k_max));
     if (!(dense_heading <= v.max_heading_rad * (1 + 1e-9)))
       bad.push_back(fmt::format("dense max heading {:.17g} > limit {:.17g} rad", dense_heading, v.max_heading_rad));
-    if (!std::isfinite(dense_offset)) bad.push_back("the chain leaves the corridor");
+    if (!in_corridor) bad.push_back("the chain leaves the corridor");
     for (std::size_t k = 0; k < p.risks.size(); ++k) {
       const double keep_out = p.risks[k].radius_m.value_or(v.radius_m);
       if (!(dense_d[k] > keep_out))
         bad.push_back(fmt::format("dense min distance to risks[{}] {:.17g} <= its keep-out {:.17g}", k, dense_d[k], keep_out));
     }
     // The report's min_distance_m is the distance to the risk whose keep-out circle is nearest
-    // (it does not name which): its room to some risk's circle is no more than the samples' least.
+    // (it does not name which): some risk k whose samples come no nearer than it, with no more
+    // room to k's circle than the samples' least room to any.
     double dense_room = INFINITY;
     for (std::size_t k = 0; k < p.risks.size(); ++k) dense_room = std::min(dense_room, dense_d[k] - p.risks[k].radius_m.value_or(v.radius_m));
-    const bool room_reported = std::any_of(p.risks.begin(), p.risks.end(), [&](const RiskPoint& risk_point) {
-      return m.min_distance_m - risk_point.radius_m.value_or(v.radius_m) <= dense_room + 1e-9 * (1.0 + std::abs(dense_room));
-    });
+    bool room_reported = false;
+    for (std::size_t k = 0; k < p.risks.size(); ++k) {
+      const double keep_out = p.risks[k].radius_m.value_or(v.radius_m);
+      room_reported = room_reported || (m.min_distance_m <= dense_d[k] * (1 + 1e-9) + 1e-12 &&
+                                        m.min_distance_m - keep_out <= dense_room + 1e-9 * (1.0 + std::abs(dense_room)));
+    }
     if (!(dense_k <= m.max_curvature * (1 + 1e-9) + 1e-12))
       bad.push_back(fmt::format("reported max |k| {:.17g} below the dense {:.17g}", m.max_curvature, dense_k));
     if (!(dense_heading <= m.max_heading_rad * (1 + 1e-9) + 1e-12))
@@ -399,6 +402,14 @@ std::string scenario_text(const Options& o, std::uint64_t i) {
   return o.chain ? random_chain_scenario(o.seed, i) : random_scenario(o.seed, i, o.iga_share);
 }
 
+/// "scenario i of seed S (the command that runs it alone)".
+std::string scenario_name(const Options& o, std::uint64_t i) {
+  std::string command = fmt::format("riskpath_sweep --seed {} --start {} --count 1", o.seed, i);
+  if (o.chain) command += " --chain";
+  if (!o.chain && o.iga_share != Options{}.iga_share) command += fmt::format(" --iga-share {}", o.iga_share);
+  return fmt::format("scenario {} of seed {} ({})", i, o.seed, command);
+}
+
 /// Ends the process (exit 3) where one scenario has run for longer than `max_scenario_time`,
 /// after printing which one and its YAML to stderr.
 class Watchdog {
@@ -430,12 +441,9 @@ class Watchdog {
     std::unique_lock<std::mutex> lock(mutex_);
     while (!wake_.wait_for(lock, std::chrono::seconds(1), [this] { return done_; })) {
       if (!running_ || Clock::now() - started_ < max_scenario_time) continue;
-      std::fprintf(stderr,
-                   "riskpath_sweep: scenario %llu of seed %llu still running after %lld s (riskpath_sweep --seed %llu "
-                   "--start %llu --count 1):\n--- scenario YAML ---\n%s---\n",
-                   static_cast<unsigned long long>(index_), static_cast<unsigned long long>(options_.seed),
-                   static_cast<long long>(max_scenario_time.count()), static_cast<unsigned long long>(options_.seed),
-                   static_cast<unsigned long long>(index_), scenario_text(options_, index_).c_str());
+      std::fprintf(stderr, "riskpath_sweep: %s still running after %lld s:\n--- scenario YAML ---\n%s---\n",
+                   scenario_name(options_, index_).c_str(), static_cast<long long>(max_scenario_time.count()),
+                   scenario_text(options_, index_).c_str());
       std::fflush(stderr);
       std::_Exit(3);
     }
@@ -515,9 +523,7 @@ int main(int argc, char** argv) {
     }
     if (!bad.empty()) {
       ++failures;
-      std::printf("VIOLATION in scenario %llu of seed %llu (riskpath_sweep --seed %llu --start %llu --count 1):\n",
-                  static_cast<unsigned long long>(i), static_cast<unsigned long long>(o.seed),
-                  static_cast<unsigned long long>(o.seed), static_cast<unsigned long long>(i));
+      std::printf("VIOLATION in %s:\n", scenario_name(o, i).c_str());
       for (const std::string& b : bad) std::printf("  - %s\n", b.c_str());
       std::printf("--- scenario YAML ---\n%s---\n", yaml.c_str());
       std::fflush(stdout);

@@ -27,7 +27,15 @@ constexpr double knot_merge_turning_share = 0.25;
 // curvature can spike between grid points, which a grid of fine_intervals samples.
 constexpr double speed_dip_share = 0.05;
 constexpr int fine_intervals = 1024;
-constexpr double ladder_end = 1e-6;  // the ladders' last step towards an end, in u
+// The ladders towards each end of a segment, as distances in u from it: the end itself, then
+// 1/128 of u halved 12 times (the last ~1.9e-6), in increasing order, then one grid step.
+constexpr std::array<double, 15> ladder_rungs = [] {
+  std::array<double, 15> r{};
+  for (std::size_t i = 1; i <= 13; ++i) r[i] = 0.5 / grid_intervals / static_cast<double>(1u << (13 - i));
+  r[14] = 1.0 / grid_intervals;
+  return r;
+}();
+constexpr double ladder_refine_share = 0.8;  // a ladder's largest |k| from this share of k_max is refined
 constexpr double margin_buffer = 1e-7;  // added to every margin COBYLA follows (a share of its limit)
 constexpr double margin_cap = 1e6;      // the largest margin the score gives (a share of its limit)
 constexpr double road_buffer = 1e-4;    // along a road: the score's limits this share inside the report's
@@ -146,27 +154,6 @@ double peak_of(const std::vector<double>& values, const F& f, double lobe_share 
     best = golden_max(f, std::max(0, j - 1) * h, std::min(intervals, j + 1) * h, best);
   }
   return best;
-}
-
-/// The largest f on a ladder towards one end of [0, 1] (`at_end`: towards 1, else 0): samples at
-/// 0.5, 0.25, ... grid steps from the end down to ladder_end; where the largest reaches
-/// `refine_from`, refined by golden section between its neighbours on the ladder (a short end leg
-/// turns the curve within a grid step, where the grid's own refinement need not look: it refines
-/// only its lobes within 0.9 of the segment's largest sample).
-template <class F>
-double ladder_peak(const F& f, bool at_end, double refine_from) {
-  std::vector<double> from_end{0.0};
-  for (double u = ladder_end; u < 0.5 / grid_intervals; u *= 2.0) from_end.push_back(u);
-  from_end.push_back(0.5 / grid_intervals), from_end.push_back(1.0 / grid_intervals);
-  const auto at = [&](double d) { return f(at_end ? 1.0 - d : d); };
-  std::size_t top = 0;
-  double best = -1.0;
-  for (std::size_t i = 0; i < from_end.size(); ++i) {
-    const double v = at(from_end[i]);
-    if (v > best) best = v, top = i;
-  }
-  if (!(best >= refine_from) || top == 0 || top + 1 == from_end.size()) return best;
-  return golden_max(at, from_end[top - 1], from_end[top + 1], best);
 }
 
 /// Fit4's gaps of a segment's shares: p1 - 0, p2 - p1, p4 - p3 and 1 - p4.
@@ -318,10 +305,10 @@ Evaluation ChainFitness::evaluate(const ChainParams& params) const {
 
 void ChainFitness::dense_report(const KnotChain& chain, PathMetrics& m, std::vector<double>& distances) const {
   static const detail::GaussLegendreRule rule = detail::gauss_legendre(risk_nodes);
-  // Along a road the integrand has a kink at every step of its table (its curvature is linear in
-  // each), ~0.1 m apart: 64 pieces of Gauss-Legendre keep the risk within ~1e-7 of a converged
-  // integral, where 16 left 1.5e-6 (the chain sweep, seed 1, scenario 73).
-  const int intervals = 2048, risk_pieces = road() ? 64 : 16;
+  // The integrand has a kink at every step of the road's table (its curvature is linear in each),
+  // ~0.1 m apart: 64 pieces of Gauss-Legendre keep the risk within ~1e-7 of a converged integral,
+  // where 16 left 1.5e-6 (the chain sweep, seed 1, scenario 73).
+  constexpr int intervals = 2048, risk_pieces = 64;
   const Vehicle& vehicle = problem_.vehicle;
   const double wheelbase = vehicle.wheelbase_m;
   std::fill(distances.begin(), distances.end(), INFINITY);
@@ -408,8 +395,21 @@ Score ChainFitness::score(const std::vector<double>& genes) const {
     // Ladders towards both ends, where a short end leg turns the curve within a grid step; and a
     // fine grid where the curve slows inside, where it turns sharply between grid points (its
     // largest curvature refined as above).
-    for (double u = 0.5 / grid_intervals; u > ladder_end; u *= 0.5) take(seg.local(u, wheelbase)), take(seg.local(1.0 - u, wheelbase));
-    seg_k = std::max({seg_k, ladder_peak(k_at, false, 0.8 * k_limit), ladder_peak(k_at, true, 0.8 * k_limit)});
+    for (const bool at_end : {false, true}) {
+      // Each rung taken; the largest |k| on them refined between its neighbours where it reaches
+      // 0.8 k_max (the grid refines only its lobes within 10% of its largest sample, and a peak
+      // inside its first step had passed 2.8% over the limit).
+      const auto k_from_end = [&](double d) { return k_at(at_end ? 1.0 - d : d); };
+      std::size_t top = 0;
+      double top_k = -1.0;
+      for (std::size_t r = 0; r < ladder_rungs.size(); ++r) {
+        const Local l = seg.local(at_end ? 1.0 - ladder_rungs[r] : ladder_rungs[r], wheelbase);
+        take(l);
+        if (l.k > top_k) top_k = l.k, top = r;
+      }
+      if (top_k >= ladder_refine_share * k_limit && top > 0 && top + 1 < ladder_rungs.size())
+        seg_k = golden_max(k_from_end, ladder_rungs[top - 1], ladder_rungs[top + 1], seg_k);
+    }
     if (!(min_speed2 > speed_dip_share * speed_dip_share * max_speed2)) {
       int fine_top = 0;
       double fine_k = -1.0;

@@ -170,7 +170,7 @@ std::vector<std::vector<double>> patterned_starts(const ChainFitness& fitness, c
 std::vector<std::vector<double>> side_moves(const std::vector<double>& best, const Bounds& genes, std::size_t knots) {
   const auto flipped = [&](std::size_t k) {
     const double width = genes.upper[k] - genes.lower[k], h = genes.lower[k] + best[k] * width;
-    return std::clamp((-h - genes.lower[k]) / width, 0.0, 1.0);
+    return width > 0.0 ? std::clamp((-h - genes.lower[k]) / width, 0.0, 1.0) : best[k];
   };
   std::vector<std::vector<double>> moves{best};
   for (std::size_t k = 0; k < knots; ++k) moves.front()[k] = flipped(k);
@@ -178,6 +178,8 @@ std::vector<std::vector<double>> side_moves(const std::vector<double>& best, con
     moves.push_back(best);
     moves.back()[k] = flipped(k);
   }
+  // A knot on the global path (or in a corridor of no width) moves onto itself: no search there.
+  std::erase(moves, best);
   return moves;
 }
 
@@ -268,11 +270,13 @@ ChainPlanResult plan_chain(const PlanningProblem& problem, const OptimizerSettin
     if (round == 0) search.first_evaluations *= 2;
     sample_count *= 4, starts_now *= 2;
   }
-  // Side moves: a local search from each, as long as the halving's last round, the best kept.
-  const std::vector<double> first_answer = first.best_score.feasible() ? symmetric.full(first.best) : std::vector<double>{};
+  // Side moves: from each, a local search with the halving's last round's evaluations (and the
+  // polish), the best kept.
+  std::vector<std::vector<double>> answers;  // the stages' answers, for the exact report's fallback
+  if (first.best_score.feasible()) answers.push_back(symmetric.full(first.best));
   if (first.best_score.feasible()) {
     MultistartParams move = search;
-    move.first_evaluations = static_cast<int>(std::ceil(search.first_evaluations * last_round_factor(search, starts_now)));
+    move.first_evaluations = static_cast<int>(std::min(1e6, std::ceil(search.first_evaluations * last_round_factor(search, starts_now))));
     int feasible = 0;
     for (const std::vector<double>& from : side_moves(first.best, fitness.bounds(), knots)) {
       if (out_of_time()) break;
@@ -283,6 +287,7 @@ ChainPlanResult plan_chain(const PlanningProblem& problem, const OptimizerSettin
     // One record for them all: the best ever, and how many of the moves ended feasible.
     first.history.push_back({first.best_score.objective, first.best_score.violation, feasible});
     ++first.generations;
+    answers.push_back(symmetric.full(first.best));
   }
   MultistartParams polish = chain_search(settings, n);
   polish.first_evaluations = std::max(6, polish.polish_evaluations);
@@ -320,19 +325,17 @@ ChainPlanResult plan_chain(const PlanningProblem& problem, const OptimizerSettin
     last = fitness.evaluate(p);
     if (last.feasible()) result.params = p, result.evaluation = last;
   }
-  // Failing that, the first stage's answer where the exact report accepts it (the later stages'
-  // best, and the archive's, can all lie where the score passed what the report rejects), or the
-  // best archived candidate it accepts.
-  if (!result.evaluation.feasible() && !first_answer.empty()) {
-    const ChainParams p = fitness.to_params(box.to_genes(first_answer));
-    const Evaluation e = fitness.evaluate(p);
-    if (e.feasible()) result.params = p, result.evaluation = e;
-  }
-  for (const auto& [u, risk] : archive.entries()) {
-    if (result.evaluation.feasible()) break;
-    const ChainParams p = fitness.to_params(box.to_genes(u));
-    const Evaluation e = fitness.evaluate(p);
-    if (e.feasible()) result.params = p, result.evaluation = e;
+  // Failing that, of the first stage's answers (before and after the side moves) and the archive
+  // (the later stages' best, and the archive, can all lie where the score passed what the report
+  // rejects), the least risk the exact report accepts.
+  if (!result.evaluation.feasible()) {
+    for (const auto& [u, risk] : archive.entries()) answers.push_back(u);
+    for (const std::vector<double>& u : answers) {
+      const ChainParams p = fitness.to_params(box.to_genes(u));
+      const Evaluation e = fitness.evaluate(p);
+      if (e.feasible() && (!result.evaluation.feasible() || e.metrics.risk < result.evaluation.metrics.risk))
+        result.params = p, result.evaluation = e;
+    }
   }
   result.optimizer.evaluations = used;
   if (out_of_time()) result.optimizer.converged = false;
