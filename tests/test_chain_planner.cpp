@@ -77,6 +77,26 @@ TEST(ChainPlannerTest, TwoRisksOnOppositeSidesFindTheBetterOfTwoMirroredBasins) 
   for (const double risk : plan_every_seed(p, 4)) EXPECT_LT(risk, 1.06 * 51.75);
 }
 
+TEST(ChainPlannerTest, ASteeringRateLimitHoldsAlongTheChain) {
+  // The front wheels turned no faster than the limit: v |d delta / ds| on every sample of every
+  // segment, as the exact report (docs/model.md §3.4), and the report no less than the samples.
+  // Without the limit the plan turns them at up to 294 rad/s (risk 44.57; with it, 49.48).
+  PlanningProblem problem = two_risks_on_opposite_sides();
+  problem.vehicle.max_steer_rate_rad_s = 1.0;
+  OptimizerSettings s;
+  const ChainPlanResult r = plan_chain(problem, s);
+  ASSERT_EQ(r.status, PlanStatus::planned) << (r.reasons.empty() ? "" : r.reasons[0]);
+  expect_within_limits(r, problem);
+  const KnotChain chain = ChainFitness(problem).chain(r.params);
+  double dense = 0.0;
+  for (const BezierCurve& q : chain.segments())
+    for (int i = 0; i <= 20000; ++i)
+      dense = std::max(dense, problem.vehicle.speed_mps * std::abs(q.steer_change(i / 20000.0, problem.vehicle.wheelbase_m)));
+  EXPECT_LE(dense, 1.0 * (1 + 1e-9));
+  EXPECT_LE(dense, r.evaluation.metrics.max_steer_rate_rad_s * (1 + 1e-9) + 1e-12);
+  EXPECT_GT(dense, 0.9);  // the limit binds
+}
+
 TEST(ChainPlannerTest, FiveRisksOnAlternatingSidesPlanOnEverySeed) {
   // Regression: the sampled score refined only its highest grid sample of |k|, and a neighbouring
   // lobe's peak up to 1.7% higher passed; the exact report then rejected 1 to 3 of these 5 seeds.

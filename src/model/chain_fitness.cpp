@@ -141,16 +141,17 @@ double golden_max(const F& f, double a, double b, double at_least) {
 }
 
 /// The peak of f over [0, 1] from `values` on the uniform grid: every local maximum within
-/// lobe_share of the largest refined between its neighbours (a lower sample may sit beside the
-/// higher peak, up to a few per cent on a curvature lobe).
+/// lobe_share of the largest (and from `refine_from`, where given) refined between its neighbours
+/// (a lower sample may sit beside the higher peak, up to a few per cent on a curvature lobe).
 template <class F>
-double peak_of(const std::vector<double>& values, const F& f, double lobe_share = 0.9) {
+double peak_of(const std::vector<double>& values, const F& f, double lobe_share = 0.9, double refine_from = -INFINITY) {
   const int intervals = static_cast<int>(values.size()) - 1;
   const double h = 1.0 / intervals, top = *std::max_element(values.begin(), values.end());
+  const double least = std::max(lobe_share * top, refine_from);
   double best = top;
   for (int j = 0; j <= intervals; ++j) {
     const double v = values[j];
-    if (!(v >= lobe_share * top) || (j > 0 && v < values[j - 1]) || (j < intervals && v < values[j + 1])) continue;
+    if (!(v >= least) || (j > 0 && v < values[j - 1]) || (j < intervals && v < values[j + 1])) continue;
     best = golden_max(f, std::max(0, j - 1) * h, std::min(intervals, j + 1) * h, best);
   }
   return best;
@@ -390,7 +391,11 @@ Score ChainFitness::score(const std::vector<double>& genes) const {
     const auto k_at = [&](double u) { return seg.local(u, wheelbase).k; };
     double seg_k = peak_of(k, k_at);
     double seg_t = peak_of(t, [&](double u) { return seg.local(u, wheelbase).half_tan; });
-    double seg_s = wheelbase > 0.0 ? peak_of(st, [&](double u) { return seg.local(u, wheelbase).steer; }) : 0.0;
+    // The steering rate along a road steps at each step of its table (the road's curvature rate
+    // is constant in each): a lobe at every sample, refined only where it nears the limit.
+    double seg_s = wheelbase > 0.0
+                       ? peak_of(st, [&](double u) { return seg.local(u, wheelbase).steer; }, 0.9, 0.8 * steer_limit)
+                       : 0.0;
     const auto take = [&](const Local& l) { seg_k = std::max(seg_k, l.k), seg_t = std::max(seg_t, l.half_tan), seg_s = std::max(seg_s, l.steer); };
     // Ladders towards both ends, where a short end leg turns the curve within a grid step; and a
     // fine grid where the curve slows inside, where it turns sharply between grid points (its
