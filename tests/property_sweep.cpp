@@ -42,6 +42,8 @@
 #include <thread>
 #include <vector>
 
+#include <unistd.h>
+
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
@@ -411,7 +413,9 @@ std::string scenario_name(const Options& o, std::uint64_t i) {
 }
 
 /// Ends the process (exit 3) where one scenario has run for longer than `max_scenario_time`,
-/// after printing which one and its YAML to stderr.
+/// after printing which one and its YAML to stderr. Its last act neither allocates nor takes a
+/// lock the planner could hold (a thread stuck inside malloc may hold the allocator's): the
+/// message is made when the scenario begins and written with write(2).
 class Watchdog {
  public:
   explicit Watchdog(const Options& options) : options_(options), thread_([this] { watch(); }) {}
@@ -426,10 +430,12 @@ class Watchdog {
   Watchdog(const Watchdog&) = delete;
   Watchdog& operator=(const Watchdog&) = delete;
 
-  /// Scenario `index` starts now.
-  void begin(std::uint64_t index) {
+  /// Scenario `index`, whose text is `yaml`, starts now.
+  void begin(std::uint64_t index, const std::string& yaml) {
+    std::string message = fmt::format("riskpath_sweep: {} still running after {} s:\n--- scenario YAML ---\n{}---\n",
+                                      scenario_name(options_, index), max_scenario_time.count(), yaml);
     const std::lock_guard<std::mutex> lock(mutex_);
-    index_ = index;
+    message_.swap(message);
     started_ = Clock::now();
     running_ = true;
   }
@@ -441,10 +447,11 @@ class Watchdog {
     std::unique_lock<std::mutex> lock(mutex_);
     while (!wake_.wait_for(lock, std::chrono::seconds(1), [this] { return done_; })) {
       if (!running_ || Clock::now() - started_ < max_scenario_time) continue;
-      std::fprintf(stderr, "riskpath_sweep: %s still running after %lld s:\n--- scenario YAML ---\n%s---\n",
-                   scenario_name(options_, index_).c_str(), static_cast<long long>(max_scenario_time.count()),
-                   scenario_text(options_, index_).c_str());
-      std::fflush(stderr);
+      for (std::size_t at = 0; at < message_.size();) {
+        const ssize_t n = ::write(STDERR_FILENO, message_.data() + at, message_.size() - at);
+        if (n <= 0) break;
+        at += static_cast<std::size_t>(n);
+      }
       std::_Exit(3);
     }
   }
@@ -453,7 +460,7 @@ class Watchdog {
   std::mutex mutex_;
   std::condition_variable wake_;
   bool done_ = false, running_ = false;
-  std::uint64_t index_ = 0;
+  std::string message_;  // what is printed should the scenario run too long
   Clock::time_point started_;
   std::thread thread_;  // last: starts once the rest is set
 };
@@ -487,8 +494,8 @@ int main(int argc, char** argv) {
   double slowest_ms = 0.0;
   Watchdog watchdog(o);
   for (std::uint64_t i = o.start; i < o.start + o.count; ++i) {
-    watchdog.begin(i);
     const std::string yaml = scenario_text(o, i);
+    watchdog.begin(i, yaml);
     std::vector<std::string> bad;
     try {
       Scenario sc;
