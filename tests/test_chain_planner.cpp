@@ -77,6 +77,20 @@ TEST(ChainPlannerTest, TwoRisksOnOppositeSidesFindTheBetterOfTwoMirroredBasins) 
   for (const double risk : plan_every_seed(p, 4)) EXPECT_LT(risk, 1.06 * 51.75);
 }
 
+TEST(ChainPlannerTest, AFieldOfFiveRisksIsPassedWideOfTheirSlowFields) {
+  // Regression (chain suite field5-001): two of the five fields decay slowly (0.042 and 0.034
+  // 1/m), and the least risk (337.07, the best known) passes wide of them all; the first stage
+  // settled 13.07% above it on every seed, its starts all near the keep-out circles. The detours
+  // (every knot at one offset, a multistart of their own) reach the wide basin.
+  PlanningProblem p;
+  p.vehicle.wheelbase_m = 3.05, p.vehicle.max_lateral_accel_mps2 = 0.26 * standard_gravity_mps2;
+  p.vehicle.speed_mps = 3.38, p.vehicle.radius_m = 1.08, p.vehicle.max_heading_rad = std::numbers::pi / 4;
+  p.risks = {{{10.16, 4.28}, 3.683, 0.181},   {{16.385, -1.578}, 3.714, 0.042},
+             {{39.676, -0.695}, 2.993, 0.258}, {{48.308, 5.662}, 4.747, 0.034, 3.87},
+             {{57.149, 0.437}, 3.278, 0.2}};
+  for (const double risk : plan_every_seed(p, 2)) EXPECT_LT(risk, 1.01 * 337.07);
+}
+
 TEST(ChainPlannerTest, ASteeringRateLimitHoldsAlongTheChain) {
   // The front wheels turned no faster than the limit: v |d delta / ds| on every sample of every
   // segment, as the exact report (docs/model.md §3.4), and the report no less than the samples.

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "riskpath/error.hpp"
+#include "optimize/detail/multistart.hpp"
 #include "riskpath/optimize/multistart.hpp"
 
 namespace riskpath {
@@ -27,6 +28,12 @@ Score sphere_problem(const std::vector<double>& x) {
 
 const Bounds box{{-2, -2, -2}, {2, 2, 2}};
 const std::vector<std::vector<double>> starts = {{-1.5, 1.0, 0.5}, {1.9, -1.9, 0.0}, {0.0, 0.0, -1.0}, {0.3, 0.3, 0.3}};
+
+TEST(MultistartTest, NoStartsIsRefusedNotHalvedForEver) {
+  // Regression: the halving ends where one start is left, and none never halves to one.
+  EXPECT_THROW(detail::multistart(sphere_problem, box, {}, MultistartParams{}), Error);
+  EXPECT_THROW(run_multistart(sphere_problem, box, {}, MultistartParams{}), Error);
+}
 
 TEST(MultistartTest, ConvergesToTheConstrainedOptimum) {
   MultistartParams p;

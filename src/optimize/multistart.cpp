@@ -75,12 +75,12 @@ void record(OptimizerResult& result, const std::vector<Search>& pool) {
 OptimizerResult run_multistart(const ScoreFunction& score, const Bounds& bounds,
                                const std::vector<std::vector<double>>& starts, const MultistartParams& params) {
   validate(params);
-  if (starts.empty()) throw Error("multistart: at least one start is needed");
   return detail::multistart(score, bounds, starts, params);
 }
 
 OptimizerResult detail::multistart(const ScoreFunction& score, const Bounds& bounds,
                                    const std::vector<std::vector<double>>& starts, const MultistartParams& params) {
+  if (starts.empty()) throw Error("multistart: at least one start is needed");  // (the halving would never end)
   using Clock = std::chrono::steady_clock;
   const auto begin = Clock::now();
   const auto out_of_time = [&] {

@@ -163,6 +163,41 @@ std::vector<std::vector<double>> patterned_starts(const ChainFitness& fitness, c
   return starts;
 }
 
+constexpr int detour_levels = 64;  // offsets of the detours on each side, evenly out to the widest bound
+
+/// Detours of the first stage (unit genes of the symmetric stage): every inner knot at one offset
+/// from the global path (clamped to its bounds), on either side, at `detour_levels` even steps
+/// out to the widest bound; the segments and exit as `base`. Returns those better than both
+/// neighbours on their side, best first, at most `count`. A field that decays slowly is least
+/// costly passed wide of all its risks at once: a basin the structured starts do not reach.
+std::vector<std::vector<double>> detour_starts(const std::vector<double>& base, const Bounds& genes, std::size_t knots,
+                                               const ScoreFunction& symmetric_score, std::size_t count) {
+  double reach_m = 0.0;
+  for (std::size_t k = 0; k < knots; ++k) reach_m = std::max({reach_m, genes.upper[k], -genes.lower[k]});
+  std::vector<std::pair<std::vector<double>, Score>> best;  // the local minima along each side
+  for (const double side : {-1.0, 1.0}) {
+    std::vector<std::pair<std::vector<double>, Score>> line;
+    for (int level = 1; level <= detour_levels; ++level) {
+      std::vector<double> v = base;
+      for (std::size_t k = 0; k < knots; ++k) {
+        const double width = genes.upper[k] - genes.lower[k];
+        if (width > 0.0) v[k] = std::clamp((side * reach_m * level / detour_levels - genes.lower[k]) / width, 0.0, 1.0);
+      }
+      const Score s = symmetric_score(v);
+      line.push_back({std::move(v), s});
+    }
+    for (std::size_t i = 0; i < line.size(); ++i) {
+      const bool below_left = i == 0 || better(line[i].second, line[i - 1].second);
+      const bool below_right = i + 1 == line.size() || better(line[i].second, line[i + 1].second);
+      if (below_left && below_right) best.push_back(line[i]);
+    }
+  }
+  std::stable_sort(best.begin(), best.end(), [](const auto& a, const auto& b) { return better(a.second, b.second); });
+  std::vector<std::vector<double>> starts;
+  for (std::size_t i = 0; i < best.size() && i < count; ++i) starts.push_back(best[i].first);
+  return starts;
+}
+
 /// The first stage's answer (unit genes of the symmetric stage) with its inner knots moved to the
 /// other side of the global path: all of them (its mirror image), then each alone where there are
 /// several. Two risks on opposite sides make basins of much the same depth, which the halving
@@ -270,6 +305,20 @@ ChainPlanResult plan_chain(const PlanningProblem& problem, const OptimizerSettin
     if (round == 0) search.first_evaluations *= 2;
     sample_count *= 4, starts_now *= 2;
   }
+  // Detours: a multistart of their own, as the first round's (the halving would judge them against
+  // the structured starts before either had converged). Its answer stands in for the first
+  // stage's where that found nothing feasible; otherwise it is polished beside it, below.
+  OptimizerResult detour;
+  if (!patterned.empty() && !out_of_time()) {
+    const std::vector<std::vector<double>> wide = detour_starts(patterned.front(), fitness.bounds(), knots, symmetric_score, (start_count + 1) / 2);
+    detour = detail::multistart(symmetric_score, symmetric_cube, wide, with_time_left(chain_search(settings, m)));
+    if (!first.best_score.feasible() && better(detour.best_score, first.best_score)) {
+      first.best = detour.best, first.best_score = detour.best_score;
+      first.history.push_back({first.best_score.objective, first.best_score.violation, int{detour.best_score.feasible()}});
+      ++first.generations;
+      detour = {};  // now the first stage's answer
+    }
+  }
   // Side moves: from each, a local search with the halving's last round's evaluations (and the
   // polish), the best kept.
   std::vector<std::vector<double>> answers;  // the stages' answers, for the exact report's fallback
@@ -301,6 +350,17 @@ ChainPlanResult plan_chain(const PlanningProblem& problem, const OptimizerSettin
     run.generations += free.generations;
     run.converged = free.converged;
   }
+  // The detours' answer, polished as the first stage's; the better kept (one best-ever record).
+  if (!detour.best.empty() && first.best_score.feasible() && detour.best_score.feasible() && !out_of_time()) {
+    answers.push_back(symmetric.full(detour.best));
+    const OptimizerResult free = detail::multistart(score, unit, {answers.back()}, with_time_left(polish));
+    if (better(free.best_score, run.best_score)) {
+      run.best = free.best, run.best_score = free.best_score;
+      run.history.push_back({run.best_score.objective, run.best_score.violation, 1});
+      ++run.generations;
+      run.converged = free.converged;
+    }
+  }
 
   ChainPlanResult result;
   result.optimizer = run;
@@ -325,9 +385,9 @@ ChainPlanResult plan_chain(const PlanningProblem& problem, const OptimizerSettin
     last = fitness.evaluate(p);
     if (last.feasible()) result.params = p, result.evaluation = last;
   }
-  // Failing that, of the first stage's answers (before and after the side moves) and the archive
-  // (the later stages' best, and the archive, can all lie where the score passed what the report
-  // rejects), the least risk the exact report accepts.
+  // Failing that, of the first stage's answers (before and after the side moves), the detours' and
+  // the archive (the later stages' best, and the archive, can all lie where the score passed what
+  // the report rejects), the least risk the exact report accepts.
   if (!result.evaluation.feasible()) {
     for (const auto& [u, risk] : archive.entries()) answers.push_back(u);
     for (const std::vector<double>& u : answers) {
