@@ -91,6 +91,20 @@ TEST(ChainPlannerTest, AFieldOfFiveRisksIsPassedWideOfTheirSlowFields) {
   for (const double risk : plan_every_seed(p, 2)) EXPECT_LT(risk, 1.01 * 337.07);
 }
 
+TEST(ChainPlannerTest, ACorridorOfNoWidthKeepsThePathOnTheGlobalPath) {
+  // Regression: with no room aside every knot's offset is fixed at 0; the detours' line is then
+  // one point over and over (its minima must still be one start, not none), and the structured
+  // starts' unit genes were 0/0. Two risks clear of the road: the global path itself is the plan.
+  PlanningProblem p = two_risks_on_opposite_sides();
+  for (RiskPoint& r : p.risks) r.position.y = r.position.y > 0.0 ? 6.0 : -6.0;
+  p.corridor = Corridor{0.0, 0.0};
+  OptimizerSettings s;
+  const ChainPlanResult r = plan_chain(p, s);
+  ASSERT_EQ(r.status, PlanStatus::planned) << (r.reasons.empty() ? "" : r.reasons[0]);
+  expect_within_limits(r, p);
+  for (const double h : r.params.offsets_m) EXPECT_EQ(h, 0.0);
+}
+
 TEST(ChainPlannerTest, ASteeringRateLimitHoldsAlongTheChain) {
   // The front wheels turned no faster than the limit: v |d delta / ds| on every sample of every
   // segment, as the exact report (docs/model.md §3.4), and the report no less than the samples.

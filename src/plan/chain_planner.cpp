@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <functional>
+#include <optional>
 
 #include <fmt/format.h>
 
@@ -98,6 +99,13 @@ std::vector<std::vector<double>> starts_of(std::vector<std::pair<std::vector<dou
   return starts;
 }
 
+/// Inner knot k's offset `h_m` as a unit gene (clamped to its bounds); `if_fixed` where its bounds
+/// leave it no width (a corridor of none), where every unit gene gives the same offset.
+double unit_offset(const Bounds& genes, std::size_t k, double h_m, double if_fixed) {
+  const double width = genes.upper[k] - genes.lower[k];
+  return width > 0.0 ? std::clamp((h_m - genes.lower[k]) / width, 0.0, 1.0) : if_fixed;
+}
+
 /// Structured starts of the first stage: each inner knot passes its risks (at their offset d
 /// from the road where it bends) on the left, on the right (just outside their keep-out circles),
 /// or stays on the global path where that clears them; the segments take the paper's shape (shares 0.1 and 0.45) and the exit the span of the
@@ -129,9 +137,7 @@ std::vector<std::vector<double>> patterned_starts(const ChainFitness& fitness, c
       left = std::max(left, at[i].y + radius), right = std::min(right, at[i].y - radius);
       road_clear = road_clear && std::abs(at[i].y) > radius;
     }
-    const auto unit = [&](double h) {
-      return std::clamp((h - genes.lower[k]) / (genes.upper[k] - genes.lower[k]), 0.0, 1.0);
-    };
+    const auto unit = [&](double h) { return unit_offset(genes, k, h, 0.0); };
     if (road_clear) choices[k].push_back(unit(0.0));
     choices[k].push_back(unit(left));
     choices[k].push_back(unit(right));
@@ -167,8 +173,9 @@ constexpr int detour_levels = 64;  // offsets of the detours on each side, evenl
 
 /// Detours of the first stage (unit genes of the symmetric stage): every inner knot at one offset
 /// from the global path (clamped to its bounds), on either side, at `detour_levels` even steps
-/// out to the widest bound; the segments and exit as `base`. Returns those better than both
-/// neighbours on their side, best first, at most `count`. A field that decays slowly is least
+/// out to the widest bound; the segments and exit as `base`. Returns the local minima of each
+/// side's line (no worse than a neighbour; the ends have one), distinct, best first, at most
+/// `count`: at least one. A field that decays slowly is least
 /// costly passed wide of all its risks at once: a basin the structured starts do not reach.
 std::vector<std::vector<double>> detour_starts(const std::vector<double>& base, const Bounds& genes, std::size_t knots,
                                                const ScoreFunction& symmetric_score, std::size_t count) {
@@ -179,17 +186,15 @@ std::vector<std::vector<double>> detour_starts(const std::vector<double>& base, 
     std::vector<std::pair<std::vector<double>, Score>> line;
     for (int level = 1; level <= detour_levels; ++level) {
       std::vector<double> v = base;
-      for (std::size_t k = 0; k < knots; ++k) {
-        const double width = genes.upper[k] - genes.lower[k];
-        if (width > 0.0) v[k] = std::clamp((side * reach_m * level / detour_levels - genes.lower[k]) / width, 0.0, 1.0);
-      }
+      for (std::size_t k = 0; k < knots; ++k) v[k] = unit_offset(genes, k, side * reach_m * level / detour_levels, v[k]);
       const Score s = symmetric_score(v);
       line.push_back({std::move(v), s});
     }
     for (std::size_t i = 0; i < line.size(); ++i) {
-      const bool below_left = i == 0 || better(line[i].second, line[i - 1].second);
-      const bool below_right = i + 1 == line.size() || better(line[i].second, line[i + 1].second);
-      if (below_left && below_right) best.push_back(line[i]);
+      const bool low = (i == 0 || !better(line[i - 1].second, line[i].second)) &&
+                       (i + 1 == line.size() || !better(line[i + 1].second, line[i].second));
+      const bool seen = std::any_of(best.begin(), best.end(), [&](const auto& b) { return b.first == line[i].first; });
+      if (low && !seen) best.push_back(line[i]);
     }
   }
   std::stable_sort(best.begin(), best.end(), [](const auto& a, const auto& b) { return better(a.second, b.second); });
@@ -204,8 +209,7 @@ std::vector<std::vector<double>> detour_starts(const std::vector<double>& base, 
 /// tells apart before either has converged (the chain suite's pair-opposite scenarios).
 std::vector<std::vector<double>> side_moves(const std::vector<double>& best, const Bounds& genes, std::size_t knots) {
   const auto flipped = [&](std::size_t k) {
-    const double width = genes.upper[k] - genes.lower[k], h = genes.lower[k] + best[k] * width;
-    return width > 0.0 ? std::clamp((-h - genes.lower[k]) / width, 0.0, 1.0) : best[k];
+    return unit_offset(genes, k, -(genes.lower[k] + best[k] * (genes.upper[k] - genes.lower[k])), best[k]);
   };
   std::vector<std::vector<double>> moves{best};
   for (std::size_t k = 0; k < knots; ++k) moves.front()[k] = flipped(k);
@@ -308,15 +312,15 @@ ChainPlanResult plan_chain(const PlanningProblem& problem, const OptimizerSettin
   // Detours: a multistart of their own, as the first round's (the halving would judge them against
   // the structured starts before either had converged). Its answer stands in for the first
   // stage's where that found nothing feasible; otherwise it is polished beside it, below.
-  OptimizerResult detour;
+  std::optional<OptimizerResult> detour;
   if (!patterned.empty() && !out_of_time()) {
     const std::vector<std::vector<double>> wide = detour_starts(patterned.front(), fitness.bounds(), knots, symmetric_score, (start_count + 1) / 2);
     detour = detail::multistart(symmetric_score, symmetric_cube, wide, with_time_left(chain_search(settings, m)));
-    if (!first.best_score.feasible() && better(detour.best_score, first.best_score)) {
-      first.best = detour.best, first.best_score = detour.best_score;
-      first.history.push_back({first.best_score.objective, first.best_score.violation, int{detour.best_score.feasible()}});
+    if (!first.best_score.feasible() && better(detour->best_score, first.best_score)) {
+      first.best = detour->best, first.best_score = detour->best_score;
+      first.history.push_back({first.best_score.objective, first.best_score.violation, int{detour->best_score.feasible()}});
       ++first.generations;
-      detour = {};  // now the first stage's answer
+      detour.reset();  // now the first stage's answer
     }
   }
   // Side moves: from each, a local search with the halving's last round's evaluations (and the
@@ -351,8 +355,8 @@ ChainPlanResult plan_chain(const PlanningProblem& problem, const OptimizerSettin
     run.converged = free.converged;
   }
   // The detours' answer, polished as the first stage's; the better kept (one best-ever record).
-  if (!detour.best.empty() && first.best_score.feasible() && detour.best_score.feasible() && !out_of_time()) {
-    answers.push_back(symmetric.full(detour.best));
+  if (detour && detour->best_score.feasible() && first.best_score.feasible() && !out_of_time()) {
+    answers.push_back(symmetric.full(detour->best));
     const OptimizerResult free = detail::multistart(score, unit, {answers.back()}, with_time_left(polish));
     if (better(free.best_score, run.best_score)) {
       run.best = free.best, run.best_score = free.best_score;
