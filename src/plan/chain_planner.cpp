@@ -99,6 +99,14 @@ std::vector<std::vector<double>> starts_of(std::vector<std::pair<std::vector<dou
   return starts;
 }
 
+/// The genes of the best `count` of `scored` (Deb's rule, ties in their order), best first.
+std::vector<std::vector<double>> best_genes(std::vector<std::pair<std::vector<double>, Score>> scored, std::size_t count) {
+  std::stable_sort(scored.begin(), scored.end(), [](const auto& a, const auto& b) { return better(a.second, b.second); });
+  std::vector<std::vector<double>> genes;
+  for (std::size_t i = 0; i < scored.size() && i < count; ++i) genes.push_back(std::move(scored[i].first));
+  return genes;
+}
+
 /// Inner knot k's offset `h_m` as a unit gene (clamped to its bounds); `if_fixed` where its bounds
 /// leave it no width (a corridor of none), where every unit gene gives the same offset.
 double unit_offset(const Bounds& genes, std::size_t k, double h_m, double if_fixed) {
@@ -164,9 +172,7 @@ std::vector<std::vector<double>> patterned_starts(const ChainFitness& fitness, c
     if (next.size() > width) next.resize(width);
     beam = std::move(next);
   }
-  std::vector<std::vector<double>> starts;
-  for (std::size_t i = 0; i < beam.size() && i < count; ++i) starts.push_back(beam[i].first);
-  return starts;
+  return best_genes(std::move(beam), count);
 }
 
 constexpr int detour_levels = 64;  // offsets of the detours on each side, evenly out to the widest bound
@@ -197,10 +203,7 @@ std::vector<std::vector<double>> detour_starts(const std::vector<double>& base, 
       if (low && !seen) best.push_back(line[i]);
     }
   }
-  std::stable_sort(best.begin(), best.end(), [](const auto& a, const auto& b) { return better(a.second, b.second); });
-  std::vector<std::vector<double>> starts;
-  for (std::size_t i = 0; i < best.size() && i < count; ++i) starts.push_back(best[i].first);
-  return starts;
+  return best_genes(std::move(best), count);
 }
 
 /// The first stage's answer (unit genes of the symmetric stage) with its inner knots moved to the
