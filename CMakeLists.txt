@@ -92,7 +92,7 @@ target_include_directories(riskpath_lib
 target_include_directories(riskpath_lib SYSTEM PRIVATE ${Boost_INCLUDE_DIRS})
 target_link_libraries(riskpath_lib
   PUBLIC nlohmann_json::nlohmann_json
-  PRIVATE GeographicLib::GeographicLib yaml-cpp fmt::fmt NLopt::nlopt_cxx)
+  PRIVATE GeographicLib::GeographicLib yaml-cpp fmt::fmt NLopt::nlopt_cxx TBB::tbb)
 target_compile_options(riskpath_lib PRIVATE -Wall -Wextra -Wpedantic)
 # The fast scorer's per-node loops vectorise only when sqrt need not set errno and a comparison
 # may be evaluated on both branches; neither flag changes a computed value.
@@ -100,7 +100,7 @@ set_source_files_properties(src/model/path_scorer.cpp PROPERTIES COMPILE_OPTIONS
 set_source_files_properties(src/riskpath.cpp PROPERTIES COMPILE_DEFINITIONS RISKPATH_VERSION="${PROJECT_VERSION}")
 
 # The optimiser comparison and benchmarks against pagmo live in a library and an executable of
-# their own, so that the planner's process never loads pagmo, TBB and Boost (one plan stays far
+# their own, so that the planner's process never loads pagmo and Boost (one plan stays far
 # under 16 MB resident; loading pagmo alone takes ~35 MB). `riskpath compare` and `riskpath bench`
 # run `riskpath-compare` from the same directory.
 if(RISKPATH_WITH_COMPARE)
@@ -164,9 +164,9 @@ install(FILES ${CMAKE_CURRENT_BINARY_DIR}/riskpathConfig.cmake ${CMAKE_CURRENT_B
   cmake/riskpathDependencies.cmake DESTINATION ${RISKPATH_CMAKE_DIR})
 # A static libriskpath needs its dependencies on every link line; a shared one only its own.
 if(BUILD_SHARED_LIBS)
-  set(RISKPATH_PC_REQUIRES_PRIVATE "yaml-cpp fmt nlopt_cxx geographiclib")
+  set(RISKPATH_PC_REQUIRES_PRIVATE "yaml-cpp fmt nlopt_cxx geographiclib tbb")
 else()
-  set(RISKPATH_PC_REQUIRES "yaml-cpp fmt nlopt_cxx geographiclib")
+  set(RISKPATH_PC_REQUIRES "yaml-cpp fmt nlopt_cxx geographiclib tbb")
 endif()
 # The prefix relative to the .pc file, so that the package may be installed anywhere (--prefix).
 file(RELATIVE_PATH RISKPATH_PC_TO_PREFIX ${CMAKE_INSTALL_FULL_LIBDIR}/pkgconfig ${CMAKE_INSTALL_PREFIX})

@@ -3,7 +3,7 @@
 #
 # riskpath_find_dependencies([COMMAND]) calls COMMAND (default find_package ... REQUIRED; the
 # package configuration passes find_dependency) for nlohmann_json (public: the result JSON),
-# yaml-cpp, fmt and NLopt's C++ build (private, but on the link line of the static library), and
+# yaml-cpp, fmt, NLopt's C++ build and TBB (private, but on the link line of the static library), and
 # makes the imported target GeographicLib::GeographicLib, which Debian's GeographicLib does not.
 
 macro(riskpath_find_dependencies)
@@ -22,6 +22,8 @@ macro(riskpath_find_dependencies)
   cmake_language(CALL ${_riskpath_find} NLopt CONFIG ${_riskpath_required}
                  PATHS ${RISKPATH_NLOPT_DIR} /usr/lib/${CMAKE_LIBRARY_ARCHITECTURE}/cmake/nlopt_cxx /usr/lib/cmake/nlopt_cxx
                  NO_DEFAULT_PATH)
+  # TBB: the one thread pool (src/detail/parallel.hpp), the planner's local searches side by side.
+  cmake_language(CALL ${_riskpath_find} TBB CONFIG ${_riskpath_required})
   if(NOT TARGET GeographicLib::GeographicLib)
     find_library(RISKPATH_GEOGRAPHICLIB_LIBRARY GeographicLib)
     find_path(RISKPATH_GEOGRAPHICLIB_INCLUDE_DIR GeographicLib/LocalCartesian.hpp)

@@ -13,6 +13,7 @@ packages=(
   libbenchmark-dev       # micro-benchmarks
   libpagmo-dev           # baseline optimisers
   libnlopt-cxx-dev       # local refinement
+  libtbb-dev             # the thread pool: the planner's local searches side by side
   libboost-dev           # Boost.Math's Brent minimiser (header-only): the steering-rate extremum
   python3-matplotlib python3-numpy  # figures, run by /usr/bin/python3
   pybind11-dev python3-dev python3-pytest  # the Python module (python/) and its tests

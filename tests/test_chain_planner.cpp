@@ -226,6 +226,18 @@ TEST(ChainPlannerTest, SameSeedSameResult) {
   EXPECT_EQ(a.optimizer.evaluations, b.optimizer.evaluations);
 }
 
+TEST(ChainPlannerTest, ThreadCountDoesNotChangeThePlan) {
+  const PlanningProblem problem = two_risks_on_opposite_sides();
+  OptimizerSettings s;
+  s.threads = 1;
+  const ChainPlanResult one = plan_chain(problem, s);
+  s.threads = 0;
+  const ChainPlanResult all = plan_chain(problem, s);
+  EXPECT_EQ(all.params.offsets_m, one.params.offsets_m);
+  EXPECT_EQ(all.params.exit_length_m, one.params.exit_length_m);
+  EXPECT_EQ(all.optimizer.evaluations, one.optimizer.evaluations);
+}
+
 TEST(ChainPlannerTest, ARiskFarAsideCostsLessThanOneOnThePath) {
   // The same two risks, the second moved 20 m aside: the chain need not swing around it, and the
   // summed risk is lower.

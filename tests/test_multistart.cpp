@@ -137,6 +137,24 @@ TEST(MultistartTest, SameStartsSameResult) {
   EXPECT_EQ(a.evaluations, b.evaluations);
 }
 
+TEST(MultistartTest, ThreadCountDoesNotChangeTheResult) {
+  // One thread, the machine's pool, and more threads than cores (an arena of its own): the same
+  // runs, bit for bit.
+  MultistartParams p;
+  p.first_step = 0.5;
+  p.threads = 1;
+  const OptimizerResult one = run_multistart(sphere_problem, box, starts, p);
+  for (unsigned threads : {0u, 2u, 3u}) {
+    p.threads = threads;
+    const OptimizerResult many = run_multistart(sphere_problem, box, starts, p);
+    EXPECT_EQ(many.best, one.best) << threads << " threads";
+    EXPECT_EQ(many.evaluations, one.evaluations) << threads << " threads";
+    ASSERT_EQ(many.history.size(), one.history.size());
+    for (std::size_t i = 0; i < one.history.size(); ++i)
+      EXPECT_EQ(many.history[i].best_objective, one.history[i].best_objective);
+  }
+}
+
 TEST(MultistartTest, BadParametersNameTheField) {
   const auto expect_error = [](MultistartParams p, const std::string& field) {
     try {
@@ -167,6 +185,9 @@ TEST(MultistartTest, BadParametersNameTheField) {
   p = {};
   p.round_margins.reset();
   expect_error(p, "optimizer.round_margins");
+  p = {};
+  p.threads = 257;
+  expect_error(p, "optimizer.threads");
   EXPECT_THROW(run_multistart(sphere_problem, box, {}, MultistartParams{}), Error);
 }
 

@@ -133,6 +133,25 @@ PlanningProblem readme_vehicle(double speed_mps) {
   return p;
 }
 
+TEST(PlannerTest, ThreadCountDoesNotChangeThePlan) {
+  // The local searches side by side (the default, all cores), on one thread, and on more threads
+  // than cores: the same plan bit for bit, also where the escalation runs to its end (the README
+  // vehicle at 6 m/s has no feasible path).
+  for (const PlanningProblem& problem : {paper_problem({10, 0}), paper_problem({8, -6}), readme_vehicle(6.0)}) {
+    OptimizerSettings s;
+    s.threads = 1;
+    const PlanResult one = plan(problem, s);
+    for (unsigned threads : {0u, 3u}) {
+      s.threads = threads;
+      const PlanResult many = plan(problem, s);
+      EXPECT_EQ(many.optimizer.best, one.optimizer.best) << threads << " threads";
+      EXPECT_EQ(many.optimizer.evaluations, one.optimizer.evaluations) << threads << " threads";
+      EXPECT_EQ(many.evaluation.metrics.risk, one.evaluation.metrics.risk) << threads << " threads";
+      EXPECT_EQ(many.status, one.status);
+    }
+  }
+}
+
 TEST(PlannerTest, ReadmeVehiclePlansOnEverySeedUpTo575MetresPerSecond) {
   // Regression (issue #12): the GA + COBYLA default planner said "no feasible path" on 5 of 40
   // seeds at 4 m/s, 10 of 20 at 4.5, 16 of 20 at 5 and 20 of 20 at 5.5 m/s.

@@ -14,6 +14,7 @@
 
 #include "riskpath/error.hpp"
 #include "riskpath/io/scenario.hpp"
+#include "riskpath/plan/settings.hpp"
 #include "scenario_text.hpp"
 
 namespace riskpath {
@@ -182,6 +183,20 @@ TEST(ScenarioTest, SteeringRateLimitInDegreesPerSecond) {
   const Scenario s = parse_scenario(edit(minimal, "radius_m: 2.7", "radius_m: 2.7\n  max_steer_rate_deg_s: 90"));
   ASSERT_TRUE(s.problem.vehicle.max_steer_rate_rad_s);
   EXPECT_DOUBLE_EQ(*s.problem.vehicle.max_steer_rate_rad_s, 90 * deg);
+}
+
+TEST(ScenarioTest, PlanThreadsDefaultToAllCores) {
+  EXPECT_EQ(parse_scenario(minimal).optimizer.threads, 0u);
+  const Scenario s = parse_scenario(minimal + "optimizer: {threads: 1}\n");
+  EXPECT_EQ(s.optimizer.threads, 1u);
+  OptimizerSettings bad = s.optimizer;
+  bad.threads = 300;
+  try {
+    validate(bad);
+    FAIL() << "no error for threads 300";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("optimizer.threads = 300"), std::string::npos) << e.what();
+  }
 }
 
 TEST(ScenarioTest, StartStateInDegreesAndOneOverMetres) {

@@ -477,7 +477,7 @@ OptimizerSettings read_optimizer(const YAML::Node& node) {
       "local_radius_m",   "stall_generations", "improvement_share",    "dominant_probability", "stop_after_stall"};
   static constexpr std::string_view fast_keys[] = {"samples",           "starts",            "local_evaluations",
                                                    "local_step_share",  "polish_evaluations", "escalation_evaluations"};
-  std::vector<std::string_view> keys = {"algorithm", "seed", "time_budget_ms"};
+  std::vector<std::string_view> keys = {"algorithm", "seed", "time_budget_ms", "threads"};
   keys.insert(keys.end(), std::begin(iga_keys), std::end(iga_keys));
   keys.insert(keys.end(), std::begin(fast_keys), std::end(fast_keys));
   const MapReader map(node, "optimizer", keys);
@@ -504,6 +504,7 @@ OptimizerSettings read_optimizer(const YAML::Node& node) {
   map.integer_into("polish_evaluations", f.local.polish_evaluations);
   map.integer_into("escalation_evaluations", f.escalation_evaluations);
   map.number_into("time_budget_ms", settings.time_budget_ms);
+  map.integer_into("threads", settings.threads);
   for (std::string_view key : fast ? std::span<const std::string_view>(iga_keys) : std::span<const std::string_view>(fast_keys)) {
     if (map.has(key)) {
       throw Error(fmt::format("optimizer.{}: applies to algorithm {} only (this scenario plans with {})", key,

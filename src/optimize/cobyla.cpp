@@ -37,10 +37,14 @@ struct Session {
   bool started = false;  // COBYLA's first call is at the start, which run_cobyla evaluated
 
   void at(const double* point) {
-    if (!started || std::equal(point, point + y.size(), y.begin())) {
-      started = true;  // (NLopt rescales y by the steps and back, which may move it by an ulp)
+    if (!started) {
+      // NLopt rescales y by the steps and back, which may move it by an ulp: the start as COBYLA
+      // sees it, so that its call for the constraints there finds it evaluated too.
+      started = true;
+      y.assign(point, point + y.size());
       return;
     }
+    if (std::equal(point, point + y.size(), y.begin())) return;
     y.assign(point, point + y.size());
     for (std::size_t i = 0; i < y.size(); ++i) x[i] = to_box(y[i], bounds->lower[i], bounds->upper[i]);
     objective = problem->evaluate(x, constraints.data());

@@ -7,6 +7,7 @@
 #include "riskpath/error.hpp"
 #include "optimize/detail/cobyla.hpp"
 #include "optimize/detail/multistart.hpp"
+#include "detail/parallel.hpp"
 
 namespace riskpath {
 
@@ -25,6 +26,7 @@ void validate(const MultistartParams& p) {
   in_range("optimizer.pattern_moves", p.pattern_moves, 0, 1000);
   in_range("optimizer.pattern_move_evaluations", p.pattern_move_evaluations, 1, 1000000);
   in_range("optimizer.time_budget_ms", p.max_time_ms, 0.0, 1e9);
+  in_range("optimizer.threads", p.threads, 0, 256);
   if (p.margins.none()) throw Error("optimizer.margins: none chosen; COBYLA follows at least one");
   if (p.round_margins.none()) throw Error("optimizer.round_margins: none chosen; COBYLA follows at least one");
 }
@@ -96,10 +98,12 @@ OptimizerResult detail::multistart(const ScoreFunction& score, const Bounds& bou
   local.initial_step = params.first_step;
   local.margins = params.round_margins;
   while (true) {
-    for (Search& s : pool) {
-      const OptimizerResult run = detail::cobyla_on_score(score, bounds, s.genes, local);
-      absorb(result, run);
-      s = {run.best, run.best_score};
+    std::vector<OptimizerResult> runs(pool.size());
+    detail::parallel_for(pool.size(), params.threads,
+                         [&](std::size_t i) { runs[i] = detail::cobyla_on_score(score, bounds, pool[i].genes, local); });
+    for (std::size_t i = 0; i < pool.size(); ++i) {
+      absorb(result, runs[i]);
+      pool[i] = {runs[i].best, runs[i].best_score};
     }
     std::stable_sort(pool.begin(), pool.end(), by_score);
     record(result, pool);

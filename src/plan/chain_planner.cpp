@@ -1,6 +1,7 @@
 #include "riskpath/plan/chain_planner.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <functional>
@@ -243,6 +244,7 @@ MultistartParams chain_search(const OptimizerSettings& settings, std::size_t n) 
   local.polish_evaluations = static_cast<int>(std::ceil(local.polish_evaluations * per_gene));
   local.first_step = fast.local_step_share;
   local.polish_step = fast.polish_step_share;
+  local.threads = settings.threads;
   return local;
 }
 
@@ -268,7 +270,7 @@ ChainPlanResult plan_chain(const PlanningProblem& problem, const OptimizerSettin
   const UnitBox box{fitness.bounds()};
   const Bounds unit = box.unit();
   const std::size_t knots = fitness.knot_x_m().size(), n = unit.dimension();
-  std::int64_t used = 0;
+  std::atomic<std::int64_t> used{0};  // (the local searches may run side by side)
   detail::Archive archive;  // of the original problem's score only
   const auto unit_score = [&](const ChainFitness& f) {
     return ScoreFunction([&f, &box, &used, &archive, &fitness](const std::vector<double>& u) {
@@ -404,7 +406,7 @@ ChainPlanResult plan_chain(const PlanningProblem& problem, const OptimizerSettin
         result.params = p, result.evaluation = e;
     }
   }
-  result.optimizer.evaluations = used;
+  result.optimizer.evaluations = used.load();
   if (out_of_time()) result.optimizer.converged = false;
   result.runtime_ms = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
   result.status = result.evaluation.feasible() ? PlanStatus::planned : PlanStatus::infeasible;

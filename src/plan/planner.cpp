@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 
@@ -133,7 +134,7 @@ bool mirror_symmetric(const PlanningProblem& problem) {
 /// budget (or the time budget).
 OptimizerResult run_fast(const PlanningProblem& problem, const ScoreFunction& score, const Bounds& bounds,
                          const OptimizerSettings& settings, const FastParams& fast, Clock::time_point start) {
-  std::int64_t used = 0;
+  std::atomic<std::int64_t> used{0};  // (the local searches may run side by side)
   const ScoreFunction counted = [&score, &used](const std::vector<double>& genes) {
     ++used;
     return score(genes);
@@ -144,6 +145,7 @@ OptimizerResult run_fast(const PlanningProblem& problem, const ScoreFunction& sc
   local.polish_step = fast.polish_step_share * span;
   const bool steer_limit = problem.vehicle.max_steer_rate_rad_s.has_value();
   local.margins = local.round_margins = followed_margins(steer_limit, false);
+  local.threads = settings.threads;
   const bool symmetric = mirror_symmetric(problem);
   const Sampler sampler(bounds, symmetric, problem.corridor.has_value(), settings.iga.seed);
   const bool left_room = bounds.upper[4] > 0.0, right_room = !symmetric && bounds.lower[4] < 0.0;
@@ -186,7 +188,7 @@ OptimizerResult run_fast(const PlanningProblem& problem, const ScoreFunction& sc
     const double next = fast_evaluation_count(round) - sampled_before;
     if (static_cast<double>(used) - fast_evaluation_count(fast) + next > fast.escalation_evaluations) break;
   }
-  result.evaluations = used;
+  result.evaluations = used.load();
   if (result.best.empty()) {  // every sample taken, none left to start from: the best sample
     const auto best = std::min_element(samples.begin(), samples.end(), [](const Sample& a, const Sample& b) { return better(a.score, b.score); });
     result.best = best->genes;

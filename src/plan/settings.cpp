@@ -32,6 +32,7 @@ void validate(const OptimizerSettings& settings) {
   require_in_range("optimizer.polish_step_share", f.polish_step_share, 0.0, 1.0);
   require_in_range("optimizer.escalation_evaluations", f.escalation_evaluations, 0, 1e7);
   validate(f.local);
+  require_in_range("optimizer.threads", settings.threads, 0, 256);
   validate(IgaParams{.time_budget_ms = settings.time_budget_ms});
 }
 

@@ -32,6 +32,10 @@ struct MultistartParams {
   int pattern_moves = 10;
   int pattern_move_evaluations = 30;  ///< see pattern_moves, [1, 1000000]; default 30
   double max_time_ms = 0.0;     ///< stop after the round that passes this wall time, ms, >= 0; 0 = none
+  /// A round's local searches side by side on at most this many threads, [0, 256], 0 = as many
+  /// as the machine has; default 1. The result does not depend on it; other than 1, the score is
+  /// called from several threads at once.
+  unsigned threads = 1;
   /// The score's margins COBYLA follows in the polish, at least one; default all.
   MarginSet margins = MarginSet().set();
   /// Those it follows in the rounds, at least one; default all. Fewer make each step cheaper where

@@ -38,6 +38,10 @@ struct OptimizerSettings {
   /// Anytime planning: return the best feasible path found within this wall time, ms, >= 0;
   /// 0 = none (then the same seed gives a bit-identical result).
   double time_budget_ms = 0.0;
+  /// Threads a plan's local searches may run on side by side (the default planner's), [0, 256],
+  /// 0 = as many as the machine has (one pool for the process, shared by plans side by side);
+  /// default 0. The result does not depend on it.
+  unsigned threads = 0;
 };
 
 /// Throws Error naming the first setting out of range (as its scenario key, optimizer.*).

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cstddef>
+#include <mutex>
 #include <utility>
 #include <vector>
 
@@ -18,20 +19,29 @@ class Archive {
  public:
   static constexpr std::size_t capacity = 8;
 
+  /// Safe to call from several threads at once; what it keeps does not depend on the order of the
+  /// calls (candidates are ranked by objective, then genes).
   void offer(const std::vector<double>& genes, const Score& s) {
     if (!s.feasible()) return;
-    if (entries_.size() == capacity && !(s.objective < entries_.back().second)) return;
+    const std::lock_guard<std::mutex> lock(mutex_);
+    if (entries_.size() == capacity && !ranks_before(genes, s.objective, entries_.back())) return;
     for (const auto& e : entries_)
       if (e.first == genes) return;
-    const auto at = std::upper_bound(entries_.begin(), entries_.end(), s.objective,
-                                     [](double v, const auto& e) { return v < e.second; });
+    const auto at = std::find_if(entries_.begin(), entries_.end(),
+                                 [&](const Entry& e) { return ranks_before(genes, s.objective, e); });
     entries_.insert(at, {genes, s.objective});
     if (entries_.size() > capacity) entries_.pop_back();
   }
+  /// Not while offers are being made.
   const std::vector<std::pair<std::vector<double>, double>>& entries() const { return entries_; }
 
  private:
-  std::vector<std::pair<std::vector<double>, double>> entries_;
+  using Entry = std::pair<std::vector<double>, double>;
+  static bool ranks_before(const std::vector<double>& genes, double objective, const Entry& e) {
+    return objective < e.second || (objective == e.second && genes < e.first);
+  }
+  std::mutex mutex_;
+  std::vector<Entry> entries_;
 };
 
 }  // namespace riskpath::detail
