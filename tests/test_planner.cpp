@@ -179,6 +179,17 @@ TEST(PlannerTest, Scenario1InA15MetreCorridorPlansOnEverySeed) {
   }
 }
 
+/// Seeds 1..10 of the default planner each plan within `share` of `best_known`.
+void expect_every_seed_near(const PlanningProblem& problem, double best_known, double share) {
+  for (std::uint64_t seed = 1; seed <= 10; ++seed) {
+    OptimizerSettings s;
+    s.iga.seed = seed;
+    const PlanResult r = plan(problem, s);
+    ASSERT_EQ(r.status, PlanStatus::planned) << "seed " << seed;
+    EXPECT_LE(r.evaluation.metrics.risk / best_known - 1.0, share) << "seed " << seed;
+  }
+}
+
 TEST(PlannerTest, ReachesAnOptimumOnTheEdgeWhereX1MeetsX2) {
   // Regression (issue #12): suite scenario speed-003, a slow vehicle whose best path runs at its
   // heading limit with x1 = x2 (Fit4's order active). COBYLA stalled short of the edge, where the
@@ -192,13 +203,24 @@ TEST(PlannerTest, ReachesAnOptimumOnTheEdgeWhereX1MeetsX2) {
   problem.vehicle.radius_m = 2.714887;
   problem.vehicle.max_heading_rad = 46.728033 * deg;
   const double best_known = 0.006698903399724972;  // bench/suite/best_known.json
-  for (std::uint64_t seed = 1; seed <= 10; ++seed) {
-    OptimizerSettings s;
-    s.iga.seed = seed;
-    const PlanResult r = plan(problem, s);
-    ASSERT_EQ(r.status, PlanStatus::planned) << "seed " << seed;
-    EXPECT_LE(r.evaluation.metrics.risk / best_known - 1.0, 1e-3) << "seed " << seed;
-  }
+  expect_every_seed_near(problem, best_known, 1e-3);
+}
+
+TEST(PlannerTest, BothWaysPastAnOffPathRiskAreSearched) {
+  // Regression (issue #12): corridor-010 of a fresh draw of the suite's generator (seed
+  // 20261223), a risk 3.3 m to the right under a corridor that allows no left at all. The best
+  // samples all passed the risk on one side, the starts with them, and seeds 7 and 10 ended 1.07%
+  // over the best known, past it on the other; now the best of each side starts a search.
+  PlanningProblem problem;
+  problem.risks = {{{57.144746, -3.260248}, 2.561987, 0.0217105}};
+  problem.corridor = Corridor{0.0, 12.387136};
+  problem.vehicle.wheelbase_m = 3.296179;
+  problem.vehicle.max_lateral_accel_mps2 = 0.407664 * 9.80665;
+  problem.vehicle.speed_mps = 10.347522;
+  problem.vehicle.radius_m = 2.621924;
+  problem.vehicle.max_heading_rad = 57.021789 * deg;
+  const double best_known = 173.78106926092494;  // long runs of four optimisers (docs/suite.md's method)
+  expect_every_seed_near(problem, best_known, 1e-3);
 }
 
 TEST(PlannerTest, ASteeringRateLimitHoldsOnDenseWaypoints) {

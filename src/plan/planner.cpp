@@ -94,22 +94,18 @@ class Sampler {
 };
 
 /// The best `count` samples (Deb's rule), at least `spacing` apart in the unit cube from each
-/// other and from `taken`, half of them from each side of the risk (h > 0 and h < 0) where the
-/// corridor has room on both (a path with h = 0 counts to the side that has room); `samples`
-/// comes back sorted.
-std::vector<std::vector<double>> distinct_best(std::vector<Sample>& samples, std::size_t count, bool left_room,
-                                               bool right_room, std::vector<std::array<double, 5>>& taken) {
+/// other and from `taken`; where the corridor leaves room on both sides of the risk (h above and
+/// below `risk_h`, the risk's offset), the best of each side first, so that both ways past it are
+/// searched even where the best samples all pass it on one side. `samples` comes back sorted.
+std::vector<std::vector<double>> distinct_best(std::vector<Sample>& samples, std::size_t count, double risk_h,
+                                               bool both_sides, std::vector<std::array<double, 5>>& taken) {
   constexpr double spacing = 0.15;
   std::stable_sort(samples.begin(), samples.end(), [](const Sample& a, const Sample& b) { return better(a.score, b.score); });
-  const bool both_sides = left_room && right_room;
   std::vector<std::vector<double>> starts;
-  for (const bool left : {true, false}) {
-    if ((left && !left_room) || (!left && !right_room)) continue;
-    const std::size_t quota = both_sides ? (left ? (count + 1) / 2 : count / 2) : count;
-    std::size_t chosen = 0;
-    for (const Sample& s : samples) {
+  const auto take = [&](std::size_t quota, auto on_side) {
+    for (std::size_t chosen = 0; const Sample& s : samples) {
       if (chosen == quota) break;
-      if (both_sides && (s.genes[4] >= 0.0) != left) continue;
+      if (!on_side(s.genes[4])) continue;
       const bool apart = std::all_of(taken.begin(), taken.end(), [&](const std::array<double, 5>& t) {
         double d2 = 0.0;
         for (std::size_t k = 0; k < 5; ++k) d2 += (s.unit[k] - t[k]) * (s.unit[k] - t[k]);
@@ -120,7 +116,12 @@ std::vector<std::vector<double>> distinct_best(std::vector<Sample>& samples, std
       starts.push_back(s.genes);
       ++chosen;
     }
+  };
+  if (both_sides && count >= 2) {
+    take(1, [&](double h) { return h >= risk_h; });
+    take(1, [&](double h) { return h < risk_h; });
   }
+  take(count - starts.size(), [](double) { return true; });
   return starts;
 }
 
@@ -148,7 +149,9 @@ OptimizerResult run_fast(const PlanningProblem& problem, const ScoreFunction& sc
   local.threads = settings.threads;
   const bool symmetric = mirror_symmetric(problem);
   const Sampler sampler(bounds, symmetric, problem.corridor.has_value(), settings.iga.seed);
-  const bool left_room = bounds.upper[4] > 0.0, right_room = !symmetric && bounds.lower[4] < 0.0;
+  // (Mirror-symmetric: the samples' h lies on one side of the risk, h >= 0.)
+  const double risk_h = single_risk(problem).position.y;
+  const bool both_sides = !symmetric && bounds.upper[4] > risk_h && bounds.lower[4] < risk_h;
 
   OptimizerResult result;
   std::vector<Sample> samples;
@@ -162,7 +165,7 @@ OptimizerResult run_fast(const PlanningProblem& problem, const ScoreFunction& sc
       samples.push_back(std::move(s));
     }
     const std::vector<std::vector<double>> starts =
-        distinct_best(samples, static_cast<std::size_t>(round.starts), left_room, right_room, taken);
+        distinct_best(samples, static_cast<std::size_t>(round.starts), risk_h, both_sides, taken);
     if (!starts.empty()) {
       local.first_evaluations = round.local.first_evaluations;
       local.max_time_ms = remaining_ms(settings, start);

@@ -12,13 +12,15 @@ enum class Algorithm {
 };
 
 /// The default planner (this project's, not the paper's): Halton samples of the gene box, then
-/// successive-halving COBYLA from the best distinct samples on each side of the risk and a polish
-/// of the best (run_multistart); where none of that is feasible, more samples and more starts
-/// within `escalation_evaluations` before the planner says "no feasible path".
+/// successive-halving COBYLA from the best distinct samples (the best on each side of the risk
+/// among them) and a polish of the best (run_multistart); where none of that is feasible, more
+/// samples and more starts within `escalation_evaluations` before the planner says "no feasible
+/// path".
 struct FastParams {
   int samples = 128;               ///< quasi-random candidates scored first, [8, 100000]; default 128
-  /// Local searches begun from the best distinct samples: half on each side of the risk, all on
-  /// one where the problem is its own mirror image, [1, 64]; default 8.
+  /// Local searches begun from the best distinct samples, the best on each side of the risk (h
+  /// above and below its offset) among them where the corridor leaves room on both, [1, 64];
+  /// default 8.
   int starts = 8;
   double local_step_share = 0.05;  ///< COBYLA's first step, share of x5 - x0, (0, 1]; default 0.05
   double polish_step_share = 0.01; ///< the polish's first step, share of x5 - x0, (0, 1]; default 0.01
