@@ -223,6 +223,25 @@ TEST(PlannerTest, BothWaysPastAnOffPathRiskAreSearched) {
   expect_every_seed_near(problem, best_known, 1e-3);
 }
 
+TEST(PlannerTest, AScoreThatPassesWhatTheExactReportRejectsStillEndsWithAPath) {
+  // Regression (issue #12): envelope-113 of a fresh draw of the suite's generator (seed 777), a
+  // slow vehicle whose best path turns at its curvature limit and grazes a keep-out circle of
+  // 3.9 m. The sampled score passed paths the exact report put 0.2-0.8 mm inside the circle; the
+  // back-off polished against a radius grown by that first excess only, and each polish pressed
+  // 2.5 mm into the score's error again, or ended with nothing feasible: "no feasible path" on 9
+  // of 10 seeds, where a path with 6% to spare on every limit exists.
+  PlanningProblem problem;
+  problem.risks = {{{9.487828, -0.375993}, 0.293717, 0.0052619}};
+  problem.corridor = Corridor{12.221992, 11.598704};
+  problem.vehicle.wheelbase_m = 1.11243;
+  problem.vehicle.max_lateral_accel_mps2 = 0.534954 * 9.80665;
+  problem.vehicle.speed_mps = 1.13557;
+  problem.vehicle.radius_m = 3.896537;
+  problem.vehicle.max_heading_rad = 40.5648 * deg;
+  const double best_known = 5.91788973895364;  // long runs of four optimisers (docs/suite.md's method)
+  expect_every_seed_near(problem, best_known, 1e-3);
+}
+
 TEST(PlannerTest, ASteeringRateLimitHoldsOnDenseWaypoints) {
   // Regression (issue #15): the optimal path of scenario 1 asks for ~1e5 deg/s of steering at its
   // start. With 90 deg/s, the rate from the waypoints' curvature, by differences of

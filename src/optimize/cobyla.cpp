@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <array>
+#include <limits>
 #include <memory>
 #include <tuple>
 
@@ -107,6 +108,29 @@ class ScoreProblem : public CobylaProblem {
   std::array<std::size_t, std::tuple_size_v<Margins>> followed_{};  // the margins COBYLA follows, in order
 };
 
+/// The largest of the followed margins as COBYLA's objective, no constraints (cobyla_to_feasible);
+/// the best candidate by the score kept in `result`.
+class SlackProblem : public CobylaProblem {
+ public:
+  SlackProblem(const ScoreFunction& score, OptimizerResult& result, const MarginSet& margins)
+      : CobylaProblem(0), score_(score), result_(result), margins_(margins) {}
+
+  double evaluate(const std::vector<double>& x, double*) override {
+    const Score s = score_(x);
+    ++result_.evaluations;
+    if (result_.best.empty() || better(s, result_.best_score)) result_.best = x, result_.best_score = s;
+    double largest = -std::numeric_limits<double>::infinity();
+    for (std::size_t i = 0; i < margins_.size(); ++i)
+      if (margins_[i]) largest = std::max(largest, s.margins[i]);
+    return std::isfinite(largest) ? largest : 1e6;
+  }
+
+ private:
+  const ScoreFunction& score_;
+  OptimizerResult& result_;
+  MarginSet margins_;
+};
+
 }  // namespace
 
 bool run_cobyla(CobylaProblem& problem, const Bounds& bounds, const std::vector<double>& start,
@@ -127,7 +151,7 @@ bool run_cobyla(CobylaProblem& problem, const Bounds& bounds, const std::vector<
   const std::unique_ptr<nlopt_opt_s, decltype(&nlopt_destroy)> opt(nlopt_create(NLOPT_LN_COBYLA, n), nlopt_destroy);
   nlopt_set_min_objective(opt.get(), objective, &session);
   const std::vector<double> tolerance(m, 0.0);
-  nlopt_add_inequality_mconstraint(opt.get(), m, constraints, &session, tolerance.data());
+  if (m > 0) nlopt_add_inequality_mconstraint(opt.get(), m, constraints, &session, tolerance.data());
   nlopt_set_maxeval(opt.get(), settings.max_evaluations);
   nlopt_set_xtol_rel(opt.get(), settings.xtol_rel);
   nlopt_set_initial_step(opt.get(), step.data());
@@ -140,12 +164,28 @@ bool run_cobyla(CobylaProblem& problem, const Bounds& bounds, const std::vector<
   return finished && (status == NLOPT_XTOL_REACHED || status == NLOPT_FTOL_REACHED || status == NLOPT_SUCCESS);
 }
 
-OptimizerResult cobyla_on_score(const ScoreFunction& score, const Bounds& bounds, const std::vector<double>& start,
-                                const CobylaSettings& settings) {
+namespace {
+
+/// COBYLA on `score` as the problem P sees it, the best candidate by the score returned.
+template <class P>
+OptimizerResult run_on(const ScoreFunction& score, const Bounds& bounds, const std::vector<double>& start,
+                       const CobylaSettings& settings) {
   OptimizerResult result;
-  ScoreProblem problem(score, result, settings.margins);
+  P problem(score, result, settings.margins);
   result.converged = run_cobyla(problem, bounds, start, settings);
   return result;
+}
+
+}  // namespace
+
+OptimizerResult cobyla_on_score(const ScoreFunction& score, const Bounds& bounds, const std::vector<double>& start,
+                                const CobylaSettings& settings) {
+  return run_on<ScoreProblem>(score, bounds, start, settings);
+}
+
+OptimizerResult cobyla_to_feasible(const ScoreFunction& score, const Bounds& bounds, const std::vector<double>& start,
+                                   const CobylaSettings& settings) {
+  return run_on<SlackProblem>(score, bounds, start, settings);
 }
 
 }  // namespace detail

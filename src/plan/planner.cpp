@@ -9,6 +9,7 @@
 #include "detail/random.hpp"
 #include "plan/detail/archive.hpp"
 #include "plan/detail/tighten.hpp"
+#include "optimize/detail/cobyla.hpp"
 #include "optimize/detail/iga.hpp"
 #include "optimize/detail/multistart.hpp"
 #include "riskpath/error.hpp"
@@ -125,6 +126,30 @@ std::vector<std::vector<double>> distinct_best(std::vector<Sample>& samples, std
   return starts;
 }
 
+/// Evaluations of the search towards feasibility after a round that found nothing feasible.
+constexpr int restore_evaluations = 200;
+
+/// Where a round found nothing feasible: COBYLA towards feasibility (the largest of the limits'
+/// margins minimised) from the round's best candidate, and from a feasible point so found, the
+/// round's search and polish. The round's COBYLA runs weigh the objective against the violation
+/// and can stall just short of a feasible region that this search crosses. `result` changes
+/// only where a feasible candidate turns up.
+void restore_feasibility(const ScoreFunction& score, const Bounds& bounds, const MultistartParams& local,
+                         bool steer_limit, OptimizerResult& result) {
+  detail::CobylaSettings towards;
+  towards.max_evaluations = restore_evaluations;
+  towards.initial_step = local.first_step;
+  towards.margins = followed_margins(steer_limit, true);
+  const OptimizerResult restored = detail::cobyla_to_feasible(score, bounds, result.best, towards);
+  result.evaluations += restored.evaluations;
+  if (!restored.best_score.feasible()) return;
+  const OptimizerResult run = detail::multistart(score, bounds, {restored.best}, local);
+  result.evaluations += run.evaluations;
+  result.best = run.best;
+  result.best_score = run.best_score;
+  result.converged = run.converged;
+}
+
 bool mirror_symmetric(const PlanningProblem& problem) {
   return single_risk(problem).position.y == 0.0 && (!problem.corridor || problem.corridor->left_m == problem.corridor->right_m) &&
          problem.start_state.on_global_path();
@@ -178,6 +203,8 @@ OptimizerResult run_fast(const PlanningProblem& problem, const ScoreFunction& sc
         result.best_score = run.best_score;
       }
     }
+    if (!result.best_score.feasible() && result.converged && !result.best.empty() && fast.escalation_evaluations > 0)
+      restore_feasibility(counted, bounds, local, steer_limit, result);
     if (result.best_score.feasible() || !result.converged) break;
     // Escalation: 4x the samples and 2x the starts a round, each start with twice the normal
     // evaluations (a thin feasible sliver takes more steps to reach), within what is left of the
@@ -217,8 +244,10 @@ PlanningProblem tightened(const PlanningProblem& problem, const PlanningProblem&
 /// Where the exact report rejects what the fast score passed (a limit broken between the scorer's
 /// samples), polishes again against limits tightened by the excess, up to four times, until the
 /// exact report accepts. Each round tightens by the first excess again, so the margin grows
-/// geometrically (tightening by each round's own, smaller, excess left one suite scenario without
-/// a path). Returns whether it did; `result` changes only then (and its evaluation count).
+/// geometrically, and by the last round's excess too, where the polish pressed further into the
+/// scorer's error than the first excess. A polish that ends with nothing feasible under the
+/// tightened limits searches towards feasibility (restore_feasibility). Returns whether it did;
+/// `result` changes only then (and its evaluation count).
 bool back_off(const PlanningProblem& problem, const Fitness& fitness, const OptimizerSettings& settings,
               PlanResult& result) {
   PlanningProblem tight = problem;
@@ -228,12 +257,15 @@ bool back_off(const PlanningProblem& problem, const Fitness& fitness, const Opti
   polish.first_evaluations = std::max(6, polish.polish_evaluations);
   polish.margins = polish.round_margins = followed_margins(problem.vehicle.max_steer_rate_rad_s.has_value(), false);
   polish.first_step = polish.polish_step = settings.fast.polish_step_share * span;
+  Evaluation last = result.evaluation;  // the exact report of the last round's answer
   for (int round = 0; round < 4; ++round) {
     try {
       tight = tightened(tight, problem, result.evaluation);
+      if (round > 0) tight = tightened(tight, problem, last);
       const Fitness strict(tight);
       const ScoreFunction score = [&](const std::vector<double>& genes) { return strict.score(genes); };
-      const OptimizerResult run = detail::multistart(score, fitness.bounds(), {from}, polish);
+      OptimizerResult run = detail::multistart(score, fitness.bounds(), {from}, polish);
+      if (!run.best_score.feasible()) restore_feasibility(score, fitness.bounds(), polish, tight.vehicle.max_steer_rate_rad_s.has_value(), run);
       result.optimizer.evaluations += run.evaluations;
       if (!run.best_score.feasible()) return false;
       from = run.best;
@@ -246,6 +278,7 @@ bool back_off(const PlanningProblem& problem, const Fitness& fitness, const Opti
       result.evaluation = e;
       return true;
     }
+    last = e;
   }
   return false;
 }

@@ -59,4 +59,11 @@ bool run_cobyla(CobylaProblem& problem, const Bounds& bounds, const std::vector<
 OptimizerResult cobyla_on_score(const ScoreFunction& score, const Bounds& bounds, const std::vector<double>& start,
                                 const CobylaSettings& settings);
 
+/// COBYLA towards feasibility: it minimises the largest of the score's margins in
+/// `settings.margins`, unconstrained (a search that weighs the objective against the violation can
+/// stall just short of a feasible region that this one crosses). Returns the best candidate
+/// visited by the score itself (Deb's rule), the start if none is better.
+OptimizerResult cobyla_to_feasible(const ScoreFunction& score, const Bounds& bounds, const std::vector<double>& start,
+                                   const CobylaSettings& settings);
+
 }  // namespace riskpath::detail
