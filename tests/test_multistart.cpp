@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include <tbb/task_arena.h>
+
 #include "riskpath/error.hpp"
 #include "optimize/detail/multistart.hpp"
 #include "riskpath/optimize/multistart.hpp"
@@ -138,21 +140,28 @@ TEST(MultistartTest, SameStartsSameResult) {
 }
 
 TEST(MultistartTest, ThreadCountDoesNotChangeTheResult) {
-  // One thread, the machine's pool, and more threads than cores (an arena of its own): the same
-  // runs, bit for bit.
+  // One thread; the machine's pool (0, and 3, more than this machine's cores); and 2 threads in a
+  // pool of 4, which takes an arena of its own: the same runs, bit for bit.
   MultistartParams p;
   p.first_step = 0.5;
   p.threads = 1;
   const OptimizerResult one = run_multistart(sphere_problem, box, starts, p);
-  for (unsigned threads : {0u, 2u, 3u}) {
-    p.threads = threads;
-    const OptimizerResult many = run_multistart(sphere_problem, box, starts, p);
-    EXPECT_EQ(many.best, one.best) << threads << " threads";
-    EXPECT_EQ(many.evaluations, one.evaluations) << threads << " threads";
-    ASSERT_EQ(many.history.size(), one.history.size());
+  const auto expect_same = [&](const OptimizerResult& many, const std::string& how) {
+    EXPECT_EQ(many.best, one.best) << how;
+    EXPECT_EQ(many.evaluations, one.evaluations) << how;
+    ASSERT_EQ(many.history.size(), one.history.size()) << how;
     for (std::size_t i = 0; i < one.history.size(); ++i)
-      EXPECT_EQ(many.history[i].best_objective, one.history[i].best_objective);
+      EXPECT_EQ(many.history[i].best_objective, one.history[i].best_objective) << how;
+  };
+  for (unsigned threads : {0u, 3u}) {
+    p.threads = threads;
+    expect_same(run_multistart(sphere_problem, box, starts, p), std::to_string(threads) + " threads");
   }
+  p.threads = 2;
+  tbb::task_arena four(4);
+  OptimizerResult in_four;
+  four.execute([&] { in_four = run_multistart(sphere_problem, box, starts, p); });
+  expect_same(in_four, "2 threads in a pool of 4");
 }
 
 TEST(MultistartTest, BadParametersNameTheField) {

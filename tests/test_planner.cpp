@@ -134,9 +134,9 @@ PlanningProblem readme_vehicle(double speed_mps) {
 }
 
 TEST(PlannerTest, ThreadCountDoesNotChangeThePlan) {
-  // The local searches side by side (the default, all cores), on one thread, and on more threads
-  // than cores: the same plan bit for bit, also where the escalation runs to its end (the README
-  // vehicle at 6 m/s has no feasible path).
+  // The local searches side by side (the default, all cores), on one thread, and with 3 asked (the
+  // machine's pool here): the same plan bit for bit, also where the escalation runs to its end
+  // (the README vehicle at 6 m/s has no feasible path).
   for (const PlanningProblem& problem : {paper_problem({10, 0}), paper_problem({8, -6}), readme_vehicle(6.0)}) {
     OptimizerSettings s;
     s.threads = 1;

@@ -21,8 +21,10 @@ inline void rethrow(const std::exception_ptr& failure) {
 }
 
 /// Runs job(i) for every i: on the calling thread alone where `threads` is 1, on as many as the
-/// machine has where it is 0; after a failure no new job starts, and the exception of the
-/// lowest-numbered failed job is rethrown.
+/// machine has where it is 0; after a failure no new job starts, and of the jobs that failed the
+/// lowest-numbered one's exception is rethrown (with several threads, which jobs had started by
+/// then depends on the scheduling). While it waits, the calling thread takes only this call's
+/// jobs (TBB's isolation): a plan in a batch never runs another plan inside its own time.
 template <class Job>
 void parallel_for(std::size_t count, unsigned threads, const Job& job) {
   std::atomic<bool> stop{false};
@@ -47,11 +49,13 @@ void parallel_for(std::size_t count, unsigned threads, const Job& job) {
     return rethrow(failure);
   }
   const auto all = [&] {
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, count, 1),
-                      [&](const tbb::blocked_range<std::size_t>& r) {
-                        for (std::size_t i = r.begin(); i != r.end(); ++i) run(i);
-                      },
-                      tbb::simple_partitioner());
+    tbb::this_task_arena::isolate([&] {
+      tbb::parallel_for(tbb::blocked_range<std::size_t>(0, count, 1),
+                        [&](const tbb::blocked_range<std::size_t>& r) {
+                          for (std::size_t i = r.begin(); i != r.end(); ++i) run(i);
+                        },
+                        tbb::simple_partitioner());
+    });
   };
   // The current arena where it has no more threads than asked (an arena of one's own costs some
   // tens of microseconds, a share of a millisecond's plan).

@@ -140,6 +140,7 @@ void restore_feasibility(const ScoreFunction& score, const Bounds& bounds, const
   towards.max_evaluations = restore_evaluations;
   towards.initial_step = local.first_step;
   towards.margins = followed_margins(steer_limit, true);
+  towards.max_time_ms = local.max_time_ms;
   const OptimizerResult restored = detail::cobyla_to_feasible(score, bounds, result.best, towards);
   result.evaluations += restored.evaluations;
   if (!restored.best_score.feasible()) return;
@@ -181,6 +182,7 @@ OptimizerResult run_fast(const PlanningProblem& problem, const ScoreFunction& sc
   OptimizerResult result;
   std::vector<Sample> samples;
   std::vector<std::array<double, 5>> taken;
+  std::vector<double> restored_from;  // where the last search towards feasibility began
   std::uint64_t sampled = 0;
   FastParams round = fast;  // this round's samples (in all), starts and first-round evaluations
   while (true) {
@@ -203,8 +205,13 @@ OptimizerResult run_fast(const PlanningProblem& problem, const ScoreFunction& sc
         result.best_score = run.best_score;
       }
     }
-    if (!result.best_score.feasible() && result.converged && !result.best.empty() && fast.escalation_evaluations > 0)
+    if (!result.best_score.feasible() && result.converged && !result.best.empty() && fast.escalation_evaluations > 0 &&
+        result.best != restored_from) {  // (from the same point it would fail the same way)
+      restored_from = result.best;
+      local.max_time_ms = remaining_ms(settings, start);
       restore_feasibility(counted, bounds, local, steer_limit, result);
+      if (settings.time_budget_ms > 0.0 && elapsed_ms(start) >= settings.time_budget_ms) result.converged = false;
+    }
     if (result.best_score.feasible() || !result.converged) break;
     // Escalation: 4x the samples and 2x the starts a round, each start with twice the normal
     // evaluations (a thin feasible sliver takes more steps to reach), within what is left of the
@@ -265,7 +272,8 @@ bool back_off(const PlanningProblem& problem, const Fitness& fitness, const Opti
       const Fitness strict(tight);
       const ScoreFunction score = [&](const std::vector<double>& genes) { return strict.score(genes); };
       OptimizerResult run = detail::multistart(score, fitness.bounds(), {from}, polish);
-      if (!run.best_score.feasible()) restore_feasibility(score, fitness.bounds(), polish, tight.vehicle.max_steer_rate_rad_s.has_value(), run);
+      if (!run.best_score.feasible() && settings.fast.escalation_evaluations > 0)  // (none within a fixed budget)
+        restore_feasibility(score, fitness.bounds(), polish, tight.vehicle.max_steer_rate_rad_s.has_value(), run);
       result.optimizer.evaluations += run.evaluations;
       if (!run.best_score.feasible()) return false;
       from = run.best;
