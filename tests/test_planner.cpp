@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <optional>
 
 #include "riskpath/plan/budget.hpp"
 #include "riskpath/plan/planner.hpp"
@@ -179,6 +180,24 @@ TEST(PlannerTest, Scenario1InA15MetreCorridorPlansOnEverySeed) {
   }
 }
 
+/// A suite scenario's vehicle, in its file's units (the lateral_accel model, g = 9.80665 m/s^2).
+struct SuiteVehicle {
+  double wheelbase_m, max_lateral_accel_g, speed_mps, radius_m, max_heading_deg;
+};
+
+/// A suite scenario's problem: one risk (edge distance), an optional corridor, the vehicle.
+PlanningProblem suite_problem(const RiskPoint& risk, std::optional<Corridor> corridor, const SuiteVehicle& v) {
+  PlanningProblem problem;
+  problem.risks = {risk};
+  problem.corridor = corridor;
+  problem.vehicle.wheelbase_m = v.wheelbase_m;
+  problem.vehicle.max_lateral_accel_mps2 = v.max_lateral_accel_g * 9.80665;
+  problem.vehicle.speed_mps = v.speed_mps;
+  problem.vehicle.radius_m = v.radius_m;
+  problem.vehicle.max_heading_rad = v.max_heading_deg * deg;
+  return problem;
+}
+
 /// Seeds 1..10 of the default planner each plan within `share` of `best_known`.
 void expect_every_seed_near(const PlanningProblem& problem, double best_known, double share) {
   for (std::uint64_t seed = 1; seed <= 10; ++seed) {
@@ -195,13 +214,8 @@ TEST(PlannerTest, ReachesAnOptimumOnTheEdgeWhereX1MeetsX2) {
   // heading limit with x1 = x2 (Fit4's order active). COBYLA stalled short of the edge, where the
   // score fell off a cliff as x2 crossed x1: 0.65% over the best known at the median of seeds
   // 1..10, 2.2% at worst.
-  PlanningProblem problem;
-  problem.risks = {{{61.838962, -3.455362}, 2.910523, 0.237215}};
-  problem.vehicle.wheelbase_m = 1.120664;
-  problem.vehicle.max_lateral_accel_mps2 = 0.601325 * 9.80665;
-  problem.vehicle.speed_mps = 1.85749;
-  problem.vehicle.radius_m = 2.714887;
-  problem.vehicle.max_heading_rad = 46.728033 * deg;
+  const PlanningProblem problem = suite_problem({{61.838962, -3.455362}, 2.910523, 0.237215}, std::nullopt,
+                                                {1.120664, 0.601325, 1.85749, 2.714887, 46.728033});
   const double best_known = 0.006698903399724972;  // bench/suite/best_known.json
   expect_every_seed_near(problem, best_known, 1e-3);
 }
@@ -211,14 +225,8 @@ TEST(PlannerTest, BothWaysPastAnOffPathRiskAreSearched) {
   // 20261223), a risk 3.3 m to the right under a corridor that allows no left at all. The best
   // samples all passed the risk on one side, the starts with them, and seeds 7 and 10 ended 1.07%
   // over the best known, past it on the other; now the best of each side starts a search.
-  PlanningProblem problem;
-  problem.risks = {{{57.144746, -3.260248}, 2.561987, 0.0217105}};
-  problem.corridor = Corridor{0.0, 12.387136};
-  problem.vehicle.wheelbase_m = 3.296179;
-  problem.vehicle.max_lateral_accel_mps2 = 0.407664 * 9.80665;
-  problem.vehicle.speed_mps = 10.347522;
-  problem.vehicle.radius_m = 2.621924;
-  problem.vehicle.max_heading_rad = 57.021789 * deg;
+  const PlanningProblem problem = suite_problem({{57.144746, -3.260248}, 2.561987, 0.0217105}, Corridor{0.0, 12.387136},
+                                                {3.296179, 0.407664, 10.347522, 2.621924, 57.021789});
   const double best_known = 173.78106926092494;  // long runs of four optimisers (docs/suite.md's method)
   expect_every_seed_near(problem, best_known, 1e-3);
 }
@@ -230,14 +238,8 @@ TEST(PlannerTest, AScoreThatPassesWhatTheExactReportRejectsStillEndsWithAPath) {
   // back-off polished against a radius grown by that first excess only, and each polish pressed
   // 2.5 mm into the score's error again, or ended with nothing feasible: "no feasible path" on 9
   // of 10 seeds, where a path with 6% to spare on every limit exists.
-  PlanningProblem problem;
-  problem.risks = {{{9.487828, -0.375993}, 0.293717, 0.0052619}};
-  problem.corridor = Corridor{12.221992, 11.598704};
-  problem.vehicle.wheelbase_m = 1.11243;
-  problem.vehicle.max_lateral_accel_mps2 = 0.534954 * 9.80665;
-  problem.vehicle.speed_mps = 1.13557;
-  problem.vehicle.radius_m = 3.896537;
-  problem.vehicle.max_heading_rad = 40.5648 * deg;
+  const PlanningProblem problem = suite_problem({{9.487828, -0.375993}, 0.293717, 0.0052619},
+                                                Corridor{12.221992, 11.598704}, {1.11243, 0.534954, 1.13557, 3.896537, 40.5648});
   const double best_known = 5.91788973895364;  // long runs of four optimisers (docs/suite.md's method)
   expect_every_seed_near(problem, best_known, 1e-3);
 }
