@@ -28,6 +28,19 @@ TEST(CpuLimitTest, AbandonsACallThatSpins) {
   EXPECT_LT(ms, 5000.0);
 }
 
+TEST(CpuLimitTest, AbandonsAgainOnTheSameThreadAfterACallWasAbandoned) {
+  // The thread's timer is kept between runs, and the jump out of its signal handler must leave
+  // the signal unblocked: else a second call that spins is never abandoned.
+  for (int run = 0; run < 3; ++run) {
+    unsigned long count = 0;
+    const auto begin = std::chrono::steady_clock::now();
+    EXPECT_FALSE(detail::run_with_cpu_limit(20.0, spin_for_ever, &count)) << "run " << run;
+    const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - begin).count();
+    EXPECT_GE(ms, 19.0) << "run " << run;
+    EXPECT_LT(ms, 5000.0) << "run " << run;
+  }
+}
+
 void add_one(void* count) { ++*static_cast<unsigned long*>(count); }
 
 /// 60 x (1 ms of work outside a callback, then a callback of 1 ms): 120 ms in all, six times the
@@ -72,6 +85,13 @@ TEST(CpuLimitTest, LetsACallThatReturnsFinish) {
   unsigned long count = 0;
   EXPECT_TRUE(detail::run_with_cpu_limit(20.0, add_one, &count));
   EXPECT_EQ(count, 1u);
+}
+
+TEST(CpuLimitTest, AShortCallAfterAnAbandonedOneFinishes) {
+  // No tick left over from the abandoned call cuts the next one short.
+  unsigned long count = 0;
+  EXPECT_FALSE(detail::run_with_cpu_limit(5.0, spin_for_ever, &count));
+  for (int run = 0; run < 1000; ++run) EXPECT_TRUE(detail::run_with_cpu_limit(5.0, add_one, &count)) << "run " << run;
 }
 
 }  // namespace

@@ -1,5 +1,6 @@
 #include "optimize/detail/cpu_limit.hpp"
 
+#include <algorithm>
 #include <csetjmp>
 #include <csignal>
 #include <ctime>
@@ -39,43 +40,68 @@ void install_handler() {
   std::call_once(once, [] {
     struct sigaction action = {};
     action.sa_handler = on_limit;
+    // Not blocked while handled: the jump out of the handler then leaves the thread's mask as it
+    // was, and sigsetjmp need not save it (a system call per run).
+    action.sa_flags = SA_NODEFER;
     sigemptyset(&action.sa_mask);
     sigaction(limit_signal(), &action, nullptr);
   });
 }
 
+/// The calling thread's CPU-time timer, made at its first run and kept until the thread ends
+/// (armed only during a run): two system calls a run instead of five.
+class ThreadTimer {
+ public:
+  ThreadTimer() {
+    struct sigevent event = {};
+    event.sigev_notify = SIGEV_THREAD_ID;
+    event.sigev_signo = limit_signal();
+    event._sigev_un._tid = static_cast<pid_t>(syscall(SYS_gettid));
+    made_ = timer_create(CLOCK_THREAD_CPUTIME_ID, &event, &timer_) == 0;
+  }
+  ~ThreadTimer() {
+    if (made_) timer_delete(timer_);
+  }
+  ThreadTimer(const ThreadTimer&) = delete;
+  ThreadTimer& operator=(const ThreadTimer&) = delete;
+
+  /// Ticks every `ns` of the thread's CPU time (0: none); false where the timer cannot be set.
+  bool set(long long ns) {
+    struct itimerspec when = {};
+    when.it_value.tv_sec = static_cast<time_t>(ns / 1000000000LL);
+    when.it_value.tv_nsec = static_cast<long>(ns % 1000000000LL);
+    when.it_interval = when.it_value;
+    return made_ && timer_settime(timer_, 0, &when, nullptr) == 0;
+  }
+
+ private:
+  timer_t timer_{};
+  bool made_ = false;
+};
+
 }  // namespace
 
 bool run_with_cpu_limit(double cpu_ms, void (*body)(void*), void* data) {
   install_handler();
-  struct sigevent event = {};
-  event.sigev_notify = SIGEV_THREAD_ID;
-  event.sigev_signo = limit_signal();
-  event._sigev_un._tid = static_cast<pid_t>(syscall(SYS_gettid));
-  timer_t timer;
-  if (timer_create(CLOCK_THREAD_CPUTIME_ID, &event, &timer) != 0) {
-    body(data);  // no timer to be had: run unbounded
-    return true;
-  }
+  thread_local ThreadTimer timer;
   Guard& g = guard;
   sigjmp_buf jump;
   g.in_callback = 0;
   g.callbacks = 0;  // one run's count: bounded by its evaluations, never overflows
   g.seen = 0;
   volatile bool finished = false;  // volatile: read after a siglongjmp
-  if (sigsetjmp(jump, 1) == 0) {
+  if (sigsetjmp(jump, 0) == 0) {
     g.jump = &jump;
-    const auto ns = static_cast<long long>(cpu_ms * 1e6);
-    struct itimerspec when = {};
-    when.it_value.tv_sec = static_cast<time_t>(ns / 1000000000LL);
-    when.it_value.tv_nsec = static_cast<long>(ns % 1000000000LL);
-    when.it_interval = when.it_value;  // a tick every cpu_ms of the thread's CPU time
-    timer_settime(timer, 0, &when, nullptr);
+    if (!timer.set(std::max(1LL, static_cast<long long>(cpu_ms * 1e6)))) {
+      g.jump = nullptr;  // no timer to be had: run unbounded
+      body(data);
+      return true;
+    }
     body(data);
     finished = true;
   }
   g.jump = nullptr;
-  timer_delete(timer);
+  timer.set(0);
   return finished;
 }
 
