@@ -501,6 +501,49 @@ TEST(FitnessTest, SteeringRateIsReportedAndScoredAgainstItsLimit) {
   }
 }
 
+TEST(FitnessTest, SteeringRateMarginsPerWindowOfU) {
+  // The steering rate's per-window margins against dense samples of the exact rate: the largest
+  // window holds the limit's own margin; no window claims more than the curve reaches in it (its
+  // edges included); every peak above 0.85 of the limit is held by its window. At the optimum of
+  // a fresh draw's steer-rate-007 (issue #15), three peaks per quintic sit at the limit, in
+  // windows 0, 4 and 9. Without a limit every window is -1.
+  PlanningProblem p;
+  p.risks = {{{7.223243, 1.470122}, 0.191867, 0.3847904}};
+  p.vehicle.wheelbase_m = 3.707872, p.vehicle.max_lateral_accel_mps2 = 0.32524 * 9.80665, p.vehicle.speed_mps = 2.578919;
+  p.vehicle.radius_m = 1.418679, p.vehicle.max_heading_rad = 32.321392 / deg, p.vehicle.curvature_model = CurvatureModel::paper;
+  const std::vector<double> optimum = {1.8802, 2.7476, 4.4768, 5.3412, -1.1341};
+  EXPECT_EQ(Fitness(p).score(optimum).margins[first_steer_window + 4], -1.0);
+  const double limit = 55.90224 / deg, wheelbase = p.vehicle.wheelbase_m, speed = p.vehicle.speed_mps;
+  p.vehicle.max_steer_rate_rad_s = limit;
+  const Fitness f(p);
+  const Score at_optimum = f.score(optimum);
+  for (const std::size_t w : {0, 4, 9}) EXPECT_NEAR(at_optimum.margins[first_steer_window + w], 0.0, 2e-3) << "window " << w;
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> jitter(-0.03, 0.03);
+  int held_peaks = 0;
+  for (int i = 0; i < 60; ++i) {
+    std::vector<double> genes = optimum;
+    for (double& g : genes) g += jitter(rng);
+    const Score s = f.score(genes);
+    if (s.violation >= 1.0) continue;
+    const BezierCurve q = AvoidancePath(f.anchor(), Fitness::to_params(genes)).first();
+    const auto* windows = s.margins.data() + first_steer_window;
+    EXPECT_GE(*std::max_element(windows, windows + margin_windows), s.margins[steer_rate_margin]) << i;
+    for (std::size_t w = 0; w < margin_windows; ++w) {
+      double dense = 0.0;
+      for (int k = 0; k <= 10000; ++k)
+        dense = std::max(dense, speed * std::abs(q.steer_change(0.1 * w + 1e-5 * k, wheelbase)) / limit);
+      const double held = windows[w] + 1.0;
+      EXPECT_LE(held, dense * (1.0 + 1e-5)) << i << " window " << w;
+      if (dense > 0.85) {
+        EXPECT_GE(held, dense * (1.0 - 1e-6)) << i << " window " << w;
+        ++held_peaks;
+      }
+    }
+  }
+  EXPECT_GT(held_peaks, 100);
+}
+
 TEST(FitnessTest, DefaultBoundsFollowTheHeadingLimit) {
   const Fitness f(paper_problem({10, 0}));
   const Bounds& b = f.bounds();

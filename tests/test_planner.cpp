@@ -244,6 +244,20 @@ TEST(PlannerTest, AScoreThatPassesWhatTheExactReportRejectsStillEndsWithAPath) {
   expect_every_seed_near(problem, best_known, 1e-3);
 }
 
+TEST(PlannerTest, ReachesAnOptimumWithSeveralSteeringRatePeaksAtTheLimit) {
+  // Regression (issues #12, #15): steer-rate-007 of a fresh draw of the suite's generator (seed
+  // 4242), a slow vehicle with a 56 deg/s steering-rate limit, whose best path holds three peaks
+  // of the rate at the limit on each quintic. COBYLA followed only the largest, whose kink where
+  // the largest changes stalled it: 0.3-2.5% over the best known on seeds 1..10; one margin per
+  // window of u, as for the curvature and the heading, lets it follow each peak.
+  PlanningProblem problem = suite_problem({{7.223243, 1.470122}, 0.191867, 0.3847904}, std::nullopt,
+                                          {3.707872, 0.32524, 2.578919, 1.418679, 32.321392});
+  problem.vehicle.curvature_model = CurvatureModel::paper;
+  problem.vehicle.max_steer_rate_rad_s = 55.90224 * deg;
+  const double best_known = 1.0198460466327677;  // the suite's method (docs/suite.md), seeds 1..8
+  expect_every_seed_near(problem, best_known, 1e-3);
+}
+
 TEST(PlannerTest, ASteeringRateLimitHoldsOnDenseWaypoints) {
   // Regression (issue #15): the optimal path of scenario 1 asks for ~1e5 deg/s of steering at its
   // start. With 90 deg/s, the rate from the waypoints' curvature, by differences of

@@ -18,6 +18,7 @@ constexpr double rad_to_deg = 180.0 / std::numbers::pi;
 // The score's margin layout (ChainFitness::score).
 constexpr std::size_t margin_groups = 8;
 constexpr std::size_t first_curvature = 0, first_heading = 8, first_clearance = 16, order_slot = 24, steer_slot = 25;
+static_assert(steer_slot + 1 == chain_margins);
 constexpr int grid_intervals = 64;  // uniform samples of each segment for its limits
 constexpr int risk_nodes = 24;      // Gauss-Legendre nodes of each segment for the risk
 // Risks closer than this along the global path share a knot, as a share of the vehicle's least

@@ -854,52 +854,74 @@ double steer_change_at(const Quintic& q, double u, double wheelbase) {
   return w > 0.0 ? wheelbase * std::abs(m) / w : 0.0;
 }
 
-/// The largest of `best` and of |d delta / ds| at each local maximum of `values` (at `u`, ascending)
-/// above `floor`, refined by Brent's method between its neighbours.
-double refine_steer_peaks(const Quintic& q, double wheelbase, std::span<const double> u, const double* values,
-                          double floor, double best) {
+/// The largest |d delta / ds| over a quintic, and in each window of u (unit scale).
+struct SteerPeaks {
+  double most = 0.0;
+  std::array<double, margin_windows> window{};
+
+  void take(double u, double value) {
+    most = std::max(most, value);
+    double& in = window[window_of(u)];
+    in = std::max(in, value);
+  }
+};
+
+/// Each sample of |d delta / ds| in `values` (at `u`, ascending) into `peaks`, and each local
+/// maximum above `floor` refined by Brent's method between its neighbours.
+void refine_steer_peaks(const Quintic& q, double wheelbase, std::span<const double> u, const double* values,
+                        double floor, SteerPeaks& peaks) {
   const std::size_t count = u.size();
   for (std::size_t k = 0; k < count; ++k) {
+    peaks.take(u[k], values[k]);
     const bool peak = (k == 0 || values[k] >= values[k - 1]) && (k + 1 == count || values[k] >= values[k + 1]);
     if (!peak || !(values[k] > floor)) continue;
     const double lo = u[k == 0 ? 0 : k - 1], hi = u[k + 1 == count ? k : k + 1];
     const auto [at, negated] =
         boost::math::tools::brent_find_minima([&](double t) { return -steer_change_at(q, t, wheelbase); }, lo, hi, 26);
-    best = std::max(best, -negated);
+    peaks.take(at, -negated);
   }
-  return best;
 }
 
-/// The largest |d delta / ds| of Q1 at unit scale: sampled at the nodes (M is Samples::rising's
-/// magnitude, D^3 + L^2 N^2 = D^3 (1 + (L k)^2)), and where P2 -> P3 runs backwards also on a
-/// uniform grid of backtrack_samples intervals (the rate varies faster than the nodes resolve
-/// there); each sampled local maximum above half of `limit` (at unit scale) refined by Brent's
-/// method between its neighbours, so that the margin follows the peak between the samples.
-double max_steer_change(const Quintic& q, const Nodes& n, const Samples& at, bool backwards, double wheelbase,
-                        double limit) {
+/// The largest |d delta / ds| of Q1 at unit scale, and in each window of u with its edges (as the
+/// curvature's windows): sampled at the nodes (M is Samples::rising's magnitude, D^3 + L^2 N^2 =
+/// D^3 (1 + (L k)^2)), and where P2 -> P3 runs backwards also on a uniform grid of
+/// backtrack_samples intervals (the rate varies faster than the nodes resolve there); each
+/// sampled local maximum above half of `limit` (at unit scale) refined by Brent's method between
+/// its neighbours, so that the margins follow the peaks between the samples.
+SteerPeaks max_steer_change(const Quintic& q, const Nodes& n, const Samples& at, bool backwards, double wheelbase,
+                            double limit) {
   double value[node_count];
   for (std::size_t k = 0; k < node_count; ++k) {
     const double d = at.speed[k] * at.speed[k], lk = wheelbase * at.kappa[k];
     const double v = wheelbase * std::abs(at.rising[k]) / (d * d * d * (1.0 + lk * lk));
     value[k] = v == v ? v : 0.0;  // NaN (a stop) counts as none: the exact report decides
   }
-  double most = refine_steer_peaks(q, wheelbase, n.u, value, 0.5 * limit, *std::max_element(value, value + node_count));
-  if (!backwards) return most;
-  std::array<double, backtrack_samples + 1> grid, grid_value;
-  for (std::size_t i = 0; i < grid.size(); ++i) {
-    grid[i] = static_cast<double>(i) / backtrack_samples;
-    grid_value[i] = steer_change_at(q, grid[i], wheelbase);
+  SteerPeaks peaks;
+  refine_steer_peaks(q, wheelbase, n.u, value, 0.5 * limit, peaks);
+  if (backwards) {
+    std::array<double, backtrack_samples + 1> grid, grid_value;
+    for (std::size_t i = 0; i < grid.size(); ++i) {
+      grid[i] = static_cast<double>(i) / backtrack_samples;
+      grid_value[i] = steer_change_at(q, grid[i], wheelbase);
+    }
+    refine_steer_peaks(q, wheelbase, grid, grid_value.data(), 0.5 * limit, peaks);
   }
-  return refine_steer_peaks(q, wheelbase, grid, grid_value.data(), 0.5 * limit,
-                            std::max(most, *std::max_element(grid_value.begin(), grid_value.end())));
+  std::array<double, window_edges> edges;
+  for (std::size_t e = 0; e < window_edges; ++e) {
+    const double v = steer_change_at(q, static_cast<double>(e + 1) / static_cast<double>(margin_windows), wheelbase);
+    edges[e] = v == v ? v : 0.0;
+  }
+  add_edges(peaks.window, edges);
+  return peaks;
 }
 
 /// One quintic's risk integral and extremes (1/m, rad, m, rad/m; the windows' |k| in 1/m and
 /// tan(heading / 2)): Q1 on the global path (`g` null; also Q2, its mirror image), or Q1 from a
 /// start state (`g`: its y).
 struct CurveValues {
-  double integral, heading, distance, k, k_left, k_right, steer;
+  double integral, heading, distance, k, k_left, k_right;
   std::array<double, margin_windows> window_k, headings;
+  SteerPeaks steer;  ///< rad/m; all 0 without a steering-rate limit
 };
 
 CurveValues curve_values(const ScorerSetup& s, double scale, double unit_k_max, const AvoidanceParams& p,
@@ -951,12 +973,14 @@ CurveValues curve_values(const ScorerSetup& s, double scale, double unit_k_max, 
     for (double& w : window_k) w = std::min(w, k);
     window_k[window_of(peak.u)] = k;
   }
-  double steer = 0.0;
+  SteerPeaks steer;
   if (s.max_steer_change > 0.0) {
     const double wheelbase = s.wheelbase_m * to_unit, limit = s.max_steer_change * scale;  // unit scale
-    steer = max_steer_change(quintic, n, at, backwards, wheelbase, limit) * to_unit;          // rad/m
+    steer = max_steer_change(quintic, n, at, backwards, wheelbase, limit);
+    steer.most *= to_unit;  // rad/m
+    for (double& w : steer.window) w *= to_unit;
   }
-  return {e.integral, heading, distance, k, k_left, k_right, steer, window_k, headings};
+  return {e.integral, heading, distance, k, k_left, k_right, window_k, headings, steer};
 }
 
 Score PathScorer::score(const AvoidanceParams& p) const {
@@ -982,10 +1006,11 @@ Score PathScorer::score(const AvoidanceParams& p) const {
     v.integral += q1.integral;
     v.heading = std::max(v.heading, q1.heading), v.distance = std::min(v.distance, q1.distance);
     v.k = std::max(v.k, q1.k), v.k_left = std::max(v.k_left, q1.k_left), v.k_right = std::max(v.k_right, q1.k_right);
-    v.steer = std::max(v.steer, q1.steer);
+    v.steer.most = std::max(v.steer.most, q1.steer.most);
     for (std::size_t w = 0; w < margin_windows; ++w) {
       v.window_k[w] = std::max(v.window_k[w], q1.window_k[w]);
       v.headings[w] = std::max(v.headings[w], q1.headings[w]);
+      v.steer.window[w] = std::max(v.steer.window[w], q1.steer.window[w]);
     }
   }
   violation += excess(v.heading, s_.max_heading_rad);
@@ -996,8 +1021,8 @@ Score PathScorer::score(const AvoidanceParams& p) const {
   violation += excess(k, s_.max_curvature);
   double steer_margin = -1.0;  // none without a steering-rate limit
   if (s_.max_steer_change > 0.0) {
-    violation += excess(v.steer, s_.max_steer_change);
-    steer_margin = v.steer / s_.max_steer_change - 1.0;
+    violation += excess(v.steer.most, s_.max_steer_change);
+    steer_margin = v.steer.most / s_.max_steer_change - 1.0;
   }
 
   // On the global path Q2 mirrors Q1 about the line through the risk: twice Q1's integral.
@@ -1010,6 +1035,8 @@ Score PathScorer::score(const AvoidanceParams& p) const {
     margins[first_heading_window + w] = headings[w] * per_half_tan_ - 1.0;
   }
   margins[steer_rate_margin] = steer_margin;
+  for (std::size_t w = 0; w < margin_windows; ++w)
+    margins[first_steer_window + w] = s_.max_steer_change > 0.0 ? v.steer.window[w] / s_.max_steer_change - 1.0 : -1.0;
   if (violation > 0.0) return {risk, violation, violation, margins};
   return {risk, 0.0, *std::max_element(margins.begin(), margins.end()), margins};
 }

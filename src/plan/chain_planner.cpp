@@ -245,6 +245,9 @@ MultistartParams chain_search(const OptimizerSettings& settings, std::size_t n) 
   local.first_step = fast.local_step_share;
   local.polish_step = fast.polish_step_share;
   local.threads = settings.threads;
+  local.margins.reset();
+  for (std::size_t i = 0; i < chain_margins; ++i) local.margins.set(i);
+  local.round_margins = local.margins;
   return local;
 }
 

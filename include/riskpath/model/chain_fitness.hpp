@@ -19,6 +19,10 @@ struct ChainParams {
   double exit_length_m = 0.0;         ///< from the last inner knot back to the global path, m, > 0
 };
 
+/// The margins of ChainFitness::score that hold a limit, [0, chain_margins); a local optimiser
+/// follows these.
+inline constexpr std::size_t chain_margins = 26;
+
 /// Wires a problem with one or more risks into a fitness over ChainParams: an inner knot at each
 /// risk's abscissa (its arc length along a road that bends; a cluster of risks spanning at most a
 /// quarter of the vehicle's least turning radius 1 / k_max along it shares one, at their mean), the chain from the
@@ -40,7 +44,8 @@ class ChainFitness {
   /// segment (Gauss-Legendre nodes for the risk, a uniform grid refined at its extremes for the
   /// limits). Margins: [0, 8) the curvature and [8, 16) the heading of the segments, grouped into
   /// at most 8 runs of neighbours; [16, 24) the clearance of the risks, grouped likewise; [24]
-  /// the order of the shares; [25] the steering rate (-1 where the vehicle has no limit).
+  /// the order of the shares; [25] the steering rate (-1 where the vehicle has no limit); the
+  /// rest -1 (chain_margins).
   Score score(const std::vector<double>& genes) const;
   /// Offsets within the corridor (default |h| <= x tan(max heading) at each knot), shares in
   /// [0, 1], the exit within (0, the last inner knot's abscissa].

@@ -9,9 +9,9 @@
 
 namespace riskpath {
 
-/// Signed constraint margins of a candidate, each <= 0 where its limit holds: room for 26; a score
+/// Signed constraint margins of a candidate, each <= 0 where its limit holds: room for 36; a score
 /// function fills those it has and leaves the rest at 0.
-using Margins = std::array<double, 26>;
+using Margins = std::array<double, 36>;
 /// Which of a score's margins a local optimiser follows as constraints (bit i: margins[i]).
 using MarginSet = std::bitset<std::tuple_size_v<Margins>>;
 
