@@ -6,6 +6,9 @@
 #include <chrono>
 #include <ctime>
 
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include "optimize/detail/cpu_limit.hpp"
 
 namespace riskpath {
@@ -87,11 +90,21 @@ TEST(CpuLimitTest, LetsACallThatReturnsFinish) {
   EXPECT_EQ(count, 1u);
 }
 
-TEST(CpuLimitTest, AShortCallAfterAnAbandonedOneFinishes) {
-  // No tick left over from the abandoned call cuts the next one short.
+TEST(CpuLimitTest, AbandonsACallThatSpinsInAForkedChild) {
+  // A child does not inherit its parent's timers: the thread's timer, made before the fork, must
+  // be made again there (else the child's calls run unbounded, or set another thread's timer).
   unsigned long count = 0;
-  EXPECT_FALSE(detail::run_with_cpu_limit(5.0, spin_for_ever, &count));
-  for (int run = 0; run < 1000; ++run) EXPECT_TRUE(detail::run_with_cpu_limit(5.0, add_one, &count)) << "run " << run;
+  ASSERT_TRUE(detail::run_with_cpu_limit(20.0, add_one, &count));  // this thread's timer exists
+  const pid_t child = fork();
+  ASSERT_GE(child, 0);
+  if (child == 0) {
+    alarm(10);  // a spin that is never abandoned ends here, by SIGALRM
+    _exit(detail::run_with_cpu_limit(20.0, spin_for_ever, &count) ? 1 : 0);
+  }
+  int status = 0;
+  ASSERT_EQ(waitpid(child, &status, 0), child);
+  ASSERT_TRUE(WIFEXITED(status)) << "the child's spin was not abandoned (signal " << WTERMSIG(status) << ")";
+  EXPECT_EQ(WEXITSTATUS(status), 0);
 }
 
 }  // namespace

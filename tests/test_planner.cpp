@@ -248,8 +248,10 @@ TEST(PlannerTest, ReachesAnOptimumWithSeveralSteeringRatePeaksAtTheLimit) {
   // Regression (issues #12, #15): steer-rate-007 of a fresh draw of the suite's generator (seed
   // 4242), a slow vehicle with a 56 deg/s steering-rate limit, whose best path holds three peaks
   // of the rate at the limit on each quintic. COBYLA followed only the largest, whose kink where
-  // the largest changes stalled it: 0.3-2.5% over the best known on seeds 1..10; one margin per
-  // window of u, as for the curvature and the heading, lets it follow each peak.
+  // the largest changes stalled it: 0.3-2.5% over this problem's best known on seeds 1..10 (the
+  // problem from the file's path-frame numbers; the file itself, in its own frame, gave 1.0-4.6%
+  // over the draw's weaker best known); one margin per window of u, as for the curvature and the
+  // heading, lets it follow each peak.
   PlanningProblem problem = suite_problem({{7.223243, 1.470122}, 0.191867, 0.3847904}, std::nullopt,
                                           {3.707872, 0.32524, 2.578919, 1.418679, 32.321392});
   problem.vehicle.curvature_model = CurvatureModel::paper;

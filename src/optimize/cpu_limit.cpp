@@ -1,11 +1,13 @@
 #include "optimize/detail/cpu_limit.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <csetjmp>
 #include <csignal>
 #include <ctime>
 #include <mutex>
 
+#include <pthread.h>
 #include <sys/syscall.h>
 #include <unistd.h>
 
@@ -22,6 +24,10 @@ struct Guard {
 thread_local Guard guard;
 
 int limit_signal() { return SIGRTMIN + 3; }
+
+/// Counts the forks this process came through: a child does not inherit its parent's timers, and
+/// a thread's timer made before a fork is not the child's.
+std::atomic<unsigned> fork_generation{0};
 
 /// Each tick of the timer: a call that has entered a callback since the last tick, or is in one,
 /// is making progress; one that has not is abandoned.
@@ -45,38 +51,47 @@ void install_handler() {
     action.sa_flags = SA_NODEFER;
     sigemptyset(&action.sa_mask);
     sigaction(limit_signal(), &action, nullptr);
+    pthread_atfork(nullptr, nullptr, [] { fork_generation.fetch_add(1, std::memory_order_relaxed); });
   });
 }
 
 /// The calling thread's CPU-time timer, made at its first run and kept until the thread ends
-/// (armed only during a run): two system calls a run instead of five.
+/// (armed only during a run): two system calls a run instead of five. Made again where a run
+/// finds none (its making failed) or one from before a fork.
 class ThreadTimer {
  public:
-  ThreadTimer() {
-    struct sigevent event = {};
-    event.sigev_notify = SIGEV_THREAD_ID;
-    event.sigev_signo = limit_signal();
-    event._sigev_un._tid = static_cast<pid_t>(syscall(SYS_gettid));
-    made_ = timer_create(CLOCK_THREAD_CPUTIME_ID, &event, &timer_) == 0;
-  }
+  ThreadTimer() = default;
   ~ThreadTimer() {
-    if (made_) timer_delete(timer_);
+    if (ours()) timer_delete(timer_);
   }
   ThreadTimer(const ThreadTimer&) = delete;
   ThreadTimer& operator=(const ThreadTimer&) = delete;
 
-  /// Ticks every `ns` of the thread's CPU time (0: none); false where the timer cannot be set.
+  /// Ticks every `ns` of the thread's CPU time (0: none); false where there is no timer to set.
   bool set(long long ns) {
+    if (!ours() && !make()) return false;
     struct itimerspec when = {};
     when.it_value.tv_sec = static_cast<time_t>(ns / 1000000000LL);
     when.it_value.tv_nsec = static_cast<long>(ns % 1000000000LL);
     when.it_interval = when.it_value;
-    return made_ && timer_settime(timer_, 0, &when, nullptr) == 0;
+    return timer_settime(timer_, 0, &when, nullptr) == 0;
   }
 
  private:
+  bool ours() const { return made_ && generation_ == fork_generation.load(std::memory_order_relaxed); }
+  bool make() {
+    struct sigevent event = {};
+    event.sigev_notify = SIGEV_THREAD_ID;
+    event.sigev_signo = limit_signal();
+    event._sigev_un._tid = static_cast<pid_t>(syscall(SYS_gettid));
+    generation_ = fork_generation.load(std::memory_order_relaxed);
+    made_ = timer_create(CLOCK_THREAD_CPUTIME_ID, &event, &timer_) == 0;
+    return made_;
+  }
+
   timer_t timer_{};
   bool made_ = false;
+  unsigned generation_ = 0;  // fork_generation when timer_ was made
 };
 
 }  // namespace

@@ -26,9 +26,9 @@ inline constexpr std::size_t steer_rate_margin = first_heading_window + margin_w
 inline constexpr std::size_t first_steer_window = steer_rate_margin + 1;
 static_assert(first_steer_window + margin_windows == std::tuple_size_v<Margins>);
 
-/// The margins a local optimiser follows on a problem: every one but the steering rate's where
-/// the vehicle has no steering-rate limit (`has_steer_rate_limit`); `limits_only`: the five
-/// limits' (and the steering rate's) only, not the windows.
+/// The margins a local optimiser follows on a problem: every one but the steering rate's and its
+/// windows where the vehicle has no steering-rate limit (`has_steer_rate_limit`); `limits_only`:
+/// the five limits' (and the steering rate's) only, not the windows.
 inline MarginSet followed_margins(bool has_steer_rate_limit, bool limits_only) {
   MarginSet set;
   for (std::size_t i = 0; i < (limits_only ? primary_margins : steer_rate_margin); ++i) set.set(i);

@@ -33,7 +33,7 @@ struct CobylaSettings {
   double max_time_ms = 0.0;   ///< wall-time limit, ms, >= 0; 0 = none
   /// CPU time without an evaluation after which the run is abandoned, ms, >= 0
   /// (run_with_cpu_limit: COBYLA can spin inside its trust-region step); 0 = none. Default 10 ms,
-  /// thousands of times what COBYLA spends between two evaluations (microseconds, with 26
+  /// thousands of times what COBYLA spends between two evaluations (microseconds, with 26 to 36
   /// margins), so that the limit fires only inside the loop it guards, never in a normal run
   /// however slow its evaluations (a bound on the whole run cut ASan builds short inside NLopt's
   /// malloc, which leaked or deadlocked on its lock).

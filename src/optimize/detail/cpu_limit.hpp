@@ -13,7 +13,8 @@ namespace riskpath::detail {
 /// call that keeps calling back runs to its end: the bound does not grow with the work asked.
 /// Only for C code with no destructors on the stack between here and where it loops; the C++
 /// callbacks it makes must each run inside a CallbackScope. Uses one real-time signal
-/// (SIGRTMIN + 3), handled on the thread that armed it.
+/// (SIGRTMIN + 3), handled on the thread that armed it, and one CPU-time timer per thread. Not
+/// re-entrant: a call made inside `body` on the same thread ends the outer call's bound.
 bool run_with_cpu_limit(double cpu_ms, void (*body)(void*), void* data);
 
 /// Marks a C++ callback made from inside run_with_cpu_limit: progress, and a stretch the limit
