@@ -130,6 +130,32 @@ TEST(MultistartTest, PatternMovesGoOnDownTheValley) {
   EXPECT_LE(after.best_score.objective, converged.best_score.objective);
 }
 
+// Two basins: a round bowl (floor 0.3 at (-1, 0)) that a search converges in at once, and
+// Rosenbrock's valley (floor 1e-3 at (1, 1)) that a search creeps down; a short first round ranks
+// the bowl first.
+Score bowl_or_valley(const std::vector<double>& x) {
+  if (x[0] < 0) return unconstrained(0.3 + (x[0] + 1) * (x[0] + 1) + x[1] * x[1]);
+  return valley(x);
+}
+
+TEST(MultistartTest, TheLastRoundAlsoRunsTheBestOfAnotherGroup) {
+  MultistartParams p = short_polish();
+  p.growth = 10;  // the last round: 100 evaluations a search
+  const std::vector<std::vector<double>> two = {{-1.5, 0.5}, {0.05, 1.9}};
+  const OptimizerResult halved = run_multistart(bowl_or_valley, plane, two, p);
+  EXPECT_NEAR(halved.best_score.objective, 0.3, 1e-6);  // the valley's search was dropped
+  const GroupFunction side = [](const std::vector<double>& x) { return x[0] >= 0 ? 1 : 0; };
+  const OptimizerResult both = run_multistart(bowl_or_valley, plane, two, p, side);
+  EXPECT_GE(both.best[0], 0.0);
+  EXPECT_LT(both.best_score.objective, 0.25);  // 0.170 measured
+  EXPECT_GT(both.evaluations, halved.evaluations);
+  EXPECT_LE(both.evaluations, halved.evaluations + 100);
+  // One group for all: the plain halving, bit for bit.
+  const OptimizerResult one = run_multistart(bowl_or_valley, plane, two, p, [](const std::vector<double>&) { return 0; });
+  EXPECT_EQ(one.best, halved.best);
+  EXPECT_EQ(one.evaluations, halved.evaluations);
+}
+
 TEST(MultistartTest, SameStartsSameResult) {
   MultistartParams p;
   p.first_step = 0.5;

@@ -231,6 +231,22 @@ TEST(PlannerTest, BothWaysPastAnOffPathRiskAreSearched) {
   expect_every_seed_near(problem, best_known, 1e-3);
 }
 
+TEST(PlannerTest, BothSidesOfARiskNearThePathRunToTheLastRound) {
+  // Regression (issue #12): envelope-130 of a fresh draw of the suite's generator (seed 777) and
+  // envelope-173 of another (seed 4242), a risk 0.27 m and 0.06 m off the path: the two sides'
+  // basins end 3.5% apart, and on seed 4 and seed 3 the halving kept the dearer side (its search
+  // ran ahead early) and dropped the other; now the last round also runs the best search on the
+  // other side, and the better is polished.
+  PlanningProblem near = suite_problem({{54.380174, 0.273073}, 1.004766, 0.0989469}, std::nullopt,
+                                       {2.336614, 0.573522, 9.861035, 2.024208, 47.512896});
+  near.vehicle.curvature_model = CurvatureModel::paper;
+  expect_every_seed_near(near, 4.518040713387664, 1e-3);  // long runs of four optimisers (docs/suite.md's method)
+  PlanningProblem nearer = suite_problem({{18.409989, 0.057888}, 0.141898, 0.4198317}, Corridor{20.911101, 17.376637},
+                                         {1.886042, 0.471882, 3.854107, 2.116407, 36.887085});
+  nearer.vehicle.curvature_model = CurvatureModel::paper;
+  expect_every_seed_near(nearer, 0.1254175830051747, 1e-3);  // the suite's method, 4 planner seeds
+}
+
 TEST(PlannerTest, AScoreThatPassesWhatTheExactReportRejectsStillEndsWithAPath) {
   // Regression (issue #12): envelope-113 of a fresh draw of the suite's generator (seed 777), a
   // slow vehicle whose best path turns at its curvature limit and grazes a keep-out circle of

@@ -75,13 +75,15 @@ void record(OptimizerResult& result, const std::vector<Search>& pool) {
 }  // namespace
 
 OptimizerResult run_multistart(const ScoreFunction& score, const Bounds& bounds,
-                               const std::vector<std::vector<double>>& starts, const MultistartParams& params) {
+                               const std::vector<std::vector<double>>& starts, const MultistartParams& params,
+                               const GroupFunction& group) {
   validate(params);
-  return detail::multistart(score, bounds, starts, params);
+  return detail::multistart(score, bounds, starts, params, group);
 }
 
 OptimizerResult detail::multistart(const ScoreFunction& score, const Bounds& bounds,
-                                   const std::vector<std::vector<double>>& starts, const MultistartParams& params) {
+                                   const std::vector<std::vector<double>>& starts, const MultistartParams& params,
+                                   const GroupFunction& group) {
   if (starts.empty()) throw Error("multistart: at least one start is needed");  // (the halving would never end)
   using Clock = std::chrono::steady_clock;
   const auto begin = Clock::now();
@@ -97,6 +99,8 @@ OptimizerResult detail::multistart(const ScoreFunction& score, const Bounds& bou
   local.max_evaluations = params.first_evaluations;
   local.initial_step = params.first_step;
   local.margins = params.round_margins;
+  std::vector<Search> dropped;  // the searches the halving left behind, for `group`
+  bool last = false;            // the last round runs with the best of another group beside its survivor
   while (true) {
     std::vector<OptimizerResult> runs(pool.size());
     detail::parallel_for(pool.size(), params.threads,
@@ -107,12 +111,24 @@ OptimizerResult detail::multistart(const ScoreFunction& score, const Bounds& bou
     }
     std::stable_sort(pool.begin(), pool.end(), by_score);
     record(result, pool);
-    if (pool.size() == 1) break;
+    if (pool.size() == 1 || last) break;
     if (out_of_time()) {
       result.converged = false;
       return result;
     }
-    pool.resize((pool.size() + 1) / 2);
+    const std::size_t kept = (pool.size() + 1) / 2;
+    if (group) dropped.insert(dropped.end(), pool.begin() + static_cast<std::ptrdiff_t>(kept), pool.end());
+    pool.resize(kept);
+    if (kept == 1 && group) {
+      const int survivor = group(pool.front().genes);
+      const Search* other = nullptr;
+      for (const Search& s : dropped)
+        if (group(s.genes) != survivor && (other == nullptr || by_score(s, *other))) other = &s;
+      if (other != nullptr) {
+        pool.push_back(*other);
+        last = true;
+      }
+    }
     local.max_evaluations = static_cast<int>(std::min(std::ceil(local.max_evaluations * params.growth), max_search_evaluations));
     local.initial_step *= params.shrink;
   }

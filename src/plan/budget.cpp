@@ -41,8 +41,8 @@ OptimizerSettings iga_for_budget(OptimizerSettings s, std::int64_t budget) {
 }
 
 OptimizerSettings fast_for_budget(OptimizerSettings s, std::int64_t budget) {
-  // The searches keep their evaluations; the samples get the rest. No escalation: the budget is
-  // the budget.
+  // The searches keep their evaluations; the samples get the rest. No escalation, and no search
+  // beside the last round's: the budget is the budget.
   const std::int64_t searches = static_cast<std::int64_t>(fast_evaluation_count(s.fast)) - s.fast.samples;
   const std::int64_t samples = budget - searches;
   if (samples < 8) {
@@ -51,6 +51,7 @@ OptimizerSettings fast_for_budget(OptimizerSettings s, std::int64_t budget) {
   }
   s.fast.samples = static_cast<int>(std::min<std::int64_t>(samples, 100000));
   s.fast.escalation_evaluations = 0;
+  s.fast.last_round_both_sides = false;
   return s;
 }
 

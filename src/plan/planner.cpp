@@ -178,6 +178,9 @@ OptimizerResult run_fast(const PlanningProblem& problem, const ScoreFunction& sc
   // (Mirror-symmetric: the samples' h lies on one side of the risk, h >= 0.)
   const double risk_h = single_risk(problem).position.y;
   const bool both_sides = !symmetric && bounds.upper[4] > risk_h && bounds.lower[4] < risk_h;
+  GroupFunction side;  // which side of the risk a candidate passes, where both are open
+  if (both_sides && fast.last_round_both_sides)
+    side = [risk_h](const std::vector<double>& genes) { return genes[4] >= risk_h ? 1 : 0; };
 
   OptimizerResult result;
   std::vector<Sample> samples;
@@ -196,7 +199,7 @@ OptimizerResult run_fast(const PlanningProblem& problem, const ScoreFunction& sc
     if (!starts.empty()) {
       local.first_evaluations = round.local.first_evaluations;
       local.max_time_ms = remaining_ms(settings, start);
-      const OptimizerResult run = detail::multistart(counted, bounds, starts, local);
+      const OptimizerResult run = detail::multistart(counted, bounds, starts, local, side);
       result.history.insert(result.history.end(), run.history.begin(), run.history.end());
       result.generations += run.generations;
       result.converged = run.converged;

@@ -5,6 +5,7 @@
 // improve it. A generic optimiser over a box of genes; where
 // the starts come from is the caller's choice.
 
+#include <functional>
 #include <tuple>
 #include <vector>
 
@@ -46,10 +47,17 @@ struct MultistartParams {
 /// Throws Error naming the first parameter out of range (as optimizer.*).
 void validate(const MultistartParams& params);
 
+/// A candidate's group (e.g. which side of an obstacle its genes pass), for run_multistart.
+using GroupFunction = std::function<int(const std::vector<double>&)>;
+
 /// Minimises `score` over `bounds` from `starts` (at least one, each within the bounds). Returns
 /// the best candidate found (Deb's rule), one history record per round, and converged = false
-/// where the time limit cut it short. Deterministic.
+/// where the time limit cut it short. Deterministic. With `group`, the last round also runs the
+/// best search the halving dropped whose group differs from the survivor's, side by side with it
+/// (basins of much the same depth in different groups are told apart only once both converge),
+/// and the polish takes the better.
 OptimizerResult run_multistart(const ScoreFunction& score, const Bounds& bounds,
-                               const std::vector<std::vector<double>>& starts, const MultistartParams& params);
+                               const std::vector<std::vector<double>>& starts, const MultistartParams& params,
+                               const GroupFunction& group = {});
 
 }  // namespace riskpath

@@ -30,6 +30,11 @@ struct FastParams {
   /// of 4x the samples and 2x the starts, each start with twice the evaluations, [0, 1e7];
   /// default 15000 (two such rounds).
   int escalation_evaluations = 15000;
+  /// Where the corridor leaves room on both sides of the risk: the halving's last round also runs
+  /// the best search it dropped on the other side of the risk than the survivor's, side by side
+  /// with it (one more search of that round's evaluations; run_multistart's `group`); default
+  /// true. settings_for_budget turns it off, so that a budget holds exactly.
+  bool last_round_both_sides = true;
 };
 
 /// Which optimiser plans, and its parameters.

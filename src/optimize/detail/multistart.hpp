@@ -10,6 +10,7 @@ namespace riskpath::detail {
 
 /// run_multistart for valid `params` and at least one start.
 OptimizerResult multistart(const ScoreFunction& score, const Bounds& bounds,
-                           const std::vector<std::vector<double>>& starts, const MultistartParams& params);
+                           const std::vector<std::vector<double>>& starts, const MultistartParams& params,
+                           const GroupFunction& group = {});
 
 }  // namespace riskpath::detail
