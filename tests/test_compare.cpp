@@ -111,6 +111,7 @@ TEST(IgaBudget, GenerationsFollowFromTheBudget) {
   for (std::int64_t budget : {1000, 5000}) {
     const OptimizerSettings s = settings_for_budget(fast, budget);
     EXPECT_EQ(s.fast.samples, budget - (default_budget(fast) - 128));
+    EXPECT_FALSE(s.fast.last_round_both_sides);  // a search beside the last round's would pass the budget
     const PlanResult r = plan(scenario_1().problem, s);
     EXPECT_LE(r.optimizer.evaluations, budget);
     EXPECT_GE(r.optimizer.evaluations, s.fast.samples);  // COBYLA may stop early on its tolerance

@@ -247,6 +247,27 @@ TEST(PlannerTest, BothSidesOfARiskNearThePathRunToTheLastRound) {
   expect_every_seed_near(nearer, 0.1254175830051747, 1e-3);  // the suite's method, 4 planner seeds
 }
 
+TEST(PlannerTest, TheEscalationRunsBothRoundsWhereBothSidesOfTheRiskAreOpen) {
+  // Regression (issue #12): suite scenario sliver-speed-012, infeasible without a proof, its risk
+  // 0.4 m off the path. With the other side's search in every last round, the escalation's
+  // second round no longer fitted its budget and was skipped (about 6 100 evaluations instead of
+  // 15 300); that search serves the choice between feasible basins, and the escalation rounds,
+  // which seek any feasible path, run without it.
+  const PlanningProblem problem = suite_problem({{5.870871, 0.399397}, 0.705879, 0.0867639}, std::nullopt,
+                                                {2.374115, 0.488874, 3.516633, 3.963496, 49.683415});
+  for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+    OptimizerSettings s;
+    s.iga.seed = seed;
+    const PlanResult r = plan(problem, s);
+    ASSERT_EQ(r.status, PlanStatus::infeasible) << "seed " << seed;
+    EXPECT_GT(r.optimizer.evaluations, 14000) << "seed " << seed;  // both rounds: 15 350-15 900 measured
+    const double last_round = 135;  // the normal round's last search, 40 x 1.5^3 (rounded up)
+    EXPECT_LE(static_cast<double>(r.optimizer.evaluations),
+              fast_evaluation_count(s.fast) + last_round + s.fast.escalation_evaluations)
+        << "seed " << seed;
+  }
+}
+
 TEST(PlannerTest, AScoreThatPassesWhatTheExactReportRejectsStillEndsWithAPath) {
   // Regression (issue #12): envelope-113 of a fresh draw of the suite's generator (seed 777), a
   // slow vehicle whose best path turns at its curvature limit and grazes a keep-out circle of

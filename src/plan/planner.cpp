@@ -178,7 +178,9 @@ OptimizerResult run_fast(const PlanningProblem& problem, const ScoreFunction& sc
   // (Mirror-symmetric: the samples' h lies on one side of the risk, h >= 0.)
   const double risk_h = single_risk(problem).position.y;
   const bool both_sides = !symmetric && bounds.upper[4] > risk_h && bounds.lower[4] < risk_h;
-  GroupFunction side;  // which side of the risk a candidate passes, where both are open
+  // Which side of the risk a candidate passes, where both are open: the normal round's last round
+  // runs the best of each (not the escalation's, which seeks any feasible path).
+  GroupFunction side;
   if (both_sides && fast.last_round_both_sides)
     side = [risk_h](const std::vector<double>& genes) { return genes[4] >= risk_h ? 1 : 0; };
 
@@ -188,6 +190,7 @@ OptimizerResult run_fast(const PlanningProblem& problem, const ScoreFunction& sc
   std::vector<double> restored_from;  // where the last search towards feasibility began
   std::uint64_t sampled = 0;
   FastParams round = fast;  // this round's samples (in all), starts and first-round evaluations
+  bool escalating = false;
   while (true) {
     for (; sampled < static_cast<std::uint64_t>(round.samples); ++sampled) {
       Sample s = sampler(sampled);
@@ -199,7 +202,8 @@ OptimizerResult run_fast(const PlanningProblem& problem, const ScoreFunction& sc
     if (!starts.empty()) {
       local.first_evaluations = round.local.first_evaluations;
       local.max_time_ms = remaining_ms(settings, start);
-      const OptimizerResult run = detail::multistart(counted, bounds, starts, local, side);
+      const OptimizerResult run =
+          detail::multistart(counted, bounds, starts, local, escalating ? GroupFunction{} : side);
       result.history.insert(result.history.end(), run.history.begin(), run.history.end());
       result.generations += run.generations;
       result.converged = run.converged;
@@ -219,6 +223,7 @@ OptimizerResult run_fast(const PlanningProblem& problem, const ScoreFunction& sc
     // Escalation: 4x the samples and 2x the starts a round, each start with twice the normal
     // evaluations (a thin feasible sliver takes more steps to reach), within what is left of the
     // escalation budget.
+    escalating = true;
     const int sampled_before = round.samples;
     round.samples *= 4, round.starts *= 2, round.local.first_evaluations = 2 * fast.local.first_evaluations;
     // Where nothing feasible is known yet, the rounds follow the five limits' margins only, not the

@@ -1,9 +1,10 @@
 #pragma once
 // Local searches from several starts with successive halving: every start gets a short COBYLA run,
 // the better half of them goes on with more evaluations and a smaller first step, until one is
-// left, which is polished by a few restarted runs if it is feasible, and by more while they still
-// improve it. A generic optimiser over a box of genes; where
-// the starts come from is the caller's choice.
+// left (beside it, in the last round, the best of another group where the caller gives groups),
+// which is polished by a few restarted runs if it is feasible, and by more while they still
+// improve it. A generic optimiser over a box of genes; where the starts come from is the caller's
+// choice.
 
 #include <functional>
 #include <tuple>
