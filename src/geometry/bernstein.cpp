@@ -2,7 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <limits>
 #include <stdexcept>
+
+#include <boost/math/tools/toms748_solve.hpp>
 
 namespace riskpath::detail {
 namespace {
@@ -48,31 +52,18 @@ double value(const Piece& p, double u) {
   return work[0];
 }
 
-// The single root of p on [0, 1] where p(0) and p(1) have opposite signs: Illinois regula falsi
-// with bisection steps, to full double precision.
+// The single root of p on [0, 1] where p(0) and p(1) have opposite signs: TOMS 748 (Alefeld,
+// Potra and Shi; Boost.Math), at most 200 evaluations, until the bracket is 2.5e-16 wide (about
+// 2 ulp at 1) or 4 ulp of its ends, whichever comes first. (Illinois regula falsi with a
+// bisection every 8th step took 100-150 evaluations a root on the suite's slowest plans.)
 double bracketed_root(const Piece& p) {
-  double a = 0.0;
-  double b = 1.0;
-  double fa = p.front();
-  double fb = p.back();
-  int side = 0;
-  for (int it = 0; it < 200 && b - a > 1e-16; ++it) {
-    double m = (a * fb - b * fa) / (fb - fa);
-    if (!(m > a && m < b) || it % 8 == 7) m = 0.5 * (a + b);
-    const double fm = value(p, m);
-    if (fm == 0.0) return m;
-    if ((fm > 0.0) == (fa > 0.0)) {
-      a = m;
-      fa = fm;
-      if (side == -1) fb *= 0.5;
-      side = -1;
-    } else {
-      b = m;
-      fb = fm;
-      if (side == 1) fa *= 0.5;
-      side = 1;
-    }
-  }
+  if (!std::isfinite(p.front()) || !std::isfinite(p.back())) return 0.5;  // no bracket to narrow
+  const auto narrow = [](double a, double b) {
+    return b - a <= 2.5e-16 || b - a <= 4.0 * std::numeric_limits<double>::epsilon() * std::min(a, b);
+  };
+  std::uintmax_t evaluations = 200;
+  const auto [a, b] = boost::math::tools::toms748_solve([&p](double u) { return value(p, u); }, 0.0, 1.0, p.front(),
+                                                        p.back(), narrow, evaluations);
   return 0.5 * (a + b);
 }
 
