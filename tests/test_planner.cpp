@@ -180,9 +180,10 @@ TEST(PlannerTest, Scenario1InA15MetreCorridorPlansOnEverySeed) {
   }
 }
 
-/// A suite scenario's vehicle, in its file's units (the lateral_accel model, g = 9.80665 m/s^2).
+/// A suite scenario's vehicle, in its file's units (g = 9.80665 m/s^2).
 struct SuiteVehicle {
   double wheelbase_m, max_lateral_accel_g, speed_mps, radius_m, max_heading_deg;
+  CurvatureModel curvature_model = CurvatureModel::lateral_accel;
 };
 
 /// A suite scenario's problem: one risk (edge distance), an optional corridor, the vehicle.
@@ -195,6 +196,7 @@ PlanningProblem suite_problem(const RiskPoint& risk, std::optional<Corridor> cor
   problem.vehicle.speed_mps = v.speed_mps;
   problem.vehicle.radius_m = v.radius_m;
   problem.vehicle.max_heading_rad = v.max_heading_deg * deg;
+  problem.vehicle.curvature_model = v.curvature_model;
   return problem;
 }
 
@@ -237,13 +239,12 @@ TEST(PlannerTest, BothSidesOfARiskNearThePathRunToTheLastRound) {
   // basins end 3.5% apart, and on seed 4 and seed 3 the halving kept the dearer side (its search
   // ran ahead early) and dropped the other; now the last round also runs the best search on the
   // other side, and the better is polished.
-  PlanningProblem near = suite_problem({{54.380174, 0.273073}, 1.004766, 0.0989469}, std::nullopt,
-                                       {2.336614, 0.573522, 9.861035, 2.024208, 47.512896});
-  near.vehicle.curvature_model = CurvatureModel::paper;
+  const PlanningProblem near = suite_problem({{54.380174, 0.273073}, 1.004766, 0.0989469}, std::nullopt,
+                                             {2.336614, 0.573522, 9.861035, 2.024208, 47.512896, CurvatureModel::paper});
   expect_every_seed_near(near, 4.518040713387664, 1e-3);  // long runs of four optimisers (docs/suite.md's method)
-  PlanningProblem nearer = suite_problem({{18.409989, 0.057888}, 0.141898, 0.4198317}, Corridor{20.911101, 17.376637},
-                                         {1.886042, 0.471882, 3.854107, 2.116407, 36.887085});
-  nearer.vehicle.curvature_model = CurvatureModel::paper;
+  const PlanningProblem nearer =
+      suite_problem({{18.409989, 0.057888}, 0.141898, 0.4198317}, Corridor{20.911101, 17.376637},
+                    {1.886042, 0.471882, 3.854107, 2.116407, 36.887085, CurvatureModel::paper});
   expect_every_seed_near(nearer, 0.1254175830051747, 1e-3);  // the suite's method, 4 planner seeds
 }
 
@@ -290,8 +291,7 @@ TEST(PlannerTest, ReachesAnOptimumWithSeveralSteeringRatePeaksAtTheLimit) {
   // over the draw's weaker best known); one margin per window of u, as for the curvature and the
   // heading, lets it follow each peak.
   PlanningProblem problem = suite_problem({{7.223243, 1.470122}, 0.191867, 0.3847904}, std::nullopt,
-                                          {3.707872, 0.32524, 2.578919, 1.418679, 32.321392});
-  problem.vehicle.curvature_model = CurvatureModel::paper;
+                                          {3.707872, 0.32524, 2.578919, 1.418679, 32.321392, CurvatureModel::paper});
   problem.vehicle.max_steer_rate_rad_s = 55.90224 * deg;
   const double best_known = 1.0198460466327677;  // the suite's method (docs/suite.md), seeds 1..8
   expect_every_seed_near(problem, best_known, 1e-3);
