@@ -125,6 +125,54 @@ TEST(ChainPlannerTest, ASteeringRateLimitHoldsAlongTheChain) {
   EXPECT_GT(dense, 0.9);  // the limit binds
 }
 
+TEST(ChainPlannerTest, TwoRisksPlanFromAStartStateOffTheGlobalPath) {
+  // The vehicle already 0.6 m left, heading 8 deg further left and turning left at k_max / 4 (a
+  // replan mid-avoidance): the chain starts there with that heading and curvature, and rejoins.
+  PlanningProblem problem = two_risks_on_opposite_sides();
+  const double k_max = max_curvature(problem.vehicle);
+  problem.start_state = {0.6, 8.0 * std::numbers::pi / 180.0, 0.25 * k_max};
+  for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+    OptimizerSettings s;
+    s.iga.seed = seed;
+    const ChainPlanResult r = plan_chain(problem, s);
+    ASSERT_EQ(r.status, PlanStatus::planned) << "seed " << seed << ": " << (r.reasons.empty() ? "" : r.reasons[0]);
+    expect_within_limits(r, problem);
+    const KnotChain chain = ChainFitness(problem).chain(r.params);
+    const BezierCurve& first = chain.segments().front();
+    EXPECT_NEAR(first.point(0).y, 0.6, 1e-9);
+    EXPECT_NEAR(first.heading(0), problem.start_state.heading_rad, 1e-9);
+    EXPECT_NEAR(first.curvature(0), 0.25 * k_max, 1e-9);
+  }
+}
+
+TEST(ChainPlannerTest, ARiskOnABendPlansFromAStartStateOffTheRoad) {
+  // On a road turning right on a 60 m circle, 0.4 m left of it, heading 5 deg from it to the
+  // right and turning 0.02 1/m more to the right than its parallel: the plan starts in that state
+  // and keeps every limit on dense samples in the plane.
+  PlanningProblem p;
+  p.vehicle.max_lateral_accel_mps2 = 4.0;
+  std::vector<Vec2> v;
+  for (int i = -5; i <= 90; ++i) v.push_back({60.0 * std::sin(i / 60.0), -60.0 * (1 - std::cos(i / 60.0))});
+  p.road.emplace(v, Vec2{0, 0});
+  p.risks = {{p.road->to_cartesian(18.0, 0.5), 1.0, 0.05}};
+  p.start_state = {0.4, -5.0 * std::numbers::pi / 180.0, -0.02};
+  const ChainPlanResult r = plan_chain(p, OptimizerSettings{});
+  ASSERT_EQ(r.status, PlanStatus::planned) << (r.reasons.empty() ? "" : r.reasons[0]);
+  const std::vector<PathSample> w = ChainFitness(p).chain(r.params).sample_on(*p.road, 0.02);
+  const RoadPoint at = p.road->at(0.0);
+  EXPECT_NEAR(w.front().road->offset_m, 0.4, 1e-12);
+  EXPECT_NEAR(w.front().heading, p.start_state.heading_rad, 1e-9);
+  EXPECT_NEAR(w.front().curvature, -0.02 + at.curvature / (1 - 0.4 * at.curvature), 1e-9);
+  for (std::size_t i = 1; i + 1 < w.size(); ++i) {
+    EXPECT_GT(distance(w[i].position, p.risks[0].position), p.vehicle.radius_m);
+    EXPECT_LE(std::abs(w[i].heading), p.vehicle.max_heading_rad + 1e-9);
+    const Vec2 a = w[i - 1].position, b = w[i].position, c = w[i + 1].position;
+    EXPECT_LE(2.0 * std::abs(cross(b - a, c - a)) / (distance(a, b) * distance(b, c) * distance(a, c)),
+              max_curvature(p.vehicle) * 1.01);
+  }
+  EXPECT_NEAR(w.back().road->offset_m, 0.0, 1e-9);
+}
+
 TEST(ChainPlannerTest, FiveRisksOnAlternatingSidesPlanOnEverySeed) {
   // Regression: the sampled score refined only its highest grid sample of |k|, and a neighbouring
   // lobe's peak up to 1.7% higher passed; the exact report then rejected 1 to 3 of these 5 seeds.

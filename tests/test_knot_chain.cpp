@@ -5,10 +5,12 @@
 #include <algorithm>
 #include <cmath>
 #include <random>
+#include <tuple>
 
 #include "riskpath/error.hpp"
 #include "riskpath/geometry/avoidance_path.hpp"
 #include "riskpath/geometry/knot_chain.hpp"
+#include "riskpath/geometry/road.hpp"
 
 namespace riskpath {
 namespace {
@@ -109,6 +111,47 @@ TEST(KnotChainTest, SamplesRunOnAcrossKnotsAtOneSpacing) {
     EXPECT_TRUE(on_knot || std::abs(s[i].s - grid) < 1e-9) << i << " s " << s[i].s;
   }
   EXPECT_EQ(at_knots, 4);
+}
+
+TEST(KnotChainTest, AStartStateIsTakenOnByTheFirstSegment) {
+  // P0 at the first knot's offset, with the start's heading and curvature, on random shapes;
+  // the knots after it still parallel with zero curvature.
+  std::mt19937_64 rng(15);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  for (int trial = 0; trial < 50; ++trial) {
+    ChainStart start;
+    start.heading_rad = (unit(rng) - 0.5) * 1.6;
+    start.curvature = (unit(rng) - 0.5) * 0.6;
+    const double p1 = 0.05 + 0.4 * unit(rng), p2 = p1 + 0.05 + 0.4 * unit(rng);
+    const KnotChain chain({{0, -1.5}, {12, 3}, {30, 0}}, {{p1, p2, 0.5, 0.8}, {0.2, 0.5, 0.5, 0.8}}, start);
+    const BezierCurve& q = chain.segments().front();
+    EXPECT_NEAR(q.point(0).y, -1.5, 1e-12) << trial;
+    EXPECT_NEAR(q.heading(0), start.heading_rad, 1e-9) << trial;
+    EXPECT_NEAR(q.curvature(0), start.curvature, 1e-9) << trial;
+    EXPECT_NEAR(q.heading(1), 0.0, 1e-15) << trial;
+    EXPECT_NEAR(q.curvature(1), 0.0, 1e-15) << trial;
+    double widest = 0.0;
+    for (int i = 0; i <= 1000; ++i) widest = std::max(widest, std::abs(q.point(i / 1000.0).y));
+    EXPECT_LE(widest, chain.max_abs_offset() * (1 + 1e-12)) << trial;  // the hull bound holds
+  }
+}
+
+TEST(KnotChainTest, AStartStateOnABendHasItsHeadingFromTheRoadAndItsCurvatureInThePlane) {
+  // A road turning left on a 40 m circle: P2 sets the curvature in the plane, not in (s, d), the
+  // start's curvature counted from that of the road's parallel at its offset.
+  std::vector<Vec2> v;
+  for (int i = -10; i <= 80; ++i) v.push_back({40.0 * std::sin(i / 40.0), 40.0 * (1 - std::cos(i / 40.0))});
+  const Road road(v, {0, 0});
+  for (const auto& [offset, heading, curvature] :
+       {std::tuple{0.8, 0.2, -0.05}, std::tuple{-2.0, -0.35, 0.12}, std::tuple{0.0, 0.0, 0.08}, std::tuple{1.5, 0.0, 0.0}}) {
+    const RoadPoint at = road.at(0.0);
+    const ChainStart start{heading, curvature, at.curvature, at.curvature_rate};
+    const KnotChain chain({{0, offset}, {15, 2}, {35, 0}}, {{0.2, 0.45, 0.55, 0.8}, {0.2, 0.5, 0.5, 0.8}}, start);
+    const std::vector<PathSample> w = chain.sample_on(road, 0.05);
+    EXPECT_NEAR(w.front().road->offset_m, offset, 1e-12);
+    EXPECT_NEAR(w.front().heading, heading, 1e-9);
+    EXPECT_NEAR(w.front().curvature, curvature + at.curvature / (1 - at.curvature * offset), 1e-9);
+  }
 }
 
 TEST(KnotChainTest, BadKnotsNameTheField) {

@@ -2,6 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
+#include <tuple>
+#include <utility>
 
 #include <fmt/format.h>
 
@@ -12,11 +15,32 @@
 namespace riskpath {
 namespace {
 
-std::vector<BezierCurve> make_segments(const std::vector<Knot>& knots, const std::vector<SegmentShape>& shapes) {
+std::vector<BezierCurve> make_segments(const std::vector<Knot>& knots, const std::vector<SegmentShape>& shapes,
+                                       const ChainStart& start) {
   std::vector<BezierCurve> out;
   out.reserve(shapes.size());
-  for (std::size_t i = 0; i < shapes.size(); ++i) out.emplace_back(segment_control_points(knots[i], knots[i + 1], shapes[i]));
+  for (std::size_t i = 0; i < shapes.size(); ++i)
+    out.emplace_back(segment_control_points(knots[i], knots[i + 1], shapes[i], i == 0 ? &start : nullptr));
   return out;
+}
+
+/// The ordinates of the first segment's P1 and P2 that give it the start's heading and curvature
+/// at P0 = (x0, y0), P1 and P2 at abscissae x1 and x2 (docs/model.md §12). In a road's Frenet
+/// frame (x = s, y = d) with Q = 1 - k_r d, the heading from the road is atan2(d', s' Q) and the
+/// curvature in the plane (k_r s' |P'|^2 + A d'' - d' A') / |P'|^3 with A = s' Q and
+/// A' = s'' Q - s' (k_r' s' d + k_r d') (§13), which is linear in d''; on a straight road (k_r = 0)
+/// the plane's own formulas, as start_ordinates (avoidance_path.hpp). The curvature in the plane is
+/// the start's plus the road's parallel's, k_r / Q.
+std::pair<double, double> entry_ordinates(const ChainStart& c, double x0, double y0, double x1, double x2) {
+  const double dx = x1 - x0;
+  if (!(dx > 0.0)) return {y0, y0};  // P1 on P0 (out of order): no tangent
+  const double q = 1.0 - c.road_curvature * y0, curvature = c.curvature + c.road_curvature / q;
+  const double y1 = y0 + dx * q * std::tan(c.heading_rad);
+  const double s1 = 5.0 * dx, d1 = 5.0 * (y1 - y0), s2 = 20.0 * (x2 - 2.0 * x1 + x0);
+  const double a = s1 * q, a1 = s2 * q - s1 * (c.road_curvature_rate * s1 * y0 + c.road_curvature * d1);
+  const double speed2 = a * a + d1 * d1;
+  const double d2 = (curvature * speed2 * std::sqrt(speed2) - c.road_curvature * s1 * speed2 + d1 * a1) / a;
+  return {y1, d2 / 20.0 + 2.0 * y1 - y0};
 }
 
 /// The extreme `better` prefers of `extreme` over the segments, u on [0, n].
@@ -37,15 +61,18 @@ CurveExtremum largest(const std::vector<BezierCurve>& segments, const auto& extr
 
 }  // namespace
 
-std::vector<Vec2> segment_control_points(const Knot& from, const Knot& to, const SegmentShape& shape) {
+std::vector<Vec2> segment_control_points(const Knot& from, const Knot& to, const SegmentShape& shape,
+                                         const ChainStart* start) {
   const double span = to.x_m - from.x_m;
   const auto at = [&](double share) { return from.x_m + share * span; };
-  return {{from.x_m, from.offset_m}, {at(shape.p1), from.offset_m}, {at(shape.p2), from.offset_m},
+  double y1 = from.offset_m, y2 = from.offset_m;
+  if (start && !start->along_the_road()) std::tie(y1, y2) = entry_ordinates(*start, from.x_m, from.offset_m, at(shape.p1), at(shape.p2));
+  return {{from.x_m, from.offset_m}, {at(shape.p1), y1}, {at(shape.p2), y2},
           {at(shape.p3), to.offset_m},  {at(shape.p4), to.offset_m},   {to.x_m, to.offset_m}};
 }
 
-KnotChain::KnotChain(std::vector<Knot> knots, std::vector<SegmentShape> shapes)
-    : knots_(std::move(knots)), shapes_(std::move(shapes)) {
+KnotChain::KnotChain(std::vector<Knot> knots, std::vector<SegmentShape> shapes, ChainStart start)
+    : knots_(std::move(knots)), shapes_(std::move(shapes)), start_(start) {
   if (knots_.size() < 2) throw Error(fmt::format("knots: {} given, a chain needs at least 2", knots_.size()));
   if (shapes_.size() + 1 != knots_.size())
     throw Error(fmt::format("shapes: {} given for {} knots; one per segment, {}", shapes_.size(), knots_.size(),
@@ -56,7 +83,12 @@ KnotChain::KnotChain(std::vector<Knot> knots, std::vector<SegmentShape> shapes)
     if (i > 0 && !(knots_[i].x_m > knots_[i - 1].x_m))
       throw_field_error(fmt::format("knots[{}].x_m", i), knots_[i].x_m, fmt::format("must be > knots[{}].x_m = {}", i - 1, knots_[i - 1].x_m));
   }
-  segments_ = make_segments(knots_, shapes_);
+  if (!(std::abs(start_.heading_rad) < std::numbers::pi / 2))
+    throw_field_error("start.heading_rad", start_.heading_rad, "must be within (-pi/2, pi/2)");
+  require_finite("start.curvature", start_.curvature);
+  require_finite("start.road_curvature", start_.road_curvature);
+  require_finite("start.road_curvature_rate", start_.road_curvature_rate);
+  segments_ = make_segments(knots_, shapes_, start_);
 }
 
 double KnotChain::length() const {
@@ -85,6 +117,7 @@ CurveExtremum KnotChain::min_distance_to(Vec2 p) const {
 double KnotChain::max_abs_offset() const {
   double m = 0.0;
   for (const Knot& k : knots_) m = std::max(m, std::abs(k.offset_m));
+  for (const Vec2& p : segments_.front().control_points()) m = std::max(m, std::abs(p.y));
   return m;
 }
 

@@ -227,8 +227,7 @@ void add_chain(json& out, const Scenario& scenario, const ChainParams& params, c
   json control = json::array(), geodetic = json::array();
   for (std::size_t i = 0; i + 1 < chain.knots().size(); ++i) {
     json segment_geodetic = json::array();
-    control.push_back(points_json(scenario, segment_control_points(chain.knots()[i], chain.knots()[i + 1], chain.shapes()[i]),
-                                  segment_geodetic));
+    control.push_back(points_json(scenario, chain.segments()[i].control_points(), segment_geodetic));
     geodetic.push_back(std::move(segment_geodetic));
   }
   json knots = json::array();

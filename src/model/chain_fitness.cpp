@@ -185,10 +185,15 @@ ChainFitness::ChainFitness(const PlanningProblem& problem) : problem_(problem), 
       knot_x_.push_back(xs[i]), count = 1, first = i;
     }
   }
+  const StartState& state = problem.start_state;
+  start_ = {state.heading_rad, state.curvature};
+  if (problem.road) start_.road_curvature = problem.road->at(0.0).curvature, start_.road_curvature_rate = problem.road->at(0.0).curvature_rate;
+  // Within the heading limit from the start's offset (on a straight road: exactly; along a bend, as
+  // the road's own offset d grows about as fast).
   const double tan_heading = std::tan(problem.vehicle.max_heading_rad);
   for (double x : knot_x_) {
-    bounds_.lower.push_back(problem.corridor ? -problem.corridor->right_m : -x * tan_heading);
-    bounds_.upper.push_back(problem.corridor ? problem.corridor->left_m : x * tan_heading);
+    bounds_.lower.push_back(problem.corridor ? -problem.corridor->right_m : state.offset_m - x * tan_heading);
+    bounds_.upper.push_back(problem.corridor ? problem.corridor->left_m : state.offset_m + x * tan_heading);
   }
   for (std::size_t s = 0; s <= knot_x_.size(); ++s)
     for (int i = 0; i < 4; ++i) bounds_.lower.push_back(0.0), bounds_.upper.push_back(1.0);
@@ -233,7 +238,7 @@ std::vector<Knot> ChainFitness::knots(const ChainParams& p) const {
   if (p.offsets_m.size() != knot_x_.size() || p.shapes.size() != knot_x_.size() + 1)
     throw Error(fmt::format("chain: {} offsets and {} shapes given; the problem has {} knots (one offset each) and {} "
                             "segments", p.offsets_m.size(), p.shapes.size(), knot_x_.size(), knot_x_.size() + 1));
-  std::vector<Knot> knots{{0.0, 0.0}};
+  std::vector<Knot> knots{{0.0, problem_.start_state.offset_m}};
   for (std::size_t i = 0; i < knot_x_.size(); ++i) knots.push_back({knot_x_[i], p.offsets_m[i]});
   knots.push_back({knot_x_.back() + p.exit_length_m, 0.0});
   return knots;
@@ -242,7 +247,7 @@ std::vector<Knot> ChainFitness::knots(const ChainParams& p) const {
 KnotChain ChainFitness::chain(const ChainParams& p) const {
   if (!(p.exit_length_m > 0.0) || !std::isfinite(p.exit_length_m))
     throw_field_error("exit_length_m", p.exit_length_m, "must be > 0 and finite: the path rejoins the global path past the last risk");
-  return KnotChain(knots(p), p.shapes);
+  return KnotChain(knots(p), p.shapes, start_);
 }
 
 Evaluation ChainFitness::evaluate(const ChainParams& params) const {
@@ -318,7 +323,8 @@ void ChainFitness::dense_report(const KnotChain& chain, PathMetrics& m, std::vec
   double k_top = 0.0, t_top = 0.0, steer_top = 0.0;
   std::vector<double> k(intervals + 1), t(intervals + 1), st(intervals + 1), room(intervals + 1);
   for (std::size_t g = 0; g < chain.shapes().size(); ++g) {
-    const Segment seg = segment_of(segment_control_points(chain.knots()[g], chain.knots()[g + 1], chain.shapes()[g]), road());
+    const Segment seg = segment_of(
+        segment_control_points(chain.knots()[g], chain.knots()[g + 1], chain.shapes()[g], g == 0 ? &start_ : nullptr), road());
     for (int j = 0; j <= intervals; ++j) {
       const Local l = seg.local(static_cast<double>(j) / intervals, wheelbase);
       k[j] = l.k, t[j] = l.half_tan, st[j] = l.steer;
@@ -377,7 +383,7 @@ Score ChainFitness::score(const std::vector<double>& genes) const {
   std::vector<double> k(grid_intervals + 1), t(grid_intervals + 1), st(grid_intervals + 1);
   const std::size_t segments = p.shapes.size();
   for (std::size_t g = 0; g < segments; ++g) {
-    const std::vector<Vec2> points = segment_control_points(knots[g], knots[g + 1], p.shapes[g]);
+    const std::vector<Vec2> points = segment_control_points(knots[g], knots[g + 1], p.shapes[g], g == 0 ? &start_ : nullptr);
     const Segment seg = segment_of(points, road());
     double min_speed2 = INFINITY, max_speed2 = 0.0;
     for (int j = 0; j <= grid_intervals; ++j) {

@@ -110,10 +110,7 @@ void validate(const PlanningProblem& problem) {
                               problem.road->end_s() - last, last));
   }
   if (needs_chain(problem)) {  // the knot chain (docs/model.md §12, §13)
-    if (!s.on_global_path())
-      throw Error(fmt::format("start_state: a path {} starts on the global path (offset, heading and curvature 0)",
-                              problem.road ? "along a road that bends" : "past several risks, or past a risk with its own radius_m,"));
-    for (std::size_t i = 0; i < problem.risks.size() && !problem.road; ++i) {
+    for (std::size_t i = 0; i < problem.risks.size() && !problem.road && s.on_global_path(); ++i) {
       const double radius = keep_out_m(problem.risks[i], problem.vehicle);
       if (blocks_the_cone(problem.risks[i], radius)) throw too_close(i, radius);
     }

@@ -29,8 +29,8 @@ inline constexpr std::size_t chain_margins = 26;
 /// start on the global path through them and back onto it `exit_length_m` past the last.
 class ChainFitness {
  public:
-  /// Validates the problem (validate(PlanningProblem)): with several risks the start state must
-  /// be on the global path.
+  /// Validates the problem (validate(PlanningProblem)). The chain starts at the problem's start
+  /// state: the first knot at its offset, the first segment with its heading and curvature.
   explicit ChainFitness(const PlanningProblem& problem);
 
   const PlanningProblem& problem() const { return problem_; }
@@ -63,6 +63,7 @@ class ChainFitness {
   void dense_report(const KnotChain& chain, PathMetrics& m, std::vector<double>& distances) const;
 
   PlanningProblem problem_;
+  ChainStart start_;  // the problem's start state, with the road's curvature there
   double k_max_;
   std::vector<double> knot_x_;
   std::vector<double> radius_;       // each risk's keep-out radius, m
