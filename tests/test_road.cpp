@@ -83,6 +83,25 @@ TEST(RoadTest, TheFrenetMapAgreesWithFiniteDifferencesOfThePlaneCurve) {
   }
 }
 
+TEST(RoadTest, ARebasedRoadIsTheSameRoadSeenFromOneOfItsPoints) {
+  const Road road(arc(40.0, 1.5, 0.5), {0, 0});
+  const double s0 = 17.3;
+  const Road moved = road.rebased(s0);
+  const RoadPoint o = road.at(s0);
+  EXPECT_NEAR(norm(moved.at(0.0).position), 0.0, 1e-12);
+  EXPECT_NEAR(moved.at(0.0).heading_rad, 0.0, 1e-12);
+  EXPECT_NEAR(moved.end_s(), road.end_s() - s0, 1e-12);
+  for (const double s : {-20.0, -3.0, 0.0, 4.2, 25.0, 80.0}) {
+    const RoadPoint a = road.at(s0 + s), b = moved.at(s);
+    const Vec2 d = a.position - o.position;
+    EXPECT_NEAR(b.position.x, d.x * std::cos(o.heading_rad) + d.y * std::sin(o.heading_rad), 1e-9) << s;
+    EXPECT_NEAR(b.position.y, -d.x * std::sin(o.heading_rad) + d.y * std::cos(o.heading_rad), 1e-9) << s;
+    EXPECT_NEAR(b.heading_rad, a.heading_rad - o.heading_rad, 1e-12) << s;
+    EXPECT_NEAR(b.curvature, a.curvature, 1e-12) << s;
+    EXPECT_NEAR(moved.project(b.position).x, s, 1e-6) << s;
+  }
+}
+
 TEST(RoadTest, BadPolylinesNameTheField) {
   EXPECT_THROW(Road({{0, 0}}, {0, 0}), Error);
   EXPECT_THROW(Road({{0, 0}, {0, 0}}, {0, 0}), Error);                 // points coincide

@@ -241,6 +241,65 @@ TEST(Loop, AnEstimateThatMovesOnTheCurveIsReplannedFromTheVehiclesState) {
   EXPECT_NEAR(path.first().heading(0.0), replan.state.heading, 1e-12);
 }
 
+TEST(Loop, SeveralRisksOnABendArePlannedPastFromTheVehiclesStateAsTheSensorReachesThem) {
+  // Three risks (one with a keep-out radius of its own) on a road that bends, a sensor of 22 m:
+  // each appears while the vehicle is avoiding the one before, and the fire's estimate moves at
+  // t = 5 s. Every decision is a plan past every estimate ahead, from the vehicle's state.
+  const Scenario scenario = example("simulate-bend-several-risks.yaml");
+  const SimulationResult r = simulate(simulation_setup(scenario));
+  ASSERT_EQ(r.plans.size(), 4u);
+  int off_path = 0;
+  for (std::size_t i = 0; i < r.plans.size(); ++i) {
+    const ReplanRecord& p = r.plans[i];
+    EXPECT_EQ(p.action, ReplanAction::planned) << i << ": " << p.reason;
+    ASSERT_TRUE(p.chain) << i;  // a road that bends: the knot chain
+    ASSERT_FALSE(p.path.empty()) << i;
+    EXPECT_LT(distance(p.path.front(), p.state.position), 1e-6) << i;  // it starts where the vehicle is
+    off_path += !p.on_global_path;
+  }
+  // Past every risk seen so far whose estimate lies ahead: the mine; the mine and the fire; at
+  // t = 5 s (the mine behind) the fire; the fire and the second mine.
+  const std::size_t planned_past[] = {1, 2, 1, 2};
+  for (std::size_t i = 0; i < r.plans.size(); ++i) {
+    EXPECT_EQ(r.plans[i].problem->risks.size(), planned_past[i]) << i;
+    for (const RiskPoint& risk : r.plans[i].problem->risks) EXPECT_GT(risk.position.x, 0.0) << i;  // ahead, plan frame
+  }
+  EXPECT_GE(off_path, 3);
+  EXPECT_EQ(r.plans[2].trigger, ReplanTrigger::update);
+  EXPECT_EQ(r.plans[2].risk, 1u);
+  EXPECT_EQ(r.summary.outcome, Outcome::rejoined);
+  EXPECT_LE(r.summary.max_cross_track_m, 0.1);
+  // Clear of every keep-out circle, the fire's its own 3.2 m, recomputed from the trace.
+  for (const RiskPoint& risk : scenario.problem.risks) {
+    double closest = INFINITY;
+    for (const TraceSample& a : r.trace) closest = std::min(closest, distance(a.state.position, risk.position));
+    EXPECT_GT(closest, keep_out_m(risk, scenario.problem.vehicle));
+  }
+  EXPECT_TRUE(r.summary.clear);
+  EXPECT_LE(r.summary.min_distance_m - r.summary.closest_keep_out_m, 0.5);  // the tightest pass
+  // Back on the road: offset and heading from it within the rejoin tolerances at the end.
+  EXPECT_LE(std::abs(r.trace.back().offset_m), scenario.simulation.rejoin_tolerance_m);
+  EXPECT_NEAR(distance(r.trace.back().state.position,
+                       scenario.problem.road->to_cartesian(r.trace.back().station_m, r.trace.back().offset_m)), 0.0, 1e-6);
+}
+
+TEST(Loop, ARiskWithAKeepOutRadiusOfItsOwnIsPlannedByTheChain) {
+  // Regression: the loop gave every plan to the paper's planner, which keeps R_V from its one
+  // risk; a risk with its own radius_m was "not plannable" and the vehicle braked.
+  const Scenario scenario = parse_scenario(R"(
+start: [0, 0]
+risks: [{position: [12, 0], peak: 1, decay: 0.02, radius_m: 3.2}]
+vehicle: {wheelbase_m: 3, max_lateral_accel_g: 0.4, gravity_mps2: 10, speed_mps: 4, radius_m: 2.7}
+)");
+  const SimulationResult r = simulate(simulation_setup(scenario));
+  ASSERT_FALSE(r.plans.empty());
+  EXPECT_EQ(r.plans[0].action, ReplanAction::planned) << r.plans[0].reason;
+  EXPECT_TRUE(r.plans[0].chain);
+  EXPECT_EQ(r.summary.outcome, Outcome::rejoined);
+  EXPECT_GT(r.summary.min_distance_m, 3.2);
+  EXPECT_EQ(r.summary.closest_keep_out_m, 3.2);
+}
+
 TEST(Loop, SameSeedSameRunOtherSeedOtherEstimates) {
   const Scenario scenario = example("simulate-moving-risk.yaml");
   const SimulationResult a = simulate(simulation_setup(scenario));
@@ -368,6 +427,8 @@ TEST(SimulationKeys, StrictErrorsNameTheKey) {
                "risk_updates[1].t_s = 1: must be >= the previous update's 2");
   expect_error("risk_updates: [{t_s: 1}]", "risk_updates[0].position: missing required key");
   expect_error("risk_updates: {t_s: 1}", "risk_updates: expected a list");
+  expect_error("risk_updates: [{t_s: 1, position: [1, 1], risk: 1}]",
+               "risk_updates[0].risk = 1: must name one of the 1 risks (0 to 0)");
 }
 
 // ------------------------------------------------------------------------------ the command

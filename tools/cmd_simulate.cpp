@@ -30,12 +30,14 @@ struct SimulateArgs {
 /// "rejoined; 1 plan (612.3 ms max); min distance 2.81 m > R_V 2.70 m (clear); ...", one line.
 std::string summary_line(const Scenario& scenario, const SimulationResult& result) {
   const SimulationSummary& s = result.summary;
-  const double radius = scenario.problem.vehicle.radius_m;
+  const bool several = scenario.problem.risks.size() > 1;
+  const std::string circle = several ? fmt::format("risk {}'s keep-out", s.closest_risk)
+                                     : scenario.problem.risks.front().radius_m ? "its keep-out" : "R_V";
   std::string line = fmt::format(
-      "{}; {} plan{} ({:.1f} ms max); min distance {:.3f} m {} R_V {:.2f} m ({}); max cross-track {:.3f} m; "
+      "{}; {} plan{} ({:.1f} ms max); min distance {:.3f} m {} {} {:.2f} m ({}); max cross-track {:.3f} m; "
       "max steer {:.1f} deg; max lateral accel {:.2f} of {:.2f} m/s^2",
       to_string(s.outcome), s.plans_made, s.plans_made == 1 ? "" : "s", s.max_planning_ms, s.min_distance_m,
-      s.clear ? ">" : "<=", radius, s.clear ? "clear" : "NOT clear", s.max_cross_track_m,
+      s.clear ? ">" : "<=", circle, s.closest_keep_out_m, s.clear ? "clear" : (several ? "NOT clear of it" : "NOT clear"), s.max_cross_track_m,
       s.max_steer_rad * 180.0 / std::numbers::pi, s.max_lateral_accel_mps2, s.lateral_accel_limit_mps2);
   if (!s.within_lateral_accel_limit) line += fmt::format(" (exceeded by {:.2f})", s.lateral_accel_excess_mps2);
   if (s.settled_after_m) line += fmt::format("; back on the global path {:.2f} m after the path's end", *s.settled_after_m);
@@ -65,7 +67,7 @@ int run_simulate(const SimulateArgs& args) {
   log(args.quiet, fmt::format("{}: simulating {} s steps, sensor range {}, {} risk update{}", name,
                               scenario.simulation.dt_s,
                               scenario.sensor.range_m ? fmt::format("{} m", *scenario.sensor.range_m)
-                                                      : std::string("= distance to the risk"),
+                                                      : std::string(scenario.problem.risks.size() > 1 ? "= distance to the nearest risk" : "= distance to the risk"),
                               scenario.risk_updates.size(), scenario.risk_updates.size() == 1 ? "" : "s"));
   const SimulationResult result = simulate(simulation_setup(scenario));
   const std::string json_text = simulation_to_json(scenario, result).dump(1) + "\n";

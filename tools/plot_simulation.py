@@ -58,8 +58,10 @@ def simulation_figure(plt, np, data, title, error, source):
     if not isinstance(trace, list) or not trace:
         raise error(f"{source}: 'trace' is empty")
     summary = _get(data, "summary", error, source)
-    risk = _get(data, "risk.position", error, source)
     radius = _get(data, "limits.radius_m", error, source)
+    # One risk (`risk`, keep-out R_V), or several (`risks`, each with its keep-out radius_m).
+    risks = ([(r["position"], r["radius_m"]) for r in data["risks"]] if "risks" in data
+             else [(_get(data, "risk.position", error, source), radius)])
     settings = _get(data, "simulation", error, source)
     plans = _get(data, "plans", error, source)
     t = np.array([r["t_s"] for r in trace])
@@ -70,9 +72,17 @@ def simulation_figure(plt, np, data, title, error, source):
     fig = plt.figure(figsize=FIGURE_SIZE_IN)
     grid = fig.add_gridspec(2, 3, height_ratios=(1.25, 1.0))
     ax = fig.add_subplot(grid[0, :])
-    ax.plot([x.min() - 1, x.max() + 1], [0, 0], color="dimgray", linestyle="-.", linewidth=1.2, label="global path")
+    if "global_path" in data:  # a road that bends
+        road = np.array(data["global_path"])
+        inside = (road[:, 0] >= x.min() - 5) & (road[:, 0] <= x.max() + 5)
+        ax.plot(road[inside, 0], road[inside, 1], color="dimgray", linestyle="-.", linewidth=1.2, label="global path")
+    else:
+        ax.plot([x.min() - 1, x.max() + 1], [0, 0], color="dimgray", linestyle="-.", linewidth=1.2, label="global path")
     for i, p in enumerate(plans):
-        if p.get("action") == "planned" and p.get("control_points"):
+        if p.get("action") == "planned" and p.get("path"):
+            q = np.array(p["path"])
+            ax.plot(q[:, 0], q[:, 1], linestyle="--", linewidth=1.2, label=f"plan {i} (t = {p['t_s']:.2f} s)")
+        elif p.get("action") == "planned" and p.get("control_points"):
             cp = p["control_points"]
             q = np.vstack([_bezier(cp[:6], np), _bezier(cp[5:], np)])
             ax.plot(q[:, 0], q[:, 1], linestyle="--", linewidth=1.2, label=f"plan {i} (t = {p['t_s']:.2f} s)")
@@ -88,20 +98,25 @@ def simulation_figure(plt, np, data, title, error, source):
                 label="risk estimates" if i == 0 else None)
     ax.plot(x, y, color="black", linewidth=1.6, label="driven (rear axle)")
     from matplotlib.patches import Circle
-    ax.add_patch(Circle(risk, radius, edgecolor="darkred", facecolor="none", linestyle=":",
-                        label=f"R_V {radius:g} m around the true risk"))
-    ax.plot(*risk, marker="X", color="darkred", markersize=10, linestyle="none", label="true risk")
+    for k, (risk, keep_out) in enumerate(risks):
+        ax.add_patch(Circle(risk, keep_out, edgecolor="darkred", facecolor="none", linestyle=":",
+                            label=(f"R_V {keep_out:g} m around the true risk" if len(risks) == 1
+                                   else "keep-out circles of the true risks") if k == 0 else None))
+        ax.plot(*risk, marker="X", color="darkred", markersize=10, linestyle="none",
+                label=("true risk" if len(risks) == 1 else "true risks") if k == 0 else None)
     braking = [r for r in trace if r["braking"]]
     if braking:
         ax.plot(braking[-1]["x"], braking[-1]["y"], marker="s", color="red", linestyle="none", label="stopped")
     ax.set_aspect("equal", adjustable="datalim")
-    ax.set_xlabel("x along the global path (m)")
-    ax.set_ylabel("y (m, left of the global path)")
+    ax.set_xlabel("x along the global path at the start (m)")
+    ax.set_ylabel("y (m, left of it)")
     ax.grid(True, alpha=0.3)
     ax.legend(loc="best", fontsize=7, framealpha=0.85, ncol=2)
     clear = "clear" if summary["clear"] else "NOT clear"
+    keep_out = summary.get("closest_keep_out_m", radius)
+    circle = f"R_V {radius:g} m" if len(risks) == 1 else f"risk {summary['closest_risk']}'s {keep_out:g} m"
     ax.set_title(f"{title}: {summary['outcome']}, min distance {summary['min_distance_m']:.3f} m "
-                 f"({clear} of R_V {radius:g} m), {summary['plans_made']} plan(s)", fontsize=10)
+                 f"({clear} of {circle}), {summary['plans_made']} plan(s)", fontsize=10)
 
     ax = fig.add_subplot(grid[1, 0])
     ax.plot(t, [r["cross_track_m"] for r in trace], color="tab:blue", label="cross-track error")

@@ -140,6 +140,19 @@ Road::Road(const std::vector<Vec2>& vertices, Vec2 origin, const char* field) : 
   begin_s_ = -origin_s, end_s_ = total - origin_s;
 }
 
+Road Road::rebased(double s_m) const {
+  const RoadPoint o = at(s_m);
+  const double c = std::cos(o.heading_rad), sn = std::sin(o.heading_rad);
+  Road r = *this;
+  for (Entry& e : r.table_) {
+    const Vec2 d = e.position - o.position;
+    e.position = {c * d.x + sn * d.y, -sn * d.x + c * d.y};
+    e.heading_rad -= o.heading_rad;
+  }
+  r.begin_s_ -= s_m, r.end_s_ -= s_m;
+  return r;
+}
+
 RoadPoint Road::at(double s) const {
   const double last = static_cast<double>(table_.size() - 1) * table_step_m_;
   const double r = s - begin_s_;

@@ -530,9 +530,15 @@ std::vector<RiskUpdate> read_risk_updates(const YAML::Node& node, const Scenario
     throw Error(fmt::format("risk_updates: {} given, at most {} (each may replan)", node.size(), max_risk_updates));
   std::vector<RiskUpdate> updates;
   for (std::size_t i = 0; i < node.size(); ++i) {
-    const MapReader map(node[i], fmt::format("risk_updates[{}]", i), {"t_s", "position"});
+    const MapReader map(node[i], fmt::format("risk_updates[{}]", i), {"t_s", "position", "risk"});
     RiskUpdate update;
     update.t_s = map.number("t_s");
+    if (map.has("risk")) {
+      map.integer_into("risk", update.risk);
+      if (update.risk >= scenario.problem.risks.size())
+        throw_field_error(map.field("risk"), static_cast<double>(update.risk),
+                          fmt::format("must name one of the {} risks (0 to {})", scenario.problem.risks.size(), scenario.problem.risks.size() - 1));
+    }
     require_at_least(map.field("t_s"), update.t_s, 0.0);
     if (!updates.empty() && update.t_s < updates.back().t_s) {
       throw_field_error(map.field("t_s"), update.t_s, fmt::format("must be >= the previous update's {}", updates.back().t_s));

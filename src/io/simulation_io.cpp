@@ -61,29 +61,46 @@ json plan_json(const Scenario& scenario, const ReplanRecord& r) {
     const GeoPoint g = scenario.geo->from_path(r.estimate);
     out["estimate_geodetic"] = {g.lon_deg, g.lat_deg};
   }
-  if (!r.plan) {
+  out["risk"] = r.risk;
+  if (!r.plan && !r.chain) {
     if (r.action != ReplanAction::passed && r.on_global_path) out["status"] = "rejected";
     return out;
   }
-  const PlanResult& p = *r.plan;
-  const PathMetrics& m = p.evaluation.metrics;
-  out["status"] = to_string(p.status);
+  const Evaluation& evaluation = r.plan ? r.plan->evaluation : r.chain->evaluation;
+  const PathMetrics& m = evaluation.metrics;
+  out["status"] = to_string(r.plan ? r.plan->status : r.chain->status);
   out["x_start"] = number_or_null(r.x_start);
+  out["frame_origin"] = xy(r.frame_origin);
+  out["frame_heading_deg"] = number_or_null(r.frame_heading_rad * deg_per_rad);
   out["start_state"] = start_state_json(r.start);
-  out["params"] = params_json(p.params);
-  const AvoidancePath path({0.0, r.estimate.x - r.x_start, r.start}, p.params);
-  json control = json::array();
-  for (Vec2 c : path.control_points()) control.push_back(xy(c + Vec2{r.x_start, 0.0}));
-  out["control_points"] = std::move(control);
+  if (r.plan) {
+    out["params"] = params_json(r.plan->params);
+    const AvoidancePath path = path_of(*r.problem, r.plan->params);
+    json control = json::array();
+    for (Vec2 c : path.control_points()) control.push_back(xy(c + Vec2{r.x_start, 0.0}));
+    out["control_points"] = std::move(control);
+  } else {
+    out["params"] = chain_params_json(r.chain->params);
+    json planned = json::array();  // the estimates the chain passes, path frame
+    const double c = std::cos(r.frame_heading_rad), sn = std::sin(r.frame_heading_rad);
+    for (const RiskPoint& risk : r.problem->risks)
+      planned.push_back(xy(r.frame_origin + Vec2{c * risk.position.x - sn * risk.position.y, sn * risk.position.x + c * risk.position.y}));
+    out["estimates_planned"] = std::move(planned);
+  }
+  if (!r.path.empty()) {
+    json path = json::array();
+    for (Vec2 p : r.path) path.push_back(xy(p));
+    out["path"] = std::move(path);
+  }
   out["metrics"] = {{"risk", number_or_null(m.risk)},
                     {"length_m", number_or_null(m.length_m)},
                     {"max_curvature", number_or_null(m.max_curvature)},
                     {"max_lateral_accel_mps2", number_or_null(m.max_lateral_accel_mps2)},
                     {"max_heading_deg", number_or_null(m.max_heading_rad * deg_per_rad)},
                     {"min_distance_to_estimate_m", number_or_null(m.min_distance_m)}};
-  out["reasons"] = p.reasons;
-  out["evaluations"] = p.optimizer.evaluations;
-  out["runtime_ms"] = number_or_null(p.runtime_ms);
+  out["reasons"] = r.plan ? r.plan->reasons : r.chain->reasons;
+  out["evaluations"] = r.plan ? r.plan->optimizer.evaluations : r.chain->optimizer.evaluations;
+  out["runtime_ms"] = number_or_null(r.plan ? r.plan->runtime_ms : r.chain->runtime_ms);
   return out;
 }
 
@@ -94,6 +111,8 @@ json summary_json(const SimulationSummary& s, double radius_m) {
           {"min_distance_m", number_or_null(s.min_distance_m)},
           {"min_distance_t_s", number_or_null(s.min_distance_t_s)},
           {"radius_m", number_or_null(radius_m)},
+          {"closest_risk", s.closest_risk},
+          {"closest_keep_out_m", number_or_null(s.closest_keep_out_m)},
           {"clear", s.clear},
           {"max_cross_track_m", number_or_null(s.max_cross_track_m)},
           {"max_steer_deg", number_or_null(s.max_steer_rad * deg_per_rad)},
@@ -116,12 +135,6 @@ json summary_json(const SimulationSummary& s, double radius_m) {
 }  // namespace
 
 json simulation_to_json(const Scenario& scenario, const SimulationResult& result) {
-  const RiskPoint& risk = single_risk(scenario.problem);
-  json risk_out = {{"position", xy(risk.position)}, {"peak", number_or_null(risk.peak)}, {"decay", number_or_null(risk.decay)}};
-  if (scenario.geo) {
-    const GeoPoint g = scenario.geo->from_path(risk.position);
-    risk_out["position_geodetic"] = {g.lon_deg, g.lat_deg};
-  }
   json plans = json::array();
   for (const ReplanRecord& r : result.plans) plans.push_back(plan_json(scenario, r));
   json trace = json::array();
@@ -132,6 +145,8 @@ json simulation_to_json(const Scenario& scenario, const SimulationResult& result
                 {"heading_deg", number_or_null(wrapped_deg(a.state.heading))},
                 {"speed_mps", number_or_null(a.state.speed)},
                 {"steer_deg", number_or_null(a.state.steer * deg_per_rad)},
+                {"s_m", number_or_null(a.station_m)},
+                {"d_m", number_or_null(a.offset_m)},
                 {"distance_m", number_or_null(a.distance_m)},
                 {"cross_track_m", number_or_null(a.cross_track_m)},
                 {"lateral_accel_mps2", number_or_null(a.lateral_accel_mps2)},
@@ -145,16 +160,16 @@ json simulation_to_json(const Scenario& scenario, const SimulationResult& result
     }
     trace.push_back(std::move(row));
   }
-  return {{"frame", frame_json(scenario)},
-          {"limits", limits_json(scenario.problem.vehicle)},
-          {"risk", std::move(risk_out)},
-          {"sensor", {{"range_m", number_or_null(result.sensor_range_m)},
+  json out = context_json(scenario);  // frame, limits, the risk or risks, the road where it bends
+  out.erase("start_state");           // (the loop starts on the global path)
+  out.update(json{{"sensor", {{"range_m", number_or_null(result.sensor_range_m)},
                       {"noise_m", number_or_null(scenario.sensor.noise_m)},
                       {"seed", scenario.sensor.seed}}},
           {"simulation", settings_json(scenario.simulation, scenario.problem.vehicle)},
           {"summary", summary_json(result.summary, scenario.problem.vehicle.radius_m)},
           {"plans", std::move(plans)},
-          {"trace", std::move(trace)}};
+          {"trace", std::move(trace)}});
+  return out;
 }
 
 std::string trace_csv(const Scenario& scenario, const SimulationResult& result) {

@@ -17,6 +17,8 @@ namespace {
 constexpr double rad_to_deg = 180.0 / std::numbers::pi;
 /// Spacing of the waypoints the tracker follows along an avoidance path, m.
 constexpr double route_spacing_m = 0.02;
+/// ReplanRecord::path keeps every this many of the route's points (0.1 m apart).
+constexpr std::size_t path_record_stride = 5;
 /// The sensor sees a risk at exactly its range despite rounding in the driven distance, m.
 constexpr double detection_tolerance_m = 1e-6;
 
@@ -36,45 +38,90 @@ class Noise {
   double sigma_;
 };
 
+/// The global path in the scenario's path frame: the road where it bends, else the +X axis.
+class GlobalPath {
+ public:
+  explicit GlobalPath(const std::optional<Road>& road) : road_(road ? &*road : nullptr) {}
+  const Road* road() const { return road_; }
+  RoadPoint at(double s) const { return road_ ? road_->at(s) : RoadPoint{{s, 0.0}, 0.0, 0.0, 0.0}; }
+  /// Where `p` lies from the global path: its arc length s and signed offset d, m.
+  Vec2 project(Vec2 p) const { return road_ ? road_->project(p) : p; }
+  /// How far along it `p` lies, m.
+  double station(Vec2 p) const { return project(p).x; }
+  /// Its points from arc length `from` to `to`, m: the two ends where it is straight, else about
+  /// every road_step_m.
+  std::vector<Vec2> points(double from, double to) const {
+    if (!road_) return {at(from).position, at(to).position};
+    const int n = std::max(1, static_cast<int>(std::ceil((to - from) / road_step_m)));
+    std::vector<Vec2> out;
+    for (int i = 0; i <= n; ++i) out.push_back(at(from + (to - from) * i / n).position);
+    return out;
+  }
+
+  /// Spacing of the route's points along a road, m.
+  static constexpr double road_step_m = 0.1;
+
+ private:
+  const Road* road_;
+};
+
+/// A frame in the scenario's path frame: a plan's (origin on the global path, +X along it).
+struct PlanFrame {
+  Vec2 origin;
+  double heading_rad = 0.0;
+  Vec2 to_world(Vec2 p) const {
+    const double c = std::cos(heading_rad), s = std::sin(heading_rad);
+    return origin + Vec2{c * p.x - s * p.y, s * p.x + c * p.y};
+  }
+  Vec2 to_plan(Vec2 w) const {
+    const double c = std::cos(heading_rad), s = std::sin(heading_rad);
+    const Vec2 d = w - origin;
+    return {c * d.x + s * d.y, -s * d.x + c * d.y};
+  }
+};
+
 /// A route to drive and which stretch of it is an avoidance path.
 struct ActiveRoute {
   PurePursuitTracker tracker;
   int plan = -1;               ///< index of the plan whose avoidance path it holds; -1: the global path only
   double s_begin = 0.0;        ///< arc length of P0 on the route, m
-  double s_end = 0.0;          ///< arc length of P10, m
-  double x_end = 0.0;          ///< abscissa of P10, m, path frame
+  double s_end = 0.0;          ///< arc length of the avoidance path's end, m
+  double station_end = 0.0;    ///< the global path's arc length at the avoidance path's end, m (its x where straight)
 };
 
 /// Where routes run: the global path from behind the vehicle's start to beyond where it can get.
 struct Track {
   const SimulationSettings& settings;
+  GlobalPath global_path;
   double wheelbase_m;
-  double x_back;  ///< the routes' first point, m, behind the vehicle's start
-  double x_far;   ///< the global path's last point, m, beyond the farthest the vehicle can drive
+  double s_back;  ///< the routes' first station, m, behind the vehicle's start
+  double s_far;   ///< the global path's last station, m, beyond the farthest the vehicle can drive
 
-  Track(const SimulationSettings& s, const Vehicle& vehicle)
+  Track(const SimulationSettings& s, const PlanningProblem& problem)
       : settings(s),
-        wheelbase_m(vehicle.wheelbase_m),
-        x_back(-s.start_before_m - 1.0),
-        x_far(-s.start_before_m + vehicle.speed_mps * s.duration_s + s.pure_pursuit.lookahead_m + 1.0) {}
+        global_path(problem.road),
+        wheelbase_m(problem.vehicle.wheelbase_m),
+        s_back(-s.start_before_m - 1.0),
+        s_far(-s.start_before_m + problem.vehicle.speed_mps * s.duration_s + s.pure_pursuit.lookahead_m + 1.0) {}
 
   ActiveRoute global(Vec2 position) const {
-    return {PurePursuitTracker(Route({{x_back, 0.0}, {x_far, 0.0}}), settings.pure_pursuit, wheelbase_m, position)};
+    return {PurePursuitTracker(Route(global_path.points(s_back, s_far)), settings.pure_pursuit, wheelbase_m, position)};
   }
 
-  /// The global path up to P0 = (x0, 0), the avoidance path, the global path on from P10.
-  ActiveRoute avoidance(double x0, const PlanningProblem& problem, const AvoidanceParams& params, int plan,
+  /// Behind P0 (at `p0`, heading `yaw` in the path frame) the route runs back along the start
+  /// tangent; then the avoidance path's points (`path`, path frame); then the global path on from
+  /// its end (at station `end`).
+  ActiveRoute avoidance(Vec2 p0, double yaw, const std::vector<Vec2>& path, double path_length, double end, int plan,
                         Vec2 position) const {
-    const AvoidancePath path = path_of(problem, params);
-    // Behind P0 the route runs back along the start tangent (on the global path: along it).
-    const StartState& start = problem.start_state;
-    const Vec2 p0{x0, start.offset_m};
-    std::vector<Vec2> points{p0 - (x0 - x_back) * Vec2{std::cos(start.heading_rad), std::sin(start.heading_rad)}};
-    for (const PathSample& p : path.sample(route_spacing_m)) points.push_back(p.position + Vec2{x0, 0.0});
-    const double x_end = points.back().x;
-    points.push_back({std::max(x_far, x_end + settings.run_out_m + settings.pure_pursuit.lookahead_m + 1.0), 0.0});
-    return {PurePursuitTracker(Route(points), settings.pure_pursuit, wheelbase_m, position), plan, x0 - x_back,
-            x0 - x_back + path.length(), x_end};
+    const double back = std::max(1.0, global_path.station(p0) - s_back);
+    std::vector<Vec2> points{p0 - back * Vec2{std::cos(yaw), std::sin(yaw)}};
+    points.insert(points.end(), path.begin(), path.end());
+    const double last = std::max(s_far, end + settings.run_out_m + settings.pure_pursuit.lookahead_m + 1.0);
+    if (global_path.road()) {
+      for (double s = end + GlobalPath::road_step_m; s < last; s += GlobalPath::road_step_m) points.push_back(global_path.at(s).position);
+    }
+    points.push_back(global_path.at(last).position);
+    return {PurePursuitTracker(Route(points), settings.pure_pursuit, wheelbase_m, position), plan, back, back + path_length, end};
   }
 };
 
@@ -83,53 +130,62 @@ struct Request {
   ReplanTrigger trigger;
   double requested_t_s;
   double due_t_s;
+  std::size_t risk;
   Vec2 estimate;
 };
 
-/// The sensor's side of the loop: detection, the reports (each with its noise) and the estimates
-/// waiting for the planning latency.
+/// The sensor's side of the loop: detection of each risk, the reports (each with its noise) and
+/// the estimates waiting for the planning latency.
 class Reports {
  public:
   Reports(const SimulationSetup& setup, double range_m)
-      : updates_(setup.risk_updates), noise_(setup.sensor.seed, setup.sensor.noise_m), truth_(single_risk(setup.problem).position),
-        range_m_(range_m), latency_s_(setup.settings.planning_latency_s) {
+      : updates_(setup.risk_updates), noise_(setup.sensor.seed, setup.sensor.noise_m), range_m_(range_m),
+        latency_s_(setup.settings.planning_latency_s) {
+    for (const RiskPoint& r : setup.problem.risks) truth_.push_back(r.position);
+    latest_ = truth_;
+    detected_.assign(truth_.size(), false);
     std::stable_sort(updates_.begin(), updates_.end(),
                      [](const RiskUpdate& a, const RiskUpdate& b) { return a.t_s < b.t_s; });
   }
 
-  /// Detection at `t` (once the vehicle at `position` is within range), then every report due.
-  /// Returns whether the risk was detected at this step.
+  /// Detections at `t` (each risk once the vehicle at `position` is within range of it; its last
+  /// report so far is its first estimate), then every later report due. Returns whether a risk
+  /// was first detected at this step.
   bool sense(double t, Vec2 position) {
-    bool detected_now = false;
-    if (!detected_) {
-      if (!(distance(position, truth_) <= range_m_ + detection_tolerance_m)) return false;
-      detected_ = detected_now = true;
-      Vec2 reported = truth_;
-      for (; next_update_ < updates_.size() && updates_[next_update_].t_s <= t; ++next_update_)
-        reported = updates_[next_update_].position;
-      request(ReplanTrigger::detection, t, reported);
+    std::vector<std::size_t> now;
+    for (std::size_t i = 0; i < truth_.size(); ++i)
+      if (!detected_[i] && distance(position, truth_[i]) <= range_m_ + detection_tolerance_m) now.push_back(i);
+    std::vector<Request> updates;
+    for (; next_update_ < updates_.size() && updates_[next_update_].t_s <= t; ++next_update_) {
+      const RiskUpdate& u = updates_[next_update_];
+      if (detected_[u.risk]) updates.push_back({ReplanTrigger::update, t, 0.0, u.risk, u.position});
+      else latest_[u.risk] = u.position;
     }
-    for (; next_update_ < updates_.size() && updates_[next_update_].t_s <= t; ++next_update_)
-      request(ReplanTrigger::update, t, updates_[next_update_].position);
-    return detected_now;
+    for (const std::size_t i : now) {
+      detected_[i] = true;
+      request(ReplanTrigger::detection, t, i, latest_[i]);
+    }
+    for (const Request& u : updates) request(u.trigger, t, u.risk, u.estimate);
+    return !now.empty();
   }
 
   std::deque<Request>& pending() { return pending_; }
   const std::deque<Request>& pending() const { return pending_; }
 
  private:
-  void request(ReplanTrigger trigger, double t, Vec2 reported) {
-    pending_.push_back({trigger, t, t + latency_s_, reported + noise_.draw()});
+  void request(ReplanTrigger trigger, double t, std::size_t risk, Vec2 reported) {
+    pending_.push_back({trigger, t, t + latency_s_, risk, reported + noise_.draw()});
   }
 
   std::vector<RiskUpdate> updates_;
   Noise noise_;
-  Vec2 truth_;
+  std::vector<Vec2> truth_;
+  std::vector<Vec2> latest_;  // each risk's last report before its detection (its true centre if none)
+  std::vector<bool> detected_;
   double range_m_;
   double latency_s_;
   std::size_t next_update_ = 0;
   std::deque<Request> pending_;
-  bool detected_ = false;
 };
 
 /// Closest approach, tracking error, steering and lateral acceleration over the trace.
@@ -137,10 +193,6 @@ void summarise_trace(const std::vector<TraceSample>& trace, SimulationSummary& s
   s.min_distance_m = trace.front().distance_m;
   for (std::size_t i = 0; i < trace.size(); ++i) {
     const TraceSample& a = trace[i];
-    if (a.distance_m < s.min_distance_m) {
-      s.min_distance_m = a.distance_m;
-      s.min_distance_t_s = a.t_s;
-    }
     s.max_cross_track_m = std::max(s.max_cross_track_m, std::abs(a.cross_track_m));
     s.max_steer_rad = std::max(s.max_steer_rad, std::abs(a.state.steer));
     s.max_lateral_accel_mps2 = std::max(s.max_lateral_accel_mps2, a.lateral_accel_mps2);
@@ -152,20 +204,40 @@ void summarise_trace(const std::vector<TraceSample>& trace, SimulationSummary& s
   s.end_t_s = trace.back().t_s;
 }
 
+/// Each risk's closest approach over the trace: the one nearest its keep-out circle, and whether
+/// every circle stayed clear.
+void summarise_clearance(const std::vector<TraceSample>& trace, const PlanningProblem& problem, SimulationSummary& s) {
+  double least_room = INFINITY;
+  s.clear = true;
+  for (std::size_t r = 0; r < problem.risks.size(); ++r) {
+    const double keep_out = keep_out_m(problem.risks[r], problem.vehicle);
+    double closest = INFINITY, at = 0.0;
+    for (const TraceSample& a : trace) {
+      const double d = distance(a.state.position, problem.risks[r].position);
+      if (d < closest) closest = d, at = a.t_s;
+    }
+    s.clear = s.clear && closest > keep_out;
+    if (closest - keep_out < least_room) {
+      least_room = closest - keep_out;
+      s.min_distance_m = closest, s.min_distance_t_s = at, s.closest_risk = r, s.closest_keep_out_m = keep_out;
+    }
+  }
+}
+
 /// The limits against what was used and planned, and the planner's time.
 void summarise_plans(const std::vector<ReplanRecord>& plans, const Vehicle& vehicle, SimulationSummary& s) {
-  s.clear = s.min_distance_m > vehicle.radius_m;
   s.lateral_accel_limit_mps2 = vehicle.max_lateral_accel_mps2;
   s.lateral_accel_excess_mps2 = std::max(0.0, s.max_lateral_accel_mps2 - s.lateral_accel_limit_mps2);
   s.within_lateral_accel_limit = s.lateral_accel_excess_mps2 == 0.0;
   s.planner_lateral_accel_limit_mps2 = lateral_accel(vehicle, max_curvature(vehicle));
   for (const ReplanRecord& r : plans) {
-    if (!r.plan) continue;
-    s.max_planning_ms = std::max(s.max_planning_ms, r.plan->runtime_ms);
-    s.total_planning_ms += r.plan->runtime_ms;
+    const double runtime_ms = r.plan ? r.plan->runtime_ms : r.chain ? r.chain->runtime_ms : -1.0;
+    if (runtime_ms < 0.0) continue;
+    s.max_planning_ms = std::max(s.max_planning_ms, runtime_ms);
+    s.total_planning_ms += runtime_ms;
+    const Evaluation& e = r.plan ? r.plan->evaluation : r.chain->evaluation;
     if (r.action == ReplanAction::planned)
-      s.planned_max_lateral_accel_mps2 =
-          std::max(s.planned_max_lateral_accel_mps2, r.plan->evaluation.metrics.max_lateral_accel_mps2);
+      s.planned_max_lateral_accel_mps2 = std::max(s.planned_max_lateral_accel_mps2, e.metrics.max_lateral_accel_mps2);
   }
 }
 
@@ -174,18 +246,17 @@ void summarise_plans(const std::vector<ReplanRecord>& plans, const Vehicle& vehi
 void summarise_end(const std::vector<TraceSample>& trace, const ActiveRoute& route, const SimulationSettings& settings,
                    bool braking, bool cut_off, SimulationSummary& s) {
   const auto aligned = [&settings](const TraceSample& a) {
-    return std::abs(a.state.position.y) <= settings.rejoin_tolerance_m &&
-           std::abs(std::remainder(a.state.heading, 2.0 * std::numbers::pi)) <= settings.rejoin_heading_rad;
+    return std::abs(a.offset_m) <= settings.rejoin_tolerance_m && std::abs(a.relative_heading_rad) <= settings.rejoin_heading_rad;
   };
-  if (route.plan >= 0 && trace.back().state.position.x >= route.x_end) {
+  if (route.plan >= 0 && trace.back().station_m >= route.station_end) {
     const auto at_end = std::find_if(trace.begin(), trace.end(), [&route](const TraceSample& a) {
-      return a.state.position.x >= route.x_end;
+      return a.station_m >= route.station_end;
     });
-    s.offset_at_path_end_m = at_end->state.position.y;
-    s.heading_at_path_end_rad = std::remainder(at_end->state.heading, 2.0 * std::numbers::pi);
+    s.offset_at_path_end_m = at_end->offset_m;
+    s.heading_at_path_end_rad = at_end->relative_heading_rad;
     auto settled = trace.end();
     while (settled != trace.begin() && aligned(*(settled - 1))) --settled;
-    if (settled != trace.end()) s.settled_after_m = std::max(0.0, settled->state.position.x - route.x_end);
+    if (settled != trace.end()) s.settled_after_m = std::max(0.0, settled->station_m - route.station_end);
     s.rejoined = !braking && s.settled_after_m.has_value();
   }
   if (!s.clear) {
@@ -201,6 +272,13 @@ void summarise_end(const std::vector<TraceSample>& trace, const ActiveRoute& rou
   }
 }
 
+/// The sensor's default range: the distance from the scenario's start to the nearest risk, m.
+double default_range_m(const PlanningProblem& problem) {
+  double range = INFINITY;
+  for (const RiskPoint& r : problem.risks) range = std::min(range, norm(r.position));
+  return range;
+}
+
 /// The loop of paper Figure 2: sense, decide on each estimate that falls due, follow, record, step.
 class Loop {
  public:
@@ -208,20 +286,21 @@ class Loop {
       : setup_(setup),
         settings_(setup.settings),
         vehicle_(setup.problem.vehicle),
-        truth_(single_risk(setup.problem).position),
         limits_{vehicle_.wheelbase_m, vehicle_.max_steer_rad, settings_.max_steer_rate_rad_s},
-        track_(settings_, vehicle_),
-        reports_(setup, setup.sensor.range_m.value_or(norm(truth_))),
-        state_{{-settings_.start_before_m, 0.0}, 0.0, vehicle_.speed_mps, 0.0},
-        route_(track_.global(state_.position)) {
-    result_.sensor_range_m = setup.sensor.range_m.value_or(norm(truth_));
+        track_(settings_, setup.problem),
+        reports_(setup, setup.sensor.range_m.value_or(default_range_m(setup.problem))),
+        state_(start_state()),
+        route_(track_.global(state_.position)),
+        estimates_(setup.problem.risks.size()) {
+    result_.sensor_range_m = setup.sensor.range_m.value_or(default_range_m(setup.problem));
+    for (const RiskPoint& r : setup.problem.risks) last_station_ = std::max(last_station_, track_.global_path.station(r.position));
   }
 
   SimulationResult run() {
     std::deque<Request>& pending = reports_.pending();
     for (long k = 0;; ++k) {
       const double t = static_cast<double>(k) * settings_.dt_s;
-      if (reports_.sense(t, state_.position)) result_.summary.detection_t_s = t;
+      if (reports_.sense(t, state_.position) && !result_.summary.detection_t_s) result_.summary.detection_t_s = t;
       while (!pending.empty() && pending.front().due_t_s <= t + 1e-9 * settings_.dt_s) {
         decide(pending.front(), t);
         pending.pop_front();
@@ -235,75 +314,156 @@ class Loop {
       state_ = step(state_, limits_, command.steer, braking_ ? -settings_.brake_decel_mps2 : 0.0, settings_.dt_s);
     }
     summarise_trace(result_.trace, result_.summary);
+    summarise_clearance(result_.trace, setup_.problem, result_.summary);
     summarise_plans(result_.plans, vehicle_, result_.summary);
     summarise_end(result_.trace, route_, settings_, braking_, cut_off_, result_.summary);
     return std::move(result_);
   }
 
  private:
+  /// On the global path start_before_m before the scenario's start, heading along it.
+  BicycleState start_state() const {
+    const RoadPoint at = track_.global_path.at(-settings_.start_before_m);
+    return {at.position, at.heading_rad, vehicle_.speed_mps, 0.0};
+  }
+
+  /// The vehicle's state relative to the global path: (station, offset) and heading from it.
+  struct Relative {
+    Vec2 station;
+    double heading_rad;
+  };
+  Relative relative(const BicycleState& state) const {
+    const Vec2 sd = track_.global_path.project(state.position);
+    return {sd, std::remainder(state.heading - track_.global_path.at(sd.x).heading_rad, 2.0 * std::numbers::pi)};
+  }
+
   /// What to do with a new estimate (see docs/simulation.md, "Replanning"):
   /// 1. behind the vehicle: nothing to avoid;
-  /// 2. plan a new path from the vehicle's state: its offset from the global path, its heading
-  ///    and the curvature of its steering angle (start_state, docs/model.md §2.5);
+  /// 2. plan a new path from the vehicle's state, past every estimate ahead: its offset from the
+  ///    global path, its heading and the curvature of its steering angle (start_state,
+  ///    docs/model.md §2.5, §12);
   /// 3. if no feasible path exists from there: keep the current route if what is left of it
-  ///    clears the estimate by R_V plus the margin;
+  ///    clears every estimate ahead by its keep-out radius plus the margin;
   /// 4. otherwise brake to a standstill along the current route and say so.
   void decide(const Request& request, double t) {
+    estimates_[request.risk] = request.estimate;
     ReplanRecord record;
     record.trigger = request.trigger;
     record.requested_t_s = request.requested_t_s;
     record.t_s = t;
     record.state = state_;
+    record.risk = request.risk;
     record.estimate = request.estimate;
-    const double heading = std::remainder(state_.heading, 2.0 * std::numbers::pi);
-    record.on_global_path = std::abs(state_.position.y) <= settings_.replan_offset_m &&
-                            std::abs(heading) <= settings_.replan_heading_rad;
-    if (!(request.estimate.x > state_.position.x)) {
+    const Relative now = relative(state_);
+    record.on_global_path = std::abs(now.station.y) <= settings_.replan_offset_m &&
+                            std::abs(now.heading_rad) <= settings_.replan_heading_rad;
+    if (!(track_.global_path.station(request.estimate) > now.station.x)) {
       record.action = ReplanAction::passed;
       record.reason = "the estimate is behind the vehicle";
     } else {
-      replan(record, heading);
-      if (record.action != ReplanAction::planned) keep_or_stop(record);
+      replan(record, now);
+      if (record.action != ReplanAction::planned) keep_or_stop(record, now.station.x);
     }
     result_.plans.push_back(std::move(record));
   }
 
-  /// Step 2: a new avoidance path from the vehicle's state (`heading`: relative to the global
-  /// path, rad), for the estimate. The steering's curvature is held within k_max, which a plan
-  /// cannot start beyond (the tracker may have asked for a little more).
-  void replan(ReplanRecord& record, double heading) {
-    record.x_start = state_.position.x;
+  /// The risks detected whose estimates lie ahead of station `s`: indices.
+  std::vector<std::size_t> ahead_of(double s) const {
+    std::vector<std::size_t> out;
+    for (std::size_t i = 0; i < estimates_.size(); ++i)
+      if (estimates_[i] && track_.global_path.station(*estimates_[i]) > s) out.push_back(i);
+    return out;
+  }
+
+  /// The problem of a plan from the vehicle's state `now`: the estimates ahead in the plan frame
+  /// (origin on the global path abeam the vehicle), every keep-out radius with the margin, the
+  /// road from there, the start state. The steering's curvature is held within k_max, which a plan
+  /// cannot start beyond (the tracker may have asked for a little more); along a road it is
+  /// counted from the road's parallel at the vehicle's offset.
+  PlanningProblem problem_from(const Relative& now, const PlanFrame& frame) const {
     PlanningProblem problem = setup_.problem;
-    problem.risks.front().position = record.estimate - Vec2{record.x_start, 0.0};
+    problem.risks.clear();
+    for (const std::size_t i : ahead_of(now.station.x)) {
+      RiskPoint r = setup_.problem.risks[i];
+      r.position = frame.to_plan(*estimates_[i]);
+      if (r.radius_m) *r.radius_m += settings_.clearance_margin_m;
+      problem.risks.push_back(r);
+    }
     problem.vehicle.radius_m = clearance_needed();
+    if (setup_.problem.road) problem.road = setup_.problem.road->rebased(now.station.x);
     const double k_max = max_curvature(problem.vehicle);
-    problem.start_state = {state_.position.y, heading,
-                           std::clamp(bicycle_curvature(state_.steer, vehicle_.wheelbase_m), -k_max, k_max)};
-    record.start = problem.start_state;
+    const double k_road = track_.global_path.at(now.station.x).curvature;
+    const double curvature = std::clamp(bicycle_curvature(state_.steer, vehicle_.wheelbase_m), -k_max, k_max);
+    problem.start_state = {now.station.y, now.heading_rad, curvature - k_road / (1.0 - k_road * now.station.y)};
+    return problem;
+  }
+
+  /// Step 2: a new avoidance path from the vehicle's state `now`, past every estimate ahead.
+  void replan(ReplanRecord& record, const Relative& now) {
+    const RoadPoint abeam = track_.global_path.at(now.station.x);
+    const PlanFrame frame{abeam.position, abeam.heading_rad};
+    record.x_start = now.station.x;
+    record.frame_origin = frame.origin;
+    record.frame_heading_rad = frame.heading_rad;
     try {
-      PlanResult planned = plan(problem, setup_.optimizer);
+      const PlanningProblem problem = problem_from(now, frame);
+      record.start = problem.start_state;
+      record.problem = problem;
+      const int index = static_cast<int>(result_.plans.size());
       ++result_.summary.plans_made;
-      if (planned.status == PlanStatus::planned) {
-        route_ = track_.avoidance(record.x_start, problem, planned.params, static_cast<int>(result_.plans.size()),
-                                  state_.position);
-        record.action = ReplanAction::planned;
+      if (!needs_chain(problem)) {
+        PlanResult planned = plan(problem, setup_.optimizer);
+        if (planned.status == PlanStatus::planned) {
+          const AvoidancePath path = path_of(problem, planned.params);
+          drive(record, frame, path.sample(route_spacing_m), path.length(), index);
+        } else {
+          record.reason = fmt::format("no feasible path: {}", fmt::join(planned.reasons, "; "));
+        }
+        record.plan = std::move(planned);
       } else {
-        record.reason = fmt::format("no feasible path: {}", fmt::join(planned.reasons, "; "));
+        ChainPlanResult planned = plan_chain(problem, setup_.optimizer);
+        if (planned.status == PlanStatus::planned) {
+          const KnotChain chain = ChainFitness(problem).chain(planned.params);
+          drive(record, frame, problem.road ? chain.sample_on(*problem.road, route_spacing_m) : chain.sample(route_spacing_m),
+                chain.length(), index);
+        } else {
+          record.reason = fmt::format("no feasible path: {}", fmt::join(planned.reasons, "; "));
+        }
+        record.chain = std::move(planned);
       }
-      record.plan = std::move(planned);
     } catch (const Error& e) {
       record.reason = fmt::format("not plannable: {}", e.what());
     }
   }
 
-  /// Steps 3 and 4: keep the route if what is left of it clears the estimate, else brake.
-  void keep_or_stop(ReplanRecord& record) {
-    const double needed = clearance_needed();
-    const double clearance = route_.tracker.route().min_distance_after(record.estimate, route_.tracker.progress());
-    const bool clears = clearance > needed;
+  /// The route of a planned path (`samples` in the plan `frame`, whose end lies on the global path).
+  void drive(ReplanRecord& record, const PlanFrame& frame, const std::vector<PathSample>& samples, double length, int index) {
+    std::vector<Vec2> points;
+    for (const PathSample& p : samples) points.push_back(frame.to_world(p.position));
+    const double end = record.x_start + (samples.back().road ? samples.back().road->s_m : samples.back().position.x);
+    route_ = track_.avoidance(points.front(), frame.heading_rad + record.start.heading_rad, points, length, end, index,
+                              state_.position);
+    for (std::size_t i = 0; i < points.size(); i += path_record_stride) record.path.push_back(points[i]);
+    if ((points.size() - 1) % path_record_stride != 0) record.path.push_back(points.back());
+    record.action = ReplanAction::planned;
+  }
+
+  /// Steps 3 and 4: keep the route if what is left of it clears every estimate ahead of station
+  /// `s`, else brake.
+  void keep_or_stop(ReplanRecord& record, double s) {
+    double room = INFINITY, clearance = 0.0, needed = 0.0;
+    std::size_t tightest = record.risk;
+    for (const std::size_t i : ahead_of(s)) {
+      const double need = keep_out_m(setup_.problem.risks[i], vehicle_) + settings_.clearance_margin_m;
+      const double d = route_.tracker.route().min_distance_after(*estimates_[i], route_.tracker.progress());
+      if (d - need < room) room = d - need, clearance = d, needed = need, tightest = i;
+    }
+    const bool clears = room > 0.0;
     record.action = clears ? ReplanAction::kept : ReplanAction::stop;
-    record.reason += fmt::format("{}the current route passes {:.3f} m from the estimate ({} R_V + margin {:.3f} m){}",
-                                 record.reason.empty() ? "" : "; ", clearance, clears ? ">" : "<=", needed,
+    const std::string which = estimates_.size() > 1 ? fmt::format(" of risk {}", tightest) : "";
+    record.reason += fmt::format("{}the current route passes {:.3f} m from the estimate{} ({} {} + margin {:.3f} m){}",
+                                 record.reason.empty() ? "" : "; ", clearance, which, clears ? ">" : "<=",
+                                 setup_.problem.risks[tightest].radius_m ? "its radius_m" : "R_V", needed,
                                  clears ? "" : ": emergency stop");
     if (!clears) braking_ = true;
   }
@@ -314,7 +474,15 @@ class Loop {
     TraceSample sample;
     sample.t_s = t;
     sample.state = state_;
-    sample.distance_m = distance(state_.position, truth_);
+    const Relative now = relative(state_);
+    sample.station_m = now.station.x;
+    sample.offset_m = now.station.y;
+    sample.relative_heading_rad = now.heading_rad;
+    double room = INFINITY;
+    for (const RiskPoint& r : setup_.problem.risks) {
+      const double d = distance(state_.position, r.position);
+      if (d - keep_out_m(r, vehicle_) < room) room = d - keep_out_m(r, vehicle_), sample.distance_m = d;
+    }
     sample.cross_track_m = command.projection.cross_track;
     const double s = command.projection.s;
     if (route_.plan >= 0 && s >= route_.s_begin && s <= route_.s_end) sample.plan = route_.plan;
@@ -324,10 +492,10 @@ class Loop {
     result_.trace.push_back(sample);
   }
 
-  /// Past the risk (and the avoidance path's end) by run_out_m with no estimate pending.
+  /// Past the last risk (and the avoidance path's end) by run_out_m with no estimate pending.
   bool reached_end() const {
-    const double x_end = std::max(truth_.x, route_.plan >= 0 ? route_.x_end : truth_.x) + settings_.run_out_m;
-    return reports_.pending().empty() && state_.position.x >= x_end;
+    const double end = std::max(last_station_, route_.plan >= 0 ? route_.station_end : last_station_) + settings_.run_out_m;
+    return reports_.pending().empty() && result_.trace.back().station_m >= end;
   }
 
   bool finished(double t) const {
@@ -339,12 +507,13 @@ class Loop {
   const SimulationSetup& setup_;
   const SimulationSettings& settings_;
   const Vehicle& vehicle_;
-  Vec2 truth_;
   BicycleLimits limits_;
   Track track_;
   Reports reports_;
   BicycleState state_;
   ActiveRoute route_;
+  std::vector<std::optional<Vec2>> estimates_;  // each risk's latest estimate, once detected
+  double last_station_ = -INFINITY;             // the farthest true risk's station, m
   bool braking_ = false;
   bool cut_off_ = false;
   SimulationResult result_;
@@ -392,10 +561,13 @@ void validate(const SimulationSettings& s) {
     throw_field_error("simulation.planning_latency_s", s.planning_latency_s, fmt::format("must be <= duration_s ({} s)", s.duration_s));
 }
 
-void validate(const std::vector<RiskUpdate>& updates) {
+void validate(const std::vector<RiskUpdate>& updates, std::size_t risks) {
   if (updates.size() > max_risk_updates)
     throw Error(fmt::format("risk_updates: {} given, at most {} (each may replan)", updates.size(), max_risk_updates));
   for (std::size_t i = 0; i < updates.size(); ++i) {
+    if (updates[i].risk >= risks)
+      throw Error(fmt::format("risk_updates[{}].risk = {}: the scenario has {} risk{} (indices from 0)", i, updates[i].risk, risks,
+                              risks == 1 ? "" : "s"));
     require_at_least(fmt::format("risk_updates[{}].t_s", i), updates[i].t_s, 0.0);
     require_finite(fmt::format("risk_updates[{}].position.x", i), updates[i].position.x);
     require_finite(fmt::format("risk_updates[{}].position.y", i), updates[i].position.y);
@@ -442,8 +614,8 @@ const char* to_string(Outcome outcome) {
 SimulationResult simulate(const SimulationSetup& setup) {
   validate(setup.sensor);
   validate(setup.settings);
-  validate(setup.risk_updates);
   validate(setup.problem);
+  validate(setup.risk_updates, setup.problem.risks.size());
   return Loop(setup).run();
 }
 

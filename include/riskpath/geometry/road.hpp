@@ -60,6 +60,9 @@ class Road {
   CartesianJet map(const FrenetJet& jet) const;
   /// The road sampled from begin_s() to end_s(), both included, in equal steps of at most `spacing_m`.
   std::vector<Vec2> polyline(double spacing_m) const;
+  /// The same road in the frame of its point at arc length `s_m` (origin there, +X along its
+  /// heading), s measured from there: where a plan starts part way along it.
+  Road rebased(double s_m) const;
   /// Largest |curvature| of the road, 1/m.
   double max_abs_curvature() const { return max_abs_curvature_; }
 
