@@ -263,6 +263,58 @@ TEST(ChainPlannerTest, RandomRisksOnStraightAndBendingRoadsPlanWithinEveryLimit)
   EXPECT_EQ(planned, 12);
 }
 
+TEST(ChainPlannerTest, RandomStartStatesOnStraightAndBendingRoadsPlanWithinEveryLimit) {
+  // Replans of the loop (docs/simulation.md): a vehicle off the road by up to 1 m, heading up to a
+  // third of its limit from it and turning at up to a third of k_max more than its parallel,
+  // 1-3 risks ahead of it. Every plan starts in that state and keeps every limit on dense samples
+  // in the plane.
+  std::mt19937_64 rng(20261223);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  int planned = 0;
+  for (int trial = 0; trial < 12; ++trial) {
+    PlanningProblem p;
+    p.vehicle.max_steer_rate_rad_s = std::numbers::pi / 2;
+    const double k_max = max_curvature(p.vehicle);
+    if (trial % 2 == 1) {
+      const double radius = 40.0 + 160.0 * unit(rng), side = unit(rng) < 0.5 ? 1.0 : -1.0;
+      std::vector<Vec2> v;
+      for (int i = -5; i <= 120; ++i) v.push_back({radius * std::sin(i / radius), side * radius * (1 - std::cos(i / radius))});
+      p.road.emplace(v, Vec2{0, 0});
+    }
+    const int risks = 1 + trial % 3;
+    for (int i = 0; i < risks; ++i) {
+      const double s = 16.0 + 14.0 * i + 6.0 * unit(rng), d = -3.0 + 6.0 * unit(rng);
+      p.risks.push_back({p.road ? p.road->to_cartesian(s, d) : Vec2{s, d}, 0.5 + 2.0 * unit(rng), 0.02 + 0.1 * unit(rng)});
+    }
+    if (risks == 1 && !p.road) p.risks.front().radius_m = 2.7;  // the chain's (one risk alone is the paper's)
+    p.start_state = {-1.0 + 2.0 * unit(rng), (unit(rng) - 0.5) * 0.67 * p.vehicle.max_heading_rad, (unit(rng) - 0.5) * 0.67 * k_max};
+    const ChainPlanResult r = plan_chain(p, OptimizerSettings{});
+    if (r.status != PlanStatus::planned) {
+      ADD_FAILURE() << "trial " << trial << ": " << (r.reasons.empty() ? "" : r.reasons[0]);
+      continue;
+    }
+    ++planned;
+    const KnotChain chain = ChainFitness(p).chain(r.params);
+    const std::vector<PathSample> w = p.road ? chain.sample_on(*p.road, 0.02) : chain.sample(0.02);
+    const double k_road = p.road ? p.road->at(0.0).curvature : 0.0, d0 = p.start_state.offset_m;
+    EXPECT_NEAR(p.road ? w.front().road->offset_m : w.front().position.y, d0, 1e-12) << "trial " << trial;
+    EXPECT_NEAR(w.front().heading, p.start_state.heading_rad, 1e-9) << "trial " << trial;
+    EXPECT_NEAR(w.front().curvature, p.start_state.curvature + k_road / (1 - k_road * d0), 1e-9) << "trial " << trial;
+    double worst_k = 0.0;
+    for (std::size_t i = 1; i + 1 < w.size(); ++i) {
+      for (const RiskPoint& risk : p.risks)
+        EXPECT_GT(distance(w[i].position, risk.position), keep_out_m(risk, p.vehicle) - 1e-9) << "trial " << trial;
+      EXPECT_LE(std::abs(w[i].heading), p.vehicle.max_heading_rad + 1e-9) << "trial " << trial;
+      const Vec2 a = w[i - 1].position, b = w[i].position, c = w[i + 1].position;
+      worst_k = std::max(worst_k, 2.0 * std::abs(cross(b - a, c - a)) / (distance(a, b) * distance(b, c) * distance(a, c)));
+    }
+    EXPECT_LE(worst_k, k_max * 1.01) << "trial " << trial;
+    EXPECT_LE(r.evaluation.metrics.max_steer_rate_rad_s, *p.vehicle.max_steer_rate_rad_s) << "trial " << trial;
+    EXPECT_NEAR(w.back().road ? w.back().road->offset_m : w.back().position.y, 0.0, 1e-9) << "trial " << trial;
+  }
+  EXPECT_EQ(planned, 12);
+}
+
 TEST(ChainPlannerTest, SameSeedSameResult) {
   const PlanningProblem problem = two_risks_on_opposite_sides();
   OptimizerSettings s;
