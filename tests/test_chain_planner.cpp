@@ -145,6 +145,45 @@ TEST(ChainPlannerTest, TwoRisksPlanFromAStartStateOffTheGlobalPath) {
   }
 }
 
+TEST(ChainPlannerTest, AStartHeadingOutOfTheCorridorStaysWithinIt) {
+  // Regression: the corridor bounded the knots' offsets only, which bounds the whole chain while
+  // every control point lies at one. From 3 m left, heading 20 deg further left, with the
+  // corridor's edge at 4.5 m, the first segment's P1 and P2 on that heading took the path to
+  // 4.65 m, unchecked.
+  PlanningProblem problem = two_risks_on_opposite_sides();
+  problem.corridor = Corridor{4.5, 6.0};
+  problem.start_state = {3.0, 20.0 * std::numbers::pi / 180.0, 0.0};
+  const ChainPlanResult r = plan_chain(problem, OptimizerSettings{});
+  ASSERT_EQ(r.status, PlanStatus::planned) << (r.reasons.empty() ? "" : r.reasons[0]);
+  expect_within_limits(r, problem);
+  double left = -INFINITY, right = INFINITY;
+  for (const PathSample& w : ChainFitness(problem).chain(r.params).sample(0.01))
+    left = std::max(left, w.position.y), right = std::min(right, w.position.y);
+  EXPECT_LE(left, 4.5 + 1e-12);
+  EXPECT_GE(right, -6.0 - 1e-12);
+  // A chain whose P1 leaves the corridor is reported so.
+  ChainParams out = r.params;
+  out.shapes.front().p1 = 0.6, out.shapes.front().p2 = 0.8;
+  const Evaluation e = ChainFitness(problem).evaluate(out);
+  EXPECT_TRUE(std::any_of(e.violations.begin(), e.violations.end(), [](const Violation& v) { return v.limit == "corridor"; }));
+}
+
+TEST(ChainPlannerTest, AStartHeadingThatCannotTurnBackByTheRiskMovesTheFirstKnot) {
+  // Regression (the suite's start-state-021, with the risk's own radius: the chain's): 11 m/s,
+  // k_max 0.0304 1/m, heading 38 deg left, a risk 7.1 m ahead on the right. Parallel to the road
+  // again takes at least sin 38 / k_max = 20.2 m: the knot at the risk's abscissa left no path.
+  PlanningProblem p;
+  p.vehicle.wheelbase_m = 3.088687, p.vehicle.max_lateral_accel_mps2 = 0.373494 * standard_gravity_mps2;
+  p.vehicle.speed_mps = 10.974173, p.vehicle.radius_m = 2.07735, p.vehicle.max_heading_rad = 51.98428 * std::numbers::pi / 180;
+  p.risks = {{{7.126965, -5.427302}, 5.429439, 0.091544, 2.07735}};
+  p.start_state = {0.0, 38.200669 * std::numbers::pi / 180, 0.0198144};
+  const ChainFitness fitness(p);
+  EXPECT_GE(fitness.knot_x_m().front(), 2.0 * std::sin(p.start_state.heading_rad) / max_curvature(p.vehicle));
+  const ChainPlanResult r = plan_chain(p, OptimizerSettings{});
+  ASSERT_EQ(r.status, PlanStatus::planned) << (r.reasons.empty() ? "" : r.reasons[0]);
+  expect_within_limits(r, p);
+}
+
 TEST(ChainPlannerTest, ARiskOnABendPlansFromAStartStateOffTheRoad) {
   // On a road turning right on a 60 m circle, 0.4 m left of it, heading 5 deg from it to the
   // right and turning 0.02 1/m more to the right than its parallel: the plan starts in that state
@@ -215,50 +254,65 @@ TEST(ChainPlannerTest, ATimeBudgetCutsThePlanShortAndSaysSo) {
   EXPECT_LT(cut.optimizer.evaluations, full.optimizer.evaluations / 2);
 }
 
+/// A road from 5 m behind the origin, straight on, 120 m along an arc of `radius_m` turning to
+/// `side` (+1 left, -1 right).
+Road arc_road(double radius_m, double side) {
+  std::vector<Vec2> v;
+  for (int i = -5; i <= 120; ++i) v.push_back({radius_m * std::sin(i / radius_m), side * radius_m * (1 - std::cos(i / radius_m))});
+  return Road(v, Vec2{0, 0});
+}
+
+/// A planned chain re-checked every 2 cm in the plane: clear of every keep-out circle, within the
+/// heading limit from the road's direction, within k_max by the curvature of three neighbouring
+/// points, and back on the global path at its end. Returns the samples.
+std::vector<PathSample> expect_within_limits_in_the_plane(const PlanningProblem& p, const ChainPlanResult& r, int trial) {
+  const KnotChain chain = ChainFitness(p).chain(r.params);
+  const std::vector<PathSample> w = p.road ? chain.sample_on(*p.road, 0.02) : chain.sample(0.02);
+  double worst_k = 0.0;
+  for (std::size_t i = 1; i + 1 < w.size(); ++i) {
+    for (const RiskPoint& risk : p.risks)
+      EXPECT_GT(distance(w[i].position, risk.position), keep_out_m(risk, p.vehicle) - 1e-9) << "trial " << trial;
+    EXPECT_LE(std::abs(w[i].heading), p.vehicle.max_heading_rad + 1e-9) << "trial " << trial;
+    const Vec2 a = w[i - 1].position, b = w[i].position, c = w[i + 1].position;
+    worst_k = std::max(worst_k, 2.0 * std::abs(cross(b - a, c - a)) / (distance(a, b) * distance(b, c) * distance(a, c)));
+  }
+  EXPECT_LE(worst_k, max_curvature(p.vehicle) * 1.01) << "trial " << trial;
+  EXPECT_NEAR(w.back().road ? w.back().road->offset_m : w.back().position.y, 0.0, 1e-9) << "trial " << trial;
+  return w;
+}
+
+/// `count` risks about 14 m apart from `from_m` along the road, -3..3 m off it;
+/// one risk alone on a straight road gets a radius of its own (the chain's; alone, the paper's).
+void add_random_risks(PlanningProblem& p, int count, double from_m, std::mt19937_64& rng) {
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  for (int i = 0; i < count; ++i) {
+    const double s = from_m + 14.0 * i + 6.0 * unit(rng), d = -3.0 + 6.0 * unit(rng);
+    const Vec2 at = p.road ? p.road->to_cartesian(s, d) : Vec2{s, d};
+    p.risks.push_back({at, 0.5 + 2.0 * unit(rng), 0.02 + 0.1 * unit(rng)});
+  }
+  if (count == 1 && !p.road) p.risks.front().radius_m = 2.7;
+}
+
 // Property sweep (issue #16): random problems with 1 to 4 risks, on a straight global path or on
-// a road bending either way (radius 30 to 200 m). Every planned path re-checked every 2 cm in the
-// plane: clear of every keep-out circle, within the heading limit from the road's direction, and
-// within k_max by the curvature of three neighbouring points.
+// a road bending either way (radius 30 to 200 m), every planned path re-checked densely.
 TEST(ChainPlannerTest, RandomRisksOnStraightAndBendingRoadsPlanWithinEveryLimit) {
   std::mt19937_64 rng(20261218);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   int planned = 0;
   for (int trial = 0; trial < 12; ++trial) {
     PlanningProblem p;
-    const bool bends = trial % 3 != 0;
-    if (bends) {
+    if (trial % 3 != 0) {
       const double radius = 30.0 + 170.0 * unit(rng), side = unit(rng) < 0.5 ? 1.0 : -1.0;
-      std::vector<Vec2> v;
-      for (int i = -5; i <= 120; ++i) v.push_back({radius * std::sin(i / radius), side * radius * (1 - std::cos(i / radius))});
-      p.road.emplace(v, Vec2{0, 0});
+      p.road = arc_road(radius, side);
     }
-    const int risks = 1 + trial % 4;
-    for (int i = 0; i < risks; ++i) {
-      const double s = 12.0 + 14.0 * i + 6.0 * unit(rng), d = -3.0 + 6.0 * unit(rng);
-      const Vec2 at = p.road ? p.road->to_cartesian(s, d) : Vec2{s, d};
-      p.risks.push_back({at, 0.5 + 2.0 * unit(rng), 0.02 + 0.1 * unit(rng)});
-    }
-    if (risks == 1 && !p.road) p.risks.front().radius_m = 2.7;  // the chain's (one risk alone is the paper's)
+    add_random_risks(p, 1 + trial % 4, 12.0, rng);
     const ChainPlanResult r = plan_chain(p, OptimizerSettings{});
     if (r.status != PlanStatus::planned) {
       ADD_FAILURE() << "trial " << trial << ": " << (r.reasons.empty() ? "" : r.reasons[0]);
       continue;
     }
     ++planned;
-    const KnotChain chain = ChainFitness(p).chain(r.params);
-    const std::vector<PathSample> w = p.road ? chain.sample_on(*p.road, 0.02) : chain.sample(0.02);
-    const double k_max = max_curvature(p.vehicle);
-    double worst_k = 0.0;
-    for (std::size_t i = 1; i + 1 < w.size(); ++i) {
-      for (const RiskPoint& risk : p.risks)
-        EXPECT_GT(distance(w[i].position, risk.position), keep_out_m(risk, p.vehicle) - 1e-9) << "trial " << trial;
-      EXPECT_LE(std::abs(w[i].heading), p.vehicle.max_heading_rad + 1e-9) << "trial " << trial;
-      const Vec2 a = w[i - 1].position, b = w[i].position, c = w[i + 1].position;
-      const double area2 = std::abs(cross(b - a, c - a));
-      worst_k = std::max(worst_k, 2.0 * area2 / (distance(a, b) * distance(b, c) * distance(a, c)));
-    }
-    EXPECT_LE(worst_k, k_max * 1.01) << "trial " << trial;
-    EXPECT_NEAR(w.back().road ? w.back().road->offset_m : w.back().position.y, 0.0, 1e-9) << "trial " << trial;
+    expect_within_limits_in_the_plane(p, r, trial);
   }
   EXPECT_EQ(planned, 12);
 }
@@ -266,8 +320,8 @@ TEST(ChainPlannerTest, RandomRisksOnStraightAndBendingRoadsPlanWithinEveryLimit)
 TEST(ChainPlannerTest, RandomStartStatesOnStraightAndBendingRoadsPlanWithinEveryLimit) {
   // Replans of the loop (docs/simulation.md): a vehicle off the road by up to 1 m, heading up to a
   // third of its limit from it and turning at up to a third of k_max more than its parallel,
-  // 1-3 risks ahead of it. Every plan starts in that state and keeps every limit on dense samples
-  // in the plane.
+  // 1-3 risks ahead of it, a steering-rate limit. Every plan starts in that state and keeps every
+  // limit on dense samples in the plane.
   std::mt19937_64 rng(20261223);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   int planned = 0;
@@ -277,16 +331,9 @@ TEST(ChainPlannerTest, RandomStartStatesOnStraightAndBendingRoadsPlanWithinEvery
     const double k_max = max_curvature(p.vehicle);
     if (trial % 2 == 1) {
       const double radius = 40.0 + 160.0 * unit(rng), side = unit(rng) < 0.5 ? 1.0 : -1.0;
-      std::vector<Vec2> v;
-      for (int i = -5; i <= 120; ++i) v.push_back({radius * std::sin(i / radius), side * radius * (1 - std::cos(i / radius))});
-      p.road.emplace(v, Vec2{0, 0});
+      p.road = arc_road(radius, side);
     }
-    const int risks = 1 + trial % 3;
-    for (int i = 0; i < risks; ++i) {
-      const double s = 16.0 + 14.0 * i + 6.0 * unit(rng), d = -3.0 + 6.0 * unit(rng);
-      p.risks.push_back({p.road ? p.road->to_cartesian(s, d) : Vec2{s, d}, 0.5 + 2.0 * unit(rng), 0.02 + 0.1 * unit(rng)});
-    }
-    if (risks == 1 && !p.road) p.risks.front().radius_m = 2.7;  // the chain's (one risk alone is the paper's)
+    add_random_risks(p, 1 + trial % 3, 16.0, rng);
     p.start_state = {-1.0 + 2.0 * unit(rng), (unit(rng) - 0.5) * 0.67 * p.vehicle.max_heading_rad, (unit(rng) - 0.5) * 0.67 * k_max};
     const ChainPlanResult r = plan_chain(p, OptimizerSettings{});
     if (r.status != PlanStatus::planned) {
@@ -294,23 +341,12 @@ TEST(ChainPlannerTest, RandomStartStatesOnStraightAndBendingRoadsPlanWithinEvery
       continue;
     }
     ++planned;
-    const KnotChain chain = ChainFitness(p).chain(r.params);
-    const std::vector<PathSample> w = p.road ? chain.sample_on(*p.road, 0.02) : chain.sample(0.02);
+    const std::vector<PathSample> w = expect_within_limits_in_the_plane(p, r, trial);
     const double k_road = p.road ? p.road->at(0.0).curvature : 0.0, d0 = p.start_state.offset_m;
     EXPECT_NEAR(p.road ? w.front().road->offset_m : w.front().position.y, d0, 1e-12) << "trial " << trial;
     EXPECT_NEAR(w.front().heading, p.start_state.heading_rad, 1e-9) << "trial " << trial;
     EXPECT_NEAR(w.front().curvature, p.start_state.curvature + k_road / (1 - k_road * d0), 1e-9) << "trial " << trial;
-    double worst_k = 0.0;
-    for (std::size_t i = 1; i + 1 < w.size(); ++i) {
-      for (const RiskPoint& risk : p.risks)
-        EXPECT_GT(distance(w[i].position, risk.position), keep_out_m(risk, p.vehicle) - 1e-9) << "trial " << trial;
-      EXPECT_LE(std::abs(w[i].heading), p.vehicle.max_heading_rad + 1e-9) << "trial " << trial;
-      const Vec2 a = w[i - 1].position, b = w[i].position, c = w[i + 1].position;
-      worst_k = std::max(worst_k, 2.0 * std::abs(cross(b - a, c - a)) / (distance(a, b) * distance(b, c) * distance(a, c)));
-    }
-    EXPECT_LE(worst_k, k_max * 1.01) << "trial " << trial;
     EXPECT_LE(r.evaluation.metrics.max_steer_rate_rad_s, *p.vehicle.max_steer_rate_rad_s) << "trial " << trial;
-    EXPECT_NEAR(w.back().road ? w.back().road->offset_m : w.back().position.y, 0.0, 1e-9) << "trial " << trial;
   }
   EXPECT_EQ(planned, 12);
 }

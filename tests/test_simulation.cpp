@@ -261,8 +261,9 @@ TEST(Loop, SeveralRisksOnABendArePlannedPastFromTheVehiclesStateAsTheSensorReach
   // t = 5 s (the mine behind) the fire; the fire and the second mine.
   const std::size_t planned_past[] = {1, 2, 1, 2};
   for (std::size_t i = 0; i < r.plans.size(); ++i) {
-    EXPECT_EQ(r.plans[i].problem->risks.size(), planned_past[i]) << i;
-    for (const RiskPoint& risk : r.plans[i].problem->risks) EXPECT_GT(risk.position.x, 0.0) << i;  // ahead, plan frame
+    EXPECT_EQ(r.plans[i].estimates_planned.size(), planned_past[i]) << i;
+    for (Vec2 e : r.plans[i].estimates_planned)  // ahead of the vehicle along the road
+      EXPECT_GT(scenario.problem.road->project(e).x, scenario.problem.road->project(r.plans[i].state.position).x) << i;
   }
   EXPECT_GE(off_path, 3);
   EXPECT_EQ(r.plans[2].trigger, ReplanTrigger::update);
@@ -454,7 +455,7 @@ TEST(SimulateCommand, WritesTheTraceJsonAndCsv) {
     EXPECT_TRUE(row.contains(key)) << key;
   const std::string csv = testing::read_text(dir / "trace.csv");
   EXPECT_EQ(csv.substr(0, csv.find('\n')),
-            "t_s,x,y,heading_deg,speed_mps,steer_deg,distance_m,cross_track_m,lateral_accel_mps2,path,plan,braking");
+            "t_s,x,y,heading_deg,speed_mps,steer_deg,s_m,d_m,distance_m,cross_track_m,lateral_accel_mps2,path,plan,braking");
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), static_cast<long>(out.at("trace").size()) + 1);
   fs::remove_all(dir);
 }

@@ -98,9 +98,11 @@ def simulation_figure(plt, np, data, title, error, source):
                 label="risk estimates" if i == 0 else None)
     ax.plot(x, y, color="black", linewidth=1.6, label="driven (rear axle)")
     from matplotlib.patches import Circle
+    def circle_name(keep_out):
+        return f"R_V {keep_out:g} m" if keep_out == radius else f"keep-out {keep_out:g} m"
     for k, (risk, keep_out) in enumerate(risks):
         ax.add_patch(Circle(risk, keep_out, edgecolor="darkred", facecolor="none", linestyle=":",
-                            label=(f"R_V {keep_out:g} m around the true risk" if len(risks) == 1
+                            label=(f"{circle_name(keep_out)} around the true risk" if len(risks) == 1
                                    else "keep-out circles of the true risks") if k == 0 else None))
         ax.plot(*risk, marker="X", color="darkred", markersize=10, linestyle="none",
                 label=("true risk" if len(risks) == 1 else "true risks") if k == 0 else None)
@@ -114,7 +116,7 @@ def simulation_figure(plt, np, data, title, error, source):
     ax.legend(loc="best", fontsize=7, framealpha=0.85, ncol=2)
     clear = "clear" if summary["clear"] else "NOT clear"
     keep_out = summary.get("closest_keep_out_m", radius)
-    circle = f"R_V {radius:g} m" if len(risks) == 1 else f"risk {summary['closest_risk']}'s {keep_out:g} m"
+    circle = circle_name(keep_out) if len(risks) == 1 else f"risk {summary['closest_risk']}'s {keep_out:g} m"
     ax.set_title(f"{title}: {summary['outcome']}, min distance {summary['min_distance_m']:.3f} m "
                  f"({clear} of {circle}), {summary['plans_made']} plan(s)", fontsize=10)
 

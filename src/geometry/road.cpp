@@ -177,14 +177,30 @@ RoadPoint Road::at(double s) const {
   return p;
 }
 
-Vec2 Road::project(Vec2 p) const {
-  std::size_t nearest = 0;
+std::size_t Road::nearest_entry(Vec2 p, std::size_t first, std::size_t last) const {
+  std::size_t nearest = first;
   double best = INFINITY;
-  for (std::size_t k = 0; k < table_.size(); ++k) {
+  for (std::size_t k = first; k <= last; ++k) {
     const Vec2 d = table_[k].position - p;
     const double d2 = dot(d, d);
     if (d2 < best) best = d2, nearest = k;
   }
+  return nearest;
+}
+
+Vec2 Road::project(Vec2 p) const { return project_from(p, nearest_entry(p, 0, table_.size() - 1)); }
+
+Vec2 Road::project(Vec2 p, double s_near, double window_m) const {
+  const double step = table_step_m_, last = static_cast<double>(table_.size() - 1);
+  const auto entry = [&](double s) { return static_cast<std::size_t>(std::clamp(std::floor((s - begin_s_) / step), 0.0, last)); };
+  const std::size_t first = entry(s_near - window_m), end = entry(s_near + window_m);
+  const std::size_t nearest = nearest_entry(p, first, end);
+  // At an edge of the window (not of the table) the nearest entry may lie beyond it: all of them.
+  if ((nearest == first && first > 0) || (nearest == end && end + 1 < table_.size())) return project(p);
+  return project_from(p, nearest);
+}
+
+Vec2 Road::project_from(Vec2 p, std::size_t nearest) const {
   // Golden section on the squared distance over the table steps either side.
   const auto d2 = [&](double s) {
     const Vec2 d = at(s).position - p;

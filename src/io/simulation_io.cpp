@@ -75,18 +75,16 @@ json plan_json(const Scenario& scenario, const ReplanRecord& r) {
   out["start_state"] = start_state_json(r.start);
   if (r.plan) {
     out["params"] = params_json(r.plan->params);
-    const AvoidancePath path = path_of(*r.problem, r.plan->params);
+    const AvoidancePath path({0.0, r.estimate.x - r.x_start, r.start}, r.plan->params);
     json control = json::array();
     for (Vec2 c : path.control_points()) control.push_back(xy(c + Vec2{r.x_start, 0.0}));
     out["control_points"] = std::move(control);
   } else {
     out["params"] = chain_params_json(r.chain->params);
-    json planned = json::array();  // the estimates the chain passes, path frame
-    const double c = std::cos(r.frame_heading_rad), sn = std::sin(r.frame_heading_rad);
-    for (const RiskPoint& risk : r.problem->risks)
-      planned.push_back(xy(r.frame_origin + Vec2{c * risk.position.x - sn * risk.position.y, sn * risk.position.x + c * risk.position.y}));
-    out["estimates_planned"] = std::move(planned);
   }
+  json planned = json::array();
+  for (Vec2 e : r.estimates_planned) planned.push_back(xy(e));
+  out["estimates_planned"] = std::move(planned);
   if (!r.path.empty()) {
     json path = json::array();
     for (Vec2 p : r.path) path.push_back(xy(p));
@@ -174,11 +172,11 @@ json simulation_to_json(const Scenario& scenario, const SimulationResult& result
 
 std::string trace_csv(const Scenario& scenario, const SimulationResult& result) {
   std::string out =
-      "t_s,x,y,heading_deg,speed_mps,steer_deg,distance_m,cross_track_m,lateral_accel_mps2,path,plan,braking";
+      "t_s,x,y,heading_deg,speed_mps,steer_deg,s_m,d_m,distance_m,cross_track_m,lateral_accel_mps2,path,plan,braking";
   out += scenario.geo ? ",lon_deg,lat_deg\n" : "\n";
   for (const TraceSample& a : result.trace) {
-    out += fmt::format("{},{},{},{},{},{},{},{},{},{},{},{}", a.t_s, a.state.position.x, a.state.position.y,
-                       wrapped_deg(a.state.heading), a.state.speed, a.state.steer * deg_per_rad, a.distance_m,
+    out += fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{},{}", a.t_s, a.state.position.x, a.state.position.y,
+                       wrapped_deg(a.state.heading), a.state.speed, a.state.steer * deg_per_rad, a.station_m, a.offset_m, a.distance_m,
                        a.cross_track_m, a.lateral_accel_mps2, a.plan >= 0 ? "avoidance" : "global",
                        a.plan >= 0 ? fmt::to_string(a.plan) : std::string(), a.braking ? 1 : 0);
     if (scenario.geo) {

@@ -19,11 +19,14 @@ constexpr double rad_to_deg = 180.0 / std::numbers::pi;
 constexpr std::size_t margin_groups = 8;
 constexpr std::size_t first_curvature = 0, first_heading = 8, first_clearance = 16, order_slot = 24, steer_slot = 25;
 static_assert(steer_slot + 1 == chain_margins);
+static_assert(start_corridor_margin == chain_margins);
 constexpr int grid_intervals = 64;  // uniform samples of each segment for its limits
 constexpr int risk_nodes = 24;      // Gauss-Legendre nodes of each segment for the risk
 // Risks closer than this along the global path share a knot, as a share of the vehicle's least
 // turning radius 1 / k_max: between two knots that close, any change of offset turns far past k_max.
 constexpr double knot_merge_turning_share = 0.25;
+// The first knot lies at least this many times sin|start heading| / k_max along the global path.
+constexpr double first_knot_turn_room = 2.0;
 // A segment whose speed |B'| dips below this share of its largest on the grid slows inside: its
 // curvature can spike between grid points, which a grid of fine_intervals samples.
 constexpr double speed_dip_share = 0.05;
@@ -186,6 +189,15 @@ ChainFitness::ChainFitness(const PlanningProblem& problem) : problem_(problem), 
     }
   }
   const StartState& state = problem.start_state;
+  // A start heading psi from the global path turns back to the first knot's 0 within k_max in no
+  // less than sin|psi| / k_max along it: the knots before that (with room to change the
+  // curvature, first_knot_turn_room) give way to one there, and those it would leave closer than
+  // `merge` behind it too.
+  const double turn = first_knot_turn_room * std::sin(std::abs(state.heading_rad)) / k_max_;
+  if (turn > knot_x_.front()) {
+    std::erase_if(knot_x_, [&](double x) { return x <= turn + merge; });
+    knot_x_.insert(knot_x_.begin(), turn);
+  }
   start_ = {state.heading_rad, state.curvature};
   if (problem.road) start_.road_curvature = problem.road->at(0.0).curvature, start_.road_curvature_rate = problem.road->at(0.0).curvature_rate;
   // Within the heading limit from the start's offset (on a straight road: exactly; along a bend, as
@@ -202,6 +214,10 @@ ChainFitness::ChainFitness(const PlanningProblem& problem) : problem_(problem), 
   if (problem.road) exit_max = std::min(exit_max, problem.road->end_s() - knot_x_.back());
   bounds_.lower.push_back(detail::min_gap_share * knot_x_.back());  // validate() leaves room past the last risk
   bounds_.upper.push_back(exit_max);
+}
+
+double ChainFitness::corridor_excess(Vec2 p) const {
+  return std::max(p.y - problem_.corridor->left_m, -problem_.corridor->right_m - p.y);
 }
 
 double ChainFitness::field_at(Vec2 p) const {
@@ -271,6 +287,15 @@ Evaluation ChainFitness::evaluate(const ChainParams& params) const {
     const double h = params.offsets_m[i], bound = h > 0 ? bounds_.upper[i] : -bounds_.lower[i];
     if (h > bounds_.upper[i] || h < bounds_.lower[i])
       broken("corridor", std::abs(h), bound, std::max(detail::excess(std::abs(h), std::max(bound, 1e-9)), detail::boundary_violation));
+  }
+  if (problem_.corridor && !start_.along_the_road()) {  // the first segment's P1 and P2 (P0 is the vehicle's)
+    const std::vector<Vec2>& first = c.segments().front().control_points();
+    const Vec2 worst = corridor_excess(first[1]) >= corridor_excess(first[2]) ? first[1] : first[2];
+    if (corridor_excess(worst) > 0.0) {
+      const double bound = worst.y > 0.0 ? problem_.corridor->left_m : problem_.corridor->right_m;
+      broken("corridor", std::abs(worst.y), bound,
+             std::max(detail::excess(std::abs(worst.y), std::max(bound, 1e-9)), detail::boundary_violation));
+    }
   }
   std::vector<double> distances(problem_.risks.size());
   if (problem_.road) {
@@ -384,6 +409,11 @@ Score ChainFitness::score(const std::vector<double>& genes) const {
   const std::size_t segments = p.shapes.size();
   for (std::size_t g = 0; g < segments; ++g) {
     const std::vector<Vec2> points = segment_control_points(knots[g], knots[g + 1], p.shapes[g], g == 0 ? &start_ : nullptr);
+    if (g == 0 && problem_.corridor && !start_.along_the_road()) {
+      const double beyond = std::max(corridor_excess(points[1]), corridor_excess(points[2]));
+      s.margins[start_corridor_margin] = beyond / std::max(1.0, problem_.corridor->left_m + problem_.corridor->right_m);
+      if (beyond > 0.0) violation += 1.0;
+    }
     const Segment seg = segment_of(points, road());
     double min_speed2 = INFINITY, max_speed2 = 0.0;
     for (int j = 0; j <= grid_intervals; ++j) {

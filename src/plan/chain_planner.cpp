@@ -235,8 +235,9 @@ double last_round_factor(const MultistartParams& p, std::size_t starts) {
 }
 
 /// The fast planner's rounds and polish for n genes: COBYLA spends n + 1 evaluations on its first
-/// linear model, so the budgets, set for the paper's five genes, grow with the chain's.
-MultistartParams chain_search(const OptimizerSettings& settings, std::size_t n) {
+/// linear model, so the budgets, set for the paper's five genes, grow with the chain's. COBYLA
+/// follows the chain's margins, and the start's corridor margin where `start_corridor`.
+MultistartParams chain_search(const OptimizerSettings& settings, std::size_t n, bool start_corridor) {
   const FastParams& fast = settings.fast;
   MultistartParams local = fast.local;
   const double per_gene = static_cast<double>(n + 1) / 6.0;
@@ -247,6 +248,7 @@ MultistartParams chain_search(const OptimizerSettings& settings, std::size_t n) 
   local.threads = settings.threads;
   local.margins.reset();
   for (std::size_t i = 0; i < chain_margins; ++i) local.margins.set(i);
+  local.margins.set(start_corridor_margin, start_corridor);
   local.round_margins = local.margins;
   return local;
 }
@@ -262,6 +264,7 @@ void require_planner_for(const PlanningProblem& problem, const OptimizerSettings
 ChainPlanResult plan_chain(const PlanningProblem& problem, const OptimizerSettings& settings) {
   validate(settings);
   const ChainFitness fitness(problem);
+  const bool start_corridor = problem.corridor && !problem.start_state.on_global_path();
   const auto start = Clock::now();
   // Anytime planning (settings.time_budget_ms): each stage gets what is left, and ends with the best so far.
   const auto elapsed_ms = [&] { return std::chrono::duration<double, std::milli>(Clock::now() - start).count(); };
@@ -300,7 +303,7 @@ ChainPlanResult plan_chain(const PlanningProblem& problem, const OptimizerSettin
   // samples and 2x the starts, each with twice the evaluations, before the planner says no.
   OptimizerResult first;
   std::size_t sample_count = static_cast<std::size_t>(settings.fast.samples) * (knots + 1), starts_now = start_count;
-  MultistartParams search = chain_search(settings, m);
+  MultistartParams search = chain_search(settings, m, start_corridor);
   for (int round = 0; round <= escalation_rounds; ++round) {
     while (samples.size() < sample_count && !(samples.size() % 64 == 63 && out_of_time())) {
       std::vector<double> r(m);
@@ -323,7 +326,7 @@ ChainPlanResult plan_chain(const PlanningProblem& problem, const OptimizerSettin
   std::optional<OptimizerResult> detour;
   if (!patterned.empty() && !out_of_time()) {
     const std::vector<std::vector<double>> wide = detour_starts(patterned.front(), fitness.bounds(), knots, symmetric_score, (start_count + 1) / 2);
-    detour = detail::multistart(symmetric_score, symmetric_cube, wide, with_time_left(chain_search(settings, m)));
+    detour = detail::multistart(symmetric_score, symmetric_cube, wide, with_time_left(chain_search(settings, m, start_corridor)));
     if (!first.best_score.feasible() && better(detour->best_score, first.best_score)) {
       first.best = detour->best, first.best_score = detour->best_score;
       first.history.push_back({first.best_score.objective, first.best_score.violation, int{detour->best_score.feasible()}});
@@ -350,7 +353,7 @@ ChainPlanResult plan_chain(const PlanningProblem& problem, const OptimizerSettin
     ++first.generations;
     answers.push_back(symmetric.full(first.best));
   }
-  MultistartParams polish = chain_search(settings, n);
+  MultistartParams polish = chain_search(settings, n, start_corridor);
   polish.first_evaluations = std::max(6, polish.polish_evaluations);
   polish.first_step = polish.polish_step;
   OptimizerResult run = first;

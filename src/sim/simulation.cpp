@@ -44,22 +44,31 @@ class GlobalPath {
   explicit GlobalPath(const std::optional<Road>& road) : road_(road ? &*road : nullptr) {}
   const Road* road() const { return road_; }
   RoadPoint at(double s) const { return road_ ? road_->at(s) : RoadPoint{{s, 0.0}, 0.0, 0.0, 0.0}; }
-  /// Where `p` lies from the global path: its arc length s and signed offset d, m.
+  /// Where `p` lies from the global path: its arc length s and signed offset d, m (looked for
+  /// near arc length `s_near` first, where given).
   Vec2 project(Vec2 p) const { return road_ ? road_->project(p) : p; }
+  Vec2 project(Vec2 p, double s_near) const { return road_ ? road_->project(p, s_near, projection_window_m) : p; }
   /// How far along it `p` lies, m.
   double station(Vec2 p) const { return project(p).x; }
   /// Its points from arc length `from` to `to`, m: the two ends where it is straight, else about
-  /// every road_step_m.
+  /// every road_step_m where the road bends (within its polyline), the ends beyond it.
   std::vector<Vec2> points(double from, double to) const {
     if (!road_) return {at(from).position, at(to).position};
-    const int n = std::max(1, static_cast<int>(std::ceil((to - from) / road_step_m)));
-    std::vector<Vec2> out;
-    for (int i = 0; i <= n; ++i) out.push_back(at(from + (to - from) * i / n).position);
+    std::vector<Vec2> out{at(from).position};
+    const double a = std::max(from, road_->begin_s()), b = std::min(to, road_->end_s());
+    const int n = b > a ? std::max(1, static_cast<int>(std::ceil((b - a) / road_step_m))) : -1;
+    for (int i = 0; i <= n; ++i) {
+      const Vec2 p = at(a + (b - a) * i / n).position;
+      if (distance(p, out.back()) > 1e-9) out.push_back(p);
+    }
+    if (distance(at(to).position, out.back()) > 1e-9) out.push_back(at(to).position);
     return out;
   }
 
   /// Spacing of the route's points along a road, m.
   static constexpr double road_step_m = 0.1;
+  /// How far along the road a step's projection looks from the last one first, m.
+  static constexpr double projection_window_m = 10.0;
 
  private:
   const Road* road_;
@@ -117,10 +126,9 @@ struct Track {
     std::vector<Vec2> points{p0 - back * Vec2{std::cos(yaw), std::sin(yaw)}};
     points.insert(points.end(), path.begin(), path.end());
     const double last = std::max(s_far, end + settings.run_out_m + settings.pure_pursuit.lookahead_m + 1.0);
-    if (global_path.road()) {
-      for (double s = end + GlobalPath::road_step_m; s < last; s += GlobalPath::road_step_m) points.push_back(global_path.at(s).position);
-    }
-    points.push_back(global_path.at(last).position);
+    const std::vector<Vec2> on = global_path.points(end, last);
+    for (std::size_t i = 1; i < on.size(); ++i)
+      if (distance(on[i], points.back()) > 1e-9) points.push_back(on[i]);
     return {PurePursuitTracker(Route(points), settings.pure_pursuit, wheelbase_m, position), plan, back, back + path_length, end};
   }
 };
@@ -161,11 +169,12 @@ class Reports {
       if (detected_[u.risk]) updates.push_back({ReplanTrigger::update, t, 0.0, u.risk, u.position});
       else latest_[u.risk] = u.position;
     }
+    // The updates first: a plan at a detection then has every other risk's latest estimate.
+    for (const Request& u : updates) request(u.trigger, t, u.risk, u.estimate);
     for (const std::size_t i : now) {
       detected_[i] = true;
       request(ReplanTrigger::detection, t, i, latest_[i]);
     }
-    for (const Request& u : updates) request(u.trigger, t, u.risk, u.estimate);
     return !now.empty();
   }
 
@@ -333,7 +342,8 @@ class Loop {
     double heading_rad;
   };
   Relative relative(const BicycleState& state) const {
-    const Vec2 sd = track_.global_path.project(state.position);
+    const Vec2 sd = result_.trace.empty() ? track_.global_path.project(state.position)
+                                          : track_.global_path.project(state.position, result_.trace.back().station_m);
     return {sd, std::remainder(state.heading - track_.global_path.at(sd.x).heading_rad, 2.0 * std::numbers::pi)};
   }
 
@@ -367,13 +377,20 @@ class Loop {
     result_.plans.push_back(std::move(record));
   }
 
-  /// The risks detected whose estimates lie ahead of station `s`: indices.
-  std::vector<std::size_t> ahead_of(double s) const {
+  /// The risks detected whose estimates lie ahead of station `s`: indices; with `reaching`, also
+  /// those behind whose keep-out circle (with the margin) still reaches ahead of it.
+  std::vector<std::size_t> ahead_of(double s, bool reaching = false) const {
     std::vector<std::size_t> out;
-    for (std::size_t i = 0; i < estimates_.size(); ++i)
-      if (estimates_[i] && track_.global_path.station(*estimates_[i]) > s) out.push_back(i);
+    for (std::size_t i = 0; i < estimates_.size(); ++i) {
+      if (!estimates_[i]) continue;
+      const double reach = reaching ? needed(i) : 0.0;
+      if (track_.global_path.station(*estimates_[i]) + reach > s) out.push_back(i);
+    }
     return out;
   }
+
+  /// Risk i's keep-out radius with the margin, m.
+  double needed(std::size_t i) const { return keep_out_m(setup_.problem.risks[i], vehicle_) + settings_.clearance_margin_m; }
 
   /// The problem of a plan from the vehicle's state `now`: the estimates ahead in the plan frame
   /// (origin on the global path abeam the vehicle), every keep-out radius with the margin, the
@@ -408,24 +425,24 @@ class Loop {
     try {
       const PlanningProblem problem = problem_from(now, frame);
       record.start = problem.start_state;
-      record.problem = problem;
-      const int index = static_cast<int>(result_.plans.size());
-      ++result_.summary.plans_made;
+      for (const RiskPoint& r : problem.risks) record.estimates_planned.push_back(frame.to_world(r.position));
       if (!needs_chain(problem)) {
         PlanResult planned = plan(problem, setup_.optimizer);
+        ++result_.summary.plans_made;
         if (planned.status == PlanStatus::planned) {
           const AvoidancePath path = path_of(problem, planned.params);
-          drive(record, frame, path.sample(route_spacing_m), path.length(), index);
+          drive(record, frame, path.sample(route_spacing_m), now.station.x);
         } else {
           record.reason = fmt::format("no feasible path: {}", fmt::join(planned.reasons, "; "));
         }
         record.plan = std::move(planned);
       } else {
         ChainPlanResult planned = plan_chain(problem, setup_.optimizer);
+        ++result_.summary.plans_made;
         if (planned.status == PlanStatus::planned) {
           const KnotChain chain = ChainFitness(problem).chain(planned.params);
           drive(record, frame, problem.road ? chain.sample_on(*problem.road, route_spacing_m) : chain.sample(route_spacing_m),
-                chain.length(), index);
+                now.station.x);
         } else {
           record.reason = fmt::format("no feasible path: {}", fmt::join(planned.reasons, "; "));
         }
@@ -436,13 +453,25 @@ class Loop {
     }
   }
 
-  /// The route of a planned path (`samples` in the plan `frame`, whose end lies on the global path).
-  void drive(ReplanRecord& record, const PlanFrame& frame, const std::vector<PathSample>& samples, double length, int index) {
+  /// The route of a planned path (`samples` in the plan `frame`, whose end lies on the global
+  /// path), unless it passes an estimate behind the vehicle (station `s`; left out of the plan)
+  /// within its keep-out radius and the margin.
+  void drive(ReplanRecord& record, const PlanFrame& frame, const std::vector<PathSample>& samples, double s) {
     std::vector<Vec2> points;
     for (const PathSample& p : samples) points.push_back(frame.to_world(p.position));
+    for (const std::size_t i : ahead_of(s, true)) {
+      if (track_.global_path.station(*estimates_[i]) > s) continue;  // planned past
+      double closest = INFINITY;
+      for (Vec2 p : points) closest = std::min(closest, distance(p, *estimates_[i]));
+      if (!(closest > needed(i))) {
+        record.reason = fmt::format("the new path passes {:.3f} m from the estimate of risk {} behind the vehicle "
+                                    "(<= its keep-out + margin {:.3f} m)", closest, i, needed(i));
+        return;
+      }
+    }
     const double end = record.x_start + (samples.back().road ? samples.back().road->s_m : samples.back().position.x);
-    route_ = track_.avoidance(points.front(), frame.heading_rad + record.start.heading_rad, points, length, end, index,
-                              state_.position);
+    route_ = track_.avoidance(points.front(), frame.heading_rad + record.start.heading_rad, points, samples.back().s, end,
+                              static_cast<int>(result_.plans.size()), state_.position);
     for (std::size_t i = 0; i < points.size(); i += path_record_stride) record.path.push_back(points[i]);
     if ((points.size() - 1) % path_record_stride != 0) record.path.push_back(points.back());
     record.action = ReplanAction::planned;
@@ -451,19 +480,18 @@ class Loop {
   /// Steps 3 and 4: keep the route if what is left of it clears every estimate ahead of station
   /// `s`, else brake.
   void keep_or_stop(ReplanRecord& record, double s) {
-    double room = INFINITY, clearance = 0.0, needed = 0.0;
+    double room = INFINITY, clearance = 0.0, least = 0.0;
     std::size_t tightest = record.risk;
-    for (const std::size_t i : ahead_of(s)) {
-      const double need = keep_out_m(setup_.problem.risks[i], vehicle_) + settings_.clearance_margin_m;
+    for (const std::size_t i : ahead_of(s, true)) {
       const double d = route_.tracker.route().min_distance_after(*estimates_[i], route_.tracker.progress());
-      if (d - need < room) room = d - need, clearance = d, needed = need, tightest = i;
+      if (d - needed(i) < room) room = d - needed(i), clearance = d, least = needed(i), tightest = i;
     }
     const bool clears = room > 0.0;
     record.action = clears ? ReplanAction::kept : ReplanAction::stop;
     const std::string which = estimates_.size() > 1 ? fmt::format(" of risk {}", tightest) : "";
     record.reason += fmt::format("{}the current route passes {:.3f} m from the estimate{} ({} {} + margin {:.3f} m){}",
                                  record.reason.empty() ? "" : "; ", clearance, which, clears ? ">" : "<=",
-                                 setup_.problem.risks[tightest].radius_m ? "its radius_m" : "R_V", needed,
+                                 setup_.problem.risks[tightest].radius_m ? "its radius_m" : "R_V", least,
                                  clears ? "" : ": emergency stop");
     if (!clears) braking_ = true;
   }
@@ -616,6 +644,7 @@ SimulationResult simulate(const SimulationSetup& setup) {
   validate(setup.settings);
   validate(setup.problem);
   validate(setup.risk_updates, setup.problem.risks.size());
+  require_planner_for(setup.problem, setup.optimizer);  // (a plan of the chain's, past the risks ahead)
   return Loop(setup).run();
 }
 

@@ -54,6 +54,9 @@ class Road {
   RoadPoint at(double s) const;                ///< past the ends: straight on
   /// The road point nearest to `p`: its s and the signed offset d (> 0 left of the road), m.
   Vec2 project(Vec2 p) const;
+  /// The same, looked for within `window_m` of arc length `s_near` first (the whole road where
+  /// the nearest point lies at that window's edge): a point that moves along it, step by step.
+  Vec2 project(Vec2 p, double s_near, double window_m) const;
   /// The road's point at (s, d), m.
   Vec2 to_cartesian(double s, double d) const;
   /// A curve in the Frenet frame at one u, in the plane (docs/model.md §13).
@@ -71,6 +74,10 @@ class Road {
     Vec2 position;
     double heading_rad, curvature;
   };
+  // The table entry nearest to p among [first, last]; the projection from the entry `nearest`.
+  std::size_t nearest_entry(Vec2 p, std::size_t first, std::size_t last) const;
+  Vec2 project_from(Vec2 p, std::size_t nearest) const;
+
   double table_step_m_ = 0.0;
   double begin_s_ = 0.0, end_s_ = 0.0;
   double max_abs_curvature_ = 0.0;

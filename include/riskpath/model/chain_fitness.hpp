@@ -22,11 +22,17 @@ struct ChainParams {
 /// The margins of ChainFitness::score that hold a limit, [0, chain_margins); a local optimiser
 /// follows these.
 inline constexpr std::size_t chain_margins = 26;
+/// Past them, where the chain starts off the global path (a start state) within a corridor: how
+/// far the first segment's P1 or P2 lies beyond the corridor (m, as a share of its width, at
+/// least 1 m); the knots' offsets are the genes' bounds, and P0 is where the vehicle is.
+inline constexpr std::size_t start_corridor_margin = chain_margins;
 
 /// Wires a problem with one or more risks into a fitness over ChainParams: an inner knot at each
 /// risk's abscissa (its arc length along a road that bends; a cluster of risks spanning at most a
 /// quarter of the vehicle's least turning radius 1 / k_max along it shares one, at their mean), the chain from the
-/// start on the global path through them and back onto it `exit_length_m` past the last.
+/// start on the global path through them and back onto it `exit_length_m` past the last. A start
+/// heading psi moves the first knot to at least 2 sin|psi| / k_max along the global path, where
+/// the path can be parallel to it again.
 class ChainFitness {
  public:
   /// Validates the problem (validate(PlanningProblem)). The chain starts at the problem's start
@@ -44,8 +50,8 @@ class ChainFitness {
   /// segment (Gauss-Legendre nodes for the risk, a uniform grid refined at its extremes for the
   /// limits). Margins: [0, 8) the curvature and [8, 16) the heading of the segments, grouped into
   /// at most 8 runs of neighbours; [16, 24) the clearance of the risks, grouped likewise; [24]
-  /// the order of the shares; [25] the steering rate (-1 where the vehicle has no limit); the
-  /// rest -1 (chain_margins).
+  /// the order of the shares; [25] the steering rate (-1 where the vehicle has no limit);
+  /// [start_corridor_margin] as it says; the rest -1 (chain_margins).
   Score score(const std::vector<double>& genes) const;
   /// Offsets within the corridor (default |h| <= x tan(max heading) at each knot), shares in
   /// [0, 1], the exit within (0, the last inner knot's abscissa].
@@ -58,6 +64,7 @@ class ChainFitness {
   std::vector<Knot> knots(const ChainParams& params) const;  // chain()'s knots; throws as chain()
   const Road* road() const { return problem_.road ? &*problem_.road : nullptr; }
   double field_at(Vec2 p) const;  // the summed field at p (path frame)
+  double corridor_excess(Vec2 p) const;  // how far p lies beyond the corridor, m (<= 0 within)
   // The report's metrics and each risk's least distance on a road: dense samples of each segment
   // mapped to the plane, every lobe refined; the risk and length by composite Gauss-Legendre.
   void dense_report(const KnotChain& chain, PathMetrics& m, std::vector<double>& distances) const;

@@ -111,9 +111,8 @@ struct ReplanRecord {
   Vec2 frame_origin;
   double frame_heading_rad = 0.0;
   StartState start;                 ///< the vehicle's state the planner started from, relative to the global path
-  /// The problem planned, in the plan frame: the estimates ahead, keep-out radii with the margin,
-  /// the start state (when the planner ran).
-  std::optional<PlanningProblem> problem;
+  /// The estimates the plan passes (every one ahead), m, path frame (when the planner ran).
+  std::vector<Vec2> estimates_planned;
   std::optional<PlanResult> plan;         ///< the paper's planner's result, plan frame, when it ran
   std::optional<ChainPlanResult> chain;   ///< the chain planner's, plan frame, when it ran instead
   std::vector<Vec2> path;                 ///< the avoidance path as driven, every 0.1 m, path frame, when planned
