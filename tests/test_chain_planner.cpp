@@ -178,7 +178,7 @@ TEST(ChainPlannerTest, AStartHeadingThatCannotTurnBackByTheRiskMovesTheFirstKnot
   p.risks = {{{7.126965, -5.427302}, 5.429439, 0.091544, 2.07735}};
   p.start_state = {0.0, 38.200669 * std::numbers::pi / 180, 0.0198144};
   const ChainFitness fitness(p);
-  EXPECT_GE(fitness.knot_x_m().front(), 2.0 * std::sin(p.start_state.heading_rad) / max_curvature(p.vehicle));
+  EXPECT_GE(fitness.knot_x_m().front(), 3.0 * std::sin(p.start_state.heading_rad) / max_curvature(p.vehicle));
   const ChainPlanResult r = plan_chain(p, OptimizerSettings{});
   ASSERT_EQ(r.status, PlanStatus::planned) << (r.reasons.empty() ? "" : r.reasons[0]);
   expect_within_limits(r, p);

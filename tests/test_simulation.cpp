@@ -207,13 +207,15 @@ TEST(Loop, MovingRiskReplansTwiceOnTheGlobalPathAndKeepsTheCurveOnce) {
   EXPECT_NEAR(r.plans[1].x_start, r.plans[1].state.position.x, 1e-12);  // starts where the vehicle is
   EXPECT_EQ(r.plans[1].start.offset_m, r.plans[1].state.position.y);
   // At 2.5 s, 0.79 m off the global path and heading -18.6 deg: no path within 90 deg/s of
-  // steering clears the new estimate from there (a 30x budget finds none either), and the
-  // current route does: kept.
+  // steering clears the new estimate from there (a 30x budget finds none either, nor does the
+  // knot chain), and the current route does: kept.
   EXPECT_FALSE(r.plans[2].on_global_path);
   ASSERT_TRUE(r.plans[2].plan);
   EXPECT_EQ(r.plans[2].plan->status, PlanStatus::infeasible);
+  ASSERT_TRUE(r.plans[2].chain);
+  EXPECT_EQ(r.plans[2].chain->status, PlanStatus::infeasible);
   EXPECT_EQ(r.plans[2].action, ReplanAction::kept);
-  EXPECT_EQ(r.summary.plans_made, 3);
+  EXPECT_EQ(r.summary.plans_made, 4);
   EXPECT_EQ(r.summary.outcome, Outcome::rejoined);
   EXPECT_TRUE(r.summary.within_lateral_accel_limit);
   // The vehicle ends back on the global path; the noise (seeded) moved each estimate.
@@ -299,6 +301,33 @@ vehicle: {wheelbase_m: 3, max_lateral_accel_g: 0.4, gravity_mps2: 10, speed_mps:
   EXPECT_EQ(r.summary.outcome, Outcome::rejoined);
   EXPECT_GT(r.summary.min_distance_m, 3.2);
   EXPECT_EQ(r.summary.closest_keep_out_m, 3.2);
+}
+
+TEST(Loop, ASteepHeadingOnTheCurveIsReplannedByTheChainWhereThePapersFamilyHasNone) {
+  // At 10 m/s (k_max 0.039 1/m) the estimate moves at t = 1.6 s onto the first curve ahead, 13 m
+  // on, while the vehicle heads 25.6 deg right: the paper's path, parallel to the global path at
+  // the risk's abscissa, cannot turn back by then. Before, the loop braked to a stop; the chain,
+  // its first knot past the turn (docs/model.md §12), passes the risk and rejoins.
+  const Scenario scenario = parse_scenario(R"(
+start: [0, 0]
+risks: [{position: [24, -11.5], peak: 1, decay: 0.02}]
+vehicle: {wheelbase_m: 3, max_lateral_accel_g: 0.4, speed_mps: 10, radius_m: 2.7, max_steer_rate_deg_s: 90}
+sensor: {range_m: 40}
+risk_updates: [{t_s: 0.0, position: [40, 0.5]}, {t_s: 1.6, position: [24, -11.5]}]
+)");
+  const SimulationResult r = simulate(simulation_setup(scenario));
+  ASSERT_EQ(r.plans.size(), 2u);
+  const ReplanRecord& replan = r.plans[1];
+  EXPECT_FALSE(replan.on_global_path);
+  EXPECT_LT(replan.start.heading_rad, -0.4);
+  ASSERT_TRUE(replan.plan);
+  EXPECT_EQ(replan.plan->status, PlanStatus::infeasible);
+  ASSERT_TRUE(replan.chain);
+  EXPECT_EQ(replan.chain->status, PlanStatus::planned);
+  EXPECT_EQ(replan.action, ReplanAction::planned);
+  EXPECT_EQ(r.summary.outcome, Outcome::rejoined);
+  EXPECT_GT(r.summary.min_distance_m, 2.7);
+  EXPECT_LE(r.summary.max_cross_track_m, 0.1);
 }
 
 TEST(Loop, SameSeedSameRunOtherSeedOtherEstimates) {

@@ -66,14 +66,14 @@ json plan_json(const Scenario& scenario, const ReplanRecord& r) {
     if (r.action != ReplanAction::passed && r.on_global_path) out["status"] = "rejected";
     return out;
   }
-  const Evaluation& evaluation = r.plan ? r.plan->evaluation : r.chain->evaluation;
+  const Evaluation& evaluation = r.chain ? r.chain->evaluation : r.plan->evaluation;  // (the chain's where both ran)
   const PathMetrics& m = evaluation.metrics;
-  out["status"] = to_string(r.plan ? r.plan->status : r.chain->status);
+  out["status"] = to_string(r.chain ? r.chain->status : r.plan->status);
   out["x_start"] = number_or_null(r.x_start);
   out["frame_origin"] = xy(r.frame_origin);
   out["frame_heading_deg"] = number_or_null(r.frame_heading_rad * deg_per_rad);
   out["start_state"] = start_state_json(r.start);
-  if (r.plan) {
+  if (!r.chain) {
     out["params"] = params_json(r.plan->params);
     const AvoidancePath path({0.0, r.estimate.x - r.x_start, r.start}, r.plan->params);
     json control = json::array();
@@ -96,9 +96,10 @@ json plan_json(const Scenario& scenario, const ReplanRecord& r) {
                     {"max_lateral_accel_mps2", number_or_null(m.max_lateral_accel_mps2)},
                     {"max_heading_deg", number_or_null(m.max_heading_rad * deg_per_rad)},
                     {"min_distance_to_estimate_m", number_or_null(m.min_distance_m)}};
-  out["reasons"] = r.plan ? r.plan->reasons : r.chain->reasons;
-  out["evaluations"] = r.plan ? r.plan->optimizer.evaluations : r.chain->optimizer.evaluations;
-  out["runtime_ms"] = number_or_null(r.plan ? r.plan->runtime_ms : r.chain->runtime_ms);
+  out["reasons"] = r.chain ? r.chain->reasons : r.plan->reasons;
+  out["evaluations"] = (r.plan ? r.plan->optimizer.evaluations : 0) + (r.chain ? r.chain->optimizer.evaluations : 0);
+  out["runtime_ms"] = number_or_null((r.plan ? r.plan->runtime_ms : 0.0) + (r.chain ? r.chain->runtime_ms : 0.0));
+  if (r.plan && r.chain) out["paper_family"] = {{"status", to_string(r.plan->status)}, {"reasons", r.plan->reasons}};
   return out;
 }
 

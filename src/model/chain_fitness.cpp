@@ -26,7 +26,7 @@ constexpr int risk_nodes = 24;      // Gauss-Legendre nodes of each segment for 
 // turning radius 1 / k_max: between two knots that close, any change of offset turns far past k_max.
 constexpr double knot_merge_turning_share = 0.25;
 // The first knot lies at least this many times sin|start heading| / k_max along the global path.
-constexpr double first_knot_turn_room = 2.0;
+constexpr double first_knot_turn_room = 3.0;
 // A segment whose speed |B'| dips below this share of its largest on the grid slows inside: its
 // curvature can spike between grid points, which a grid of fine_intervals samples.
 constexpr double speed_dip_share = 0.05;

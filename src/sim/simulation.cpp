@@ -240,11 +240,11 @@ void summarise_plans(const std::vector<ReplanRecord>& plans, const Vehicle& vehi
   s.within_lateral_accel_limit = s.lateral_accel_excess_mps2 == 0.0;
   s.planner_lateral_accel_limit_mps2 = lateral_accel(vehicle, max_curvature(vehicle));
   for (const ReplanRecord& r : plans) {
-    const double runtime_ms = r.plan ? r.plan->runtime_ms : r.chain ? r.chain->runtime_ms : -1.0;
-    if (runtime_ms < 0.0) continue;
+    if (!r.plan && !r.chain) continue;
+    const double runtime_ms = (r.plan ? r.plan->runtime_ms : 0.0) + (r.chain ? r.chain->runtime_ms : 0.0);
     s.max_planning_ms = std::max(s.max_planning_ms, runtime_ms);
     s.total_planning_ms += runtime_ms;
-    const Evaluation& e = r.plan ? r.plan->evaluation : r.chain->evaluation;
+    const Evaluation& e = r.chain ? r.chain->evaluation : r.plan->evaluation;
     if (r.action == ReplanAction::planned)
       s.planned_max_lateral_accel_mps2 = std::max(s.planned_max_lateral_accel_mps2, e.metrics.max_lateral_accel_mps2);
   }
@@ -435,22 +435,33 @@ class Loop {
         } else {
           record.reason = fmt::format("no feasible path: {}", fmt::join(planned.reasons, "; "));
         }
+        const bool off_path = !problem.start_state.on_global_path();
         record.plan = std::move(planned);
+        // The paper's path is parallel to the global path at the risk's abscissa (x5 = x_risk),
+        // which a steep start may not reach in time; the chain's first knot can lie beyond it.
+        if (record.action != ReplanAction::planned && off_path) plan_the_chain(record, problem, frame, now.station.x);
       } else {
-        ChainPlanResult planned = plan_chain(problem, setup_.optimizer);
-        ++result_.summary.plans_made;
-        if (planned.status == PlanStatus::planned) {
-          const KnotChain chain = ChainFitness(problem).chain(planned.params);
-          drive(record, frame, problem.road ? chain.sample_on(*problem.road, route_spacing_m) : chain.sample(route_spacing_m),
-                now.station.x);
-        } else {
-          record.reason = fmt::format("no feasible path: {}", fmt::join(planned.reasons, "; "));
-        }
-        record.chain = std::move(planned);
+        plan_the_chain(record, problem, frame, now.station.x);
       }
     } catch (const Error& e) {
       record.reason = fmt::format("not plannable: {}", e.what());
     }
+  }
+
+  /// Step 2 by the knot chain (docs/model.md §12): `problem` in the plan `frame`, from station `s`.
+  void plan_the_chain(ReplanRecord& record, const PlanningProblem& problem, const PlanFrame& frame, double s) {
+    ChainPlanResult planned = plan_chain(problem, setup_.optimizer);
+    ++result_.summary.plans_made;
+    if (planned.status == PlanStatus::planned) {
+      const KnotChain chain = ChainFitness(problem).chain(planned.params);
+      record.reason.clear();
+      drive(record, frame, problem.road ? chain.sample_on(*problem.road, route_spacing_m) : chain.sample(route_spacing_m), s);
+    } else if (!record.plan) {
+      record.reason = fmt::format("no feasible path: {}", fmt::join(planned.reasons, "; "));
+    } else {
+      record.reason += fmt::format("; nor past the knot chain: {}", fmt::join(planned.reasons, "; "));
+    }
+    record.chain = std::move(planned);
   }
 
   /// The route of a planned path (`samples` in the plan `frame`, whose end lies on the global

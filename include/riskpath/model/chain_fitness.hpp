@@ -31,7 +31,7 @@ inline constexpr std::size_t start_corridor_margin = chain_margins;
 /// risk's abscissa (its arc length along a road that bends; a cluster of risks spanning at most a
 /// quarter of the vehicle's least turning radius 1 / k_max along it shares one, at their mean), the chain from the
 /// start on the global path through them and back onto it `exit_length_m` past the last. A start
-/// heading psi moves the first knot to at least 2 sin|psi| / k_max along the global path, where
+/// heading psi moves the first knot to at least 3 sin|psi| / k_max along the global path, where
 /// the path can be parallel to it again.
 class ChainFitness {
  public:

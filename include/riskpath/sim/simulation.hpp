@@ -114,7 +114,9 @@ struct ReplanRecord {
   /// The estimates the plan passes (every one ahead), m, path frame (when the planner ran).
   std::vector<Vec2> estimates_planned;
   std::optional<PlanResult> plan;         ///< the paper's planner's result, plan frame, when it ran
-  std::optional<ChainPlanResult> chain;   ///< the chain planner's, plan frame, when it ran instead
+  /// The chain planner's, plan frame, when it ran: instead, or where the paper's found no path
+  /// from off the global path (then the record's path is the chain's).
+  std::optional<ChainPlanResult> chain;
   std::vector<Vec2> path;                 ///< the avoidance path as driven, every 0.1 m, path frame, when planned
   std::string reason;                     ///< why the route was kept, stopped or passed; empty when planned
 };
