@@ -3,8 +3,9 @@
 // return or throw riskpath::Error; any other exception, a crash, a sanitizer report or a hang is
 // a bug. The caps must hold: at most max_simulation_steps trace rows (plus the first) and
 // max_risk_updates updates; the summary holds finite numbers; the trace JSON and CSV are built.
-// The planner's own settings are shrunk (population 8, 4 generations, 20 COBYLA evaluations),
-// so that time goes to the loop, not to planning (fuzz_evaluate covers the planner's numbers).
+// The planner's own settings are shrunk (population 8, 4 generations, 20 COBYLA evaluations, a
+// 20 ms budget a plan; at most 3 risks and 20 updates), so that time goes to the loop, not to
+// planning (fuzz_evaluate covers the planner's numbers).
 
 #include <cmath>
 #include <cstdint>
@@ -39,7 +40,12 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   o.fast.local.first_evaluations = 10;
   o.fast.local.polish_evaluations = 10;
   o.fast.escalation_evaluations = 0;
-  o.time_budget_ms = 0.0;
+  // Past several risks or along a bend each plan is the knot chain's, 10-1000 times the paper
+  // planner's work, and a replan off the global path may run both: at most 3 risks, 20 updates,
+  // and 20 ms a plan there (the caps themselves are checked above, on what was parsed).
+  if (s.problem.risks.size() > 3) return 0;
+  if (s.risk_updates.size() > 20) s.risk_updates.resize(20);
+  o.time_budget_ms = 20.0;
   riskpath::SimulationResult result;
   try {
     result = riskpath::simulate(simulation_setup(s));

@@ -158,7 +158,11 @@ bool run_cobyla(CobylaProblem& problem, const Bounds& bounds, const std::vector<
   if (settings.max_time_ms > 0.0) nlopt_set_maxtime(opt.get(), settings.max_time_ms / 1000.0);
   // Roundoff-limited, forced or abandoned runs keep what the problem saw.
   Run run{opt.get(), y.data(), 0.0, NLOPT_FAILURE};
-  const bool finished = settings.cpu_limit_ms > 0.0 ? run_with_cpu_limit(settings.cpu_limit_ms, optimize, &run)
+  // COBYLA's step between two evaluations costs about n^3 (its simplex) and n^2 m (its linear
+  // models): the limit, set for the paper's five genes and 26 margins, grows with them, so that it
+  // fires only where COBYLA spins, never in a long chain's honest step (nor inside its mallocs).
+  const double dimension = std::max(1.0, n / 5.0), work = std::max(dimension * dimension * dimension, dimension * dimension * m / 26.0);
+  const bool finished = settings.cpu_limit_ms > 0.0 ? run_with_cpu_limit(settings.cpu_limit_ms * work, optimize, &run)
                                                     : (optimize(&run), true);
   const nlopt_result status = run.status;
   return finished && (status == NLOPT_XTOL_REACHED || status == NLOPT_FTOL_REACHED || status == NLOPT_SUCCESS);

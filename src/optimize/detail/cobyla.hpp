@@ -31,7 +31,8 @@ struct CobylaSettings {
   double initial_step = 0.02; ///< first trust-region radius, gene units, > 0
   double xtol_rel = 1e-9;     ///< stop when the trust region is below this share of its first radius, > 0
   double max_time_ms = 0.0;   ///< wall-time limit, ms, >= 0; 0 = none
-  /// CPU time without an evaluation after which the run is abandoned, ms, >= 0
+  /// CPU time without an evaluation after which the run is abandoned, ms, >= 0, for five genes
+  /// and 26 constraints, times (n / 5)^3 or (n / 5)^2 m / 26 where larger for more
   /// (run_with_cpu_limit: COBYLA can spin inside its trust-region step); 0 = none. Default 10 ms,
   /// thousands of times what COBYLA spends between two evaluations (microseconds, with 26 to 36
   /// margins), so that the limit fires only inside the loop it guards, never in a normal run
