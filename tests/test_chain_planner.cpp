@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <optional>
 #include <random>
 #include <tuple>
 #include <vector>
@@ -293,26 +294,37 @@ void add_random_risks(PlanningProblem& p, int count, double from_m, std::mt19937
   if (count == 1 && !p.road) p.risks.front().radius_m = 2.7;
 }
 
+/// A road bending either way on a random radius in [least_m, least_m + range_m) (the radius drawn
+/// first, then the side).
+Road random_arc_road(double least_m, double range_m, std::mt19937_64& rng) {
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  const double radius = least_m + range_m * unit(rng), side = unit(rng) < 0.5 ? 1.0 : -1.0;
+  return arc_road(radius, side);
+}
+
+/// Plans `p`; where planned, re-checks it densely (expect_within_limits_in_the_plane) and returns
+/// its samples, else records the failure of `trial`.
+std::optional<std::vector<PathSample>> planned_within_limits(const PlanningProblem& p, int trial) {
+  const ChainPlanResult r = plan_chain(p, OptimizerSettings{});
+  if (r.status != PlanStatus::planned) {
+    ADD_FAILURE() << "trial " << trial << ": " << (r.reasons.empty() ? "" : r.reasons[0]);
+    return std::nullopt;
+  }
+  if (p.vehicle.max_steer_rate_rad_s)
+    EXPECT_LE(r.evaluation.metrics.max_steer_rate_rad_s, *p.vehicle.max_steer_rate_rad_s) << "trial " << trial;
+  return expect_within_limits_in_the_plane(p, r, trial);
+}
+
 // Property sweep (issue #16): random problems with 1 to 4 risks, on a straight global path or on
 // a road bending either way (radius 30 to 200 m), every planned path re-checked densely.
 TEST(ChainPlannerTest, RandomRisksOnStraightAndBendingRoadsPlanWithinEveryLimit) {
   std::mt19937_64 rng(20261218);
-  std::uniform_real_distribution<double> unit(0.0, 1.0);
   int planned = 0;
   for (int trial = 0; trial < 12; ++trial) {
     PlanningProblem p;
-    if (trial % 3 != 0) {
-      const double radius = 30.0 + 170.0 * unit(rng), side = unit(rng) < 0.5 ? 1.0 : -1.0;
-      p.road = arc_road(radius, side);
-    }
+    if (trial % 3 != 0) p.road = random_arc_road(30.0, 170.0, rng);
     add_random_risks(p, 1 + trial % 4, 12.0, rng);
-    const ChainPlanResult r = plan_chain(p, OptimizerSettings{});
-    if (r.status != PlanStatus::planned) {
-      ADD_FAILURE() << "trial " << trial << ": " << (r.reasons.empty() ? "" : r.reasons[0]);
-      continue;
-    }
-    ++planned;
-    expect_within_limits_in_the_plane(p, r, trial);
+    planned += planned_within_limits(p, trial).has_value();
   }
   EXPECT_EQ(planned, 12);
 }
@@ -329,24 +341,17 @@ TEST(ChainPlannerTest, RandomStartStatesOnStraightAndBendingRoadsPlanWithinEvery
     PlanningProblem p;
     p.vehicle.max_steer_rate_rad_s = std::numbers::pi / 2;
     const double k_max = max_curvature(p.vehicle);
-    if (trial % 2 == 1) {
-      const double radius = 40.0 + 160.0 * unit(rng), side = unit(rng) < 0.5 ? 1.0 : -1.0;
-      p.road = arc_road(radius, side);
-    }
+    if (trial % 2 == 1) p.road = random_arc_road(40.0, 160.0, rng);
     add_random_risks(p, 1 + trial % 3, 16.0, rng);
     p.start_state = {-1.0 + 2.0 * unit(rng), (unit(rng) - 0.5) * 0.67 * p.vehicle.max_heading_rad, (unit(rng) - 0.5) * 0.67 * k_max};
-    const ChainPlanResult r = plan_chain(p, OptimizerSettings{});
-    if (r.status != PlanStatus::planned) {
-      ADD_FAILURE() << "trial " << trial << ": " << (r.reasons.empty() ? "" : r.reasons[0]);
-      continue;
-    }
+    const std::optional<std::vector<PathSample>> planned_samples = planned_within_limits(p, trial);
+    if (!planned_samples) continue;
     ++planned;
-    const std::vector<PathSample> w = expect_within_limits_in_the_plane(p, r, trial);
+    const std::vector<PathSample>& w = *planned_samples;
     const double k_road = p.road ? p.road->at(0.0).curvature : 0.0, d0 = p.start_state.offset_m;
     EXPECT_NEAR(p.road ? w.front().road->offset_m : w.front().position.y, d0, 1e-12) << "trial " << trial;
     EXPECT_NEAR(w.front().heading, p.start_state.heading_rad, 1e-9) << "trial " << trial;
     EXPECT_NEAR(w.front().curvature, p.start_state.curvature + k_road / (1 - k_road * d0), 1e-9) << "trial " << trial;
-    EXPECT_LE(r.evaluation.metrics.max_steer_rate_rad_s, *p.vehicle.max_steer_rate_rad_s) << "trial " << trial;
   }
   EXPECT_EQ(planned, 12);
 }

@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include "geometry/detail/gauss_legendre.hpp"
+#include "riskpath/geometry/geo.hpp"
 #include "riskpath/error.hpp"
 
 namespace riskpath {
@@ -142,11 +143,10 @@ Road::Road(const std::vector<Vec2>& vertices, Vec2 origin, const char* field) : 
 
 Road Road::rebased(double s_m) const {
   const RoadPoint o = at(s_m);
-  const double c = std::cos(o.heading_rad), sn = std::sin(o.heading_rad);
+  const PlaneFrame frame{o.position, o.heading_rad};
   Road r = *this;
   for (Entry& e : r.table_) {
-    const Vec2 d = e.position - o.position;
-    e.position = {c * d.x + sn * d.y, -sn * d.x + c * d.y};
+    e.position = frame.to_path(e.position);
     e.heading_rad -= o.heading_rad;
   }
   r.begin_s_ -= s_m, r.end_s_ -= s_m;

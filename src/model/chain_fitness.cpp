@@ -288,10 +288,11 @@ Evaluation ChainFitness::evaluate(const ChainParams& params) const {
     if (h > bounds_.upper[i] || h < bounds_.lower[i])
       broken("corridor", std::abs(h), bound, std::max(detail::excess(std::abs(h), std::max(bound, 1e-9)), detail::boundary_violation));
   }
-  if (problem_.corridor && !start_.along_the_road()) {  // the first segment's P1 and P2 (P0 is the vehicle's)
+  if (holds_start_in_corridor()) {  // the first segment's P1 and P2 (P0 is the vehicle's)
     const std::vector<Vec2>& first = c.segments().front().control_points();
-    const Vec2 worst = corridor_excess(first[1]) >= corridor_excess(first[2]) ? first[1] : first[2];
-    if (corridor_excess(worst) > 0.0) {
+    const double e1 = corridor_excess(first[1]), e2 = corridor_excess(first[2]);
+    const Vec2 worst = e1 >= e2 ? first[1] : first[2];
+    if (std::max(e1, e2) > 0.0) {
       const double bound = worst.y > 0.0 ? problem_.corridor->left_m : problem_.corridor->right_m;
       broken("corridor", std::abs(worst.y), bound,
              std::max(detail::excess(std::abs(worst.y), std::max(bound, 1e-9)), detail::boundary_violation));
@@ -348,8 +349,7 @@ void ChainFitness::dense_report(const KnotChain& chain, PathMetrics& m, std::vec
   double k_top = 0.0, t_top = 0.0, steer_top = 0.0;
   std::vector<double> k(intervals + 1), t(intervals + 1), st(intervals + 1), room(intervals + 1);
   for (std::size_t g = 0; g < chain.shapes().size(); ++g) {
-    const Segment seg = segment_of(
-        segment_control_points(chain.knots()[g], chain.knots()[g + 1], chain.shapes()[g], g == 0 ? &start_ : nullptr), road());
+    const Segment seg = segment_of(chain.segments()[g].control_points(), road());
     for (int j = 0; j <= intervals; ++j) {
       const Local l = seg.local(static_cast<double>(j) / intervals, wheelbase);
       k[j] = l.k, t[j] = l.half_tan, st[j] = l.steer;
@@ -409,7 +409,7 @@ Score ChainFitness::score(const std::vector<double>& genes) const {
   const std::size_t segments = p.shapes.size();
   for (std::size_t g = 0; g < segments; ++g) {
     const std::vector<Vec2> points = segment_control_points(knots[g], knots[g + 1], p.shapes[g], g == 0 ? &start_ : nullptr);
-    if (g == 0 && problem_.corridor && !start_.along_the_road()) {
+    if (g == 0 && holds_start_in_corridor()) {
       const double beyond = std::max(corridor_excess(points[1]), corridor_excess(points[2]));
       s.margins[start_corridor_margin] = beyond / std::max(1.0, problem_.corridor->left_m + problem_.corridor->right_m);
       if (beyond > 0.0) violation += 1.0;

@@ -264,7 +264,7 @@ void require_planner_for(const PlanningProblem& problem, const OptimizerSettings
 ChainPlanResult plan_chain(const PlanningProblem& problem, const OptimizerSettings& settings) {
   validate(settings);
   const ChainFitness fitness(problem);
-  const bool start_corridor = problem.corridor && !problem.start_state.on_global_path();
+  const bool start_corridor = fitness.holds_start_in_corridor();
   const auto start = Clock::now();
   // Anytime planning (settings.time_budget_ms): each stage gets what is left, and ends with the best so far.
   const auto elapsed_ms = [&] { return std::chrono::duration<double, std::milli>(Clock::now() - start).count(); };

@@ -10,6 +10,7 @@
 
 #include "detail/random.hpp"
 #include "riskpath/error.hpp"
+#include "riskpath/geometry/geo.hpp"
 
 namespace riskpath {
 namespace {
@@ -72,21 +73,6 @@ class GlobalPath {
 
  private:
   const Road* road_;
-};
-
-/// A frame in the scenario's path frame: a plan's (origin on the global path, +X along it).
-struct PlanFrame {
-  Vec2 origin;
-  double heading_rad = 0.0;
-  Vec2 to_world(Vec2 p) const {
-    const double c = std::cos(heading_rad), s = std::sin(heading_rad);
-    return origin + Vec2{c * p.x - s * p.y, s * p.x + c * p.y};
-  }
-  Vec2 to_plan(Vec2 w) const {
-    const double c = std::cos(heading_rad), s = std::sin(heading_rad);
-    const Vec2 d = w - origin;
-    return {c * d.x + s * d.y, -s * d.x + c * d.y};
-  }
 };
 
 /// A route to drive and which stretch of it is an avoidance path.
@@ -397,12 +383,12 @@ class Loop {
   /// road from there, the start state. The steering's curvature is held within k_max, which a plan
   /// cannot start beyond (the tracker may have asked for a little more); along a road it is
   /// counted from the road's parallel at the vehicle's offset.
-  PlanningProblem problem_from(const Relative& now, const PlanFrame& frame) const {
+  PlanningProblem problem_from(const Relative& now, const PlaneFrame& frame) const {
     PlanningProblem problem = setup_.problem;
     problem.risks.clear();
     for (const std::size_t i : ahead_of(now.station.x)) {
       RiskPoint r = setup_.problem.risks[i];
-      r.position = frame.to_plan(*estimates_[i]);
+      r.position = frame.to_path(*estimates_[i]);
       if (r.radius_m) *r.radius_m += settings_.clearance_margin_m;
       problem.risks.push_back(r);
     }
@@ -418,14 +404,14 @@ class Loop {
   /// Step 2: a new avoidance path from the vehicle's state `now`, past every estimate ahead.
   void replan(ReplanRecord& record, const Relative& now) {
     const RoadPoint abeam = track_.global_path.at(now.station.x);
-    const PlanFrame frame{abeam.position, abeam.heading_rad};
+    const PlaneFrame frame{abeam.position, abeam.heading_rad};  // the plan frame, in the path frame
     record.x_start = now.station.x;
     record.frame_origin = frame.origin;
     record.frame_heading_rad = frame.heading_rad;
     try {
       const PlanningProblem problem = problem_from(now, frame);
       record.start = problem.start_state;
-      for (const RiskPoint& r : problem.risks) record.estimates_planned.push_back(frame.to_world(r.position));
+      for (const RiskPoint& r : problem.risks) record.estimates_planned.push_back(frame.from_path(r.position));
       if (!needs_chain(problem)) {
         PlanResult planned = plan(problem, setup_.optimizer);
         ++result_.summary.plans_made;
@@ -449,7 +435,7 @@ class Loop {
   }
 
   /// Step 2 by the knot chain (docs/model.md §12): `problem` in the plan `frame`, from station `s`.
-  void plan_the_chain(ReplanRecord& record, const PlanningProblem& problem, const PlanFrame& frame, double s) {
+  void plan_the_chain(ReplanRecord& record, const PlanningProblem& problem, const PlaneFrame& frame, double s) {
     ChainPlanResult planned = plan_chain(problem, setup_.optimizer);
     ++result_.summary.plans_made;
     if (planned.status == PlanStatus::planned) {
@@ -467,9 +453,9 @@ class Loop {
   /// The route of a planned path (`samples` in the plan `frame`, whose end lies on the global
   /// path), unless it passes an estimate behind the vehicle (station `s`; left out of the plan)
   /// within its keep-out radius and the margin.
-  void drive(ReplanRecord& record, const PlanFrame& frame, const std::vector<PathSample>& samples, double s) {
+  void drive(ReplanRecord& record, const PlaneFrame& frame, const std::vector<PathSample>& samples, double s) {
     std::vector<Vec2> points;
-    for (const PathSample& p : samples) points.push_back(frame.to_world(p.position));
+    for (const PathSample& p : samples) points.push_back(frame.from_path(p.position));
     for (const std::size_t i : ahead_of(s, true)) {
       if (track_.global_path.station(*estimates_[i]) > s) continue;  // planned past
       double closest = INFINITY;

@@ -42,6 +42,9 @@ class ChainFitness {
   const PlanningProblem& problem() const { return problem_; }
   double max_curvature() const { return k_max_; }         ///< the vehicle's k_max, 1/m
   const std::vector<double>& knot_x_m() const { return knot_x_; }  ///< inner knots' abscissae, m
+  /// Whether the score's start_corridor_margin holds a limit: a corridor, and a start that turns
+  /// (heading or curvature), so that the first segment's P1 and P2 leave the first knot's offset.
+  bool holds_start_in_corridor() const { return problem_.corridor && !start_.along_the_road(); }
   /// The chain of `params`; Throws Error where their sizes do not match the knots.
   KnotChain chain(const ChainParams& params) const;
   /// Complete report: exact extremes, the summed risk integral, every broken limit.
