@@ -177,15 +177,30 @@ std::vector<std::vector<double>> patterned_starts(const ChainFitness& fitness, c
 }
 
 constexpr int detour_levels = 64;  // offsets of the detours on each side, evenly out to the widest bound
+/// The detours start from the paper's segment shape (shares 0.1 and 0.45), whose steepest slope,
+/// at its middle, is 5/3 of its rise over its run: within the heading limit where the rise is at
+/// most 0.6 run tan(heading). With a fifth to spare, a detour's knot at x along the road lies at
+/// most 0.5 x tan(heading) off it, and its exit is at least 2 h / tan(heading) long for offset h.
+constexpr double detour_reach_share = 0.5, detour_exit_factor = 2.0;
 
 /// Detours of the first stage (unit genes of the symmetric stage): every inner knot at one offset
-/// from the global path (clamped to its bounds), on either side, at `detour_levels` even steps
-/// out to the widest bound; the segments and exit as `base`. Returns the local minima of each
-/// side's line (no worse than a neighbour; the ends have one), distinct, best first, at most
-/// `count`: at least one. A field that decays slowly is least
-/// costly passed wide of all its risks at once: a basin the structured starts do not reach.
-std::vector<std::vector<double>> detour_starts(const std::vector<double>& base, const Bounds& genes, std::size_t knots,
+/// h from the global path, on either side, at `detour_levels` even steps out to the widest bound,
+/// each knot at most as far as the heading limit lets it reach from the start and the exit long
+/// enough to come back (both as detour_reach_share and detour_exit_factor say; then clamped to the
+/// bounds); the segments as `base`. Returns the local minima of each side's line (no worse than a
+/// neighbour; the ends have one), distinct, best first, at most `count`: at least one. A field
+/// that decays slowly is least costly passed wide of all its risks at once: a basin the
+/// structured starts do not reach.
+std::vector<std::vector<double>> detour_starts(const std::vector<double>& base, const ChainFitness& fitness,
                                                const ScoreFunction& symmetric_score, std::size_t count) {
+  const Bounds& genes = fitness.bounds();
+  const std::vector<double>& knot_x = fitness.knot_x_m();
+  const std::size_t knots = knot_x.size();
+  const double tan_heading = std::tan(fitness.problem().vehicle.max_heading_rad);
+  const auto to_exit_gene = [&](double exit_m) {
+    return std::clamp((exit_m - genes.lower.back()) / (genes.upper.back() - genes.lower.back()), 0.0, 1.0);
+  };
+  const double base_exit_m = genes.lower.back() + base.back() * (genes.upper.back() - genes.lower.back());
   double reach_m = 0.0;
   for (std::size_t k = 0; k < knots; ++k) reach_m = std::max({reach_m, genes.upper[k], -genes.lower[k]});
   std::vector<std::pair<std::vector<double>, Score>> best;  // the local minima along each side
@@ -193,7 +208,10 @@ std::vector<std::vector<double>> detour_starts(const std::vector<double>& base, 
     std::vector<std::pair<std::vector<double>, Score>> line;
     for (int level = 1; level <= detour_levels; ++level) {
       std::vector<double> v = base;
-      for (std::size_t k = 0; k < knots; ++k) v[k] = unit_offset(genes, k, side * reach_m * level / detour_levels, v[k]);
+      const double h_m = reach_m * level / detour_levels;
+      for (std::size_t k = 0; k < knots; ++k)
+        v[k] = unit_offset(genes, k, side * std::min(h_m, detour_reach_share * knot_x[k] * tan_heading), v[k]);
+      v.back() = to_exit_gene(std::max(base_exit_m, detour_exit_factor * h_m / tan_heading));
       const Score s = symmetric_score(v);
       line.push_back({std::move(v), s});
     }
@@ -243,6 +261,8 @@ MultistartParams chain_search(const OptimizerSettings& settings, std::size_t n, 
   const double per_gene = static_cast<double>(n + 1) / 6.0;
   local.first_evaluations = static_cast<int>(std::ceil(local.first_evaluations * per_gene));
   local.polish_evaluations = static_cast<int>(std::ceil(local.polish_evaluations * per_gene));
+  local.polish_extension_evaluations = static_cast<int>(std::ceil(local.polish_extension_evaluations * per_gene));
+  local.pattern_move_evaluations = static_cast<int>(std::ceil(local.pattern_move_evaluations * per_gene));
   local.first_step = fast.local_step_share;
   local.polish_step = fast.polish_step_share;
   local.threads = settings.threads;
@@ -325,7 +345,7 @@ ChainPlanResult plan_chain(const PlanningProblem& problem, const OptimizerSettin
   // stage's where that found nothing feasible; otherwise it is polished beside it, below.
   std::optional<OptimizerResult> detour;
   if (!patterned.empty() && !out_of_time()) {
-    const std::vector<std::vector<double>> wide = detour_starts(patterned.front(), fitness.bounds(), knots, symmetric_score, (start_count + 1) / 2);
+    const std::vector<std::vector<double>> wide = detour_starts(patterned.front(), fitness, symmetric_score, (start_count + 1) / 2);
     detour = detail::multistart(symmetric_score, symmetric_cube, wide, with_time_left(chain_search(settings, m, start_corridor)));
     if (!first.best_score.feasible() && better(detour->best_score, first.best_score)) {
       first.best = detour->best, first.best_score = detour->best_score;
