@@ -92,6 +92,37 @@ TEST(ChainPlannerTest, AFieldOfFiveRisksIsPassedWideOfTheirSlowFields) {
   for (const double risk : plan_every_seed(p, 2)) EXPECT_LT(risk, 1.01 * 337.07);
 }
 
+TEST(ChainPlannerTest, AFieldOfFiveRisksIsPassedAsFarOutAsTheHeadingLimitLetsTheDetoursReach) {
+  // Regression (chain suite field5-005): the least risk (167.44, the best known) passes four of
+  // the five risks 8 to 9 m to the right, with a 36 m exit. The detours put every knot at one
+  // offset with the exit of the segment before: past 5 m the first knot, 13.7 m along the road
+  // with a 30 deg heading limit, and the short exit broke the heading limit, and the plan settled
+  // 35.6% above it on every seed. Now each knot reaches at most 0.5 x tan(heading) and the exit is
+  // at least 2 h / tan(heading) long.
+  PlanningProblem p;
+  p.vehicle.wheelbase_m = 2.59, p.vehicle.max_lateral_accel_mps2 = 0.36 * standard_gravity_mps2;
+  p.vehicle.speed_mps = 7.19, p.vehicle.radius_m = 1.65, p.vehicle.max_heading_rad = std::numbers::pi / 6;
+  p.risks = {{{13.728, 2.538}, 4.098, 0.074}, {{30.866, 2.229}, 3.787, 0.254}, {{30.981, -1.039}, 2.644, 0.16},
+             {{36.074, -4.298}, 3.834, 0.219}, {{45.525, -1.279}, 3.059, 0.222}};
+  for (const double risk : plan_every_seed(p, 2)) EXPECT_LT(risk, 1.01 * 167.44);
+}
+
+TEST(ChainPlannerTest, OnABendTheBackOffTightensEachKeepOutByItsDistanceInThePlane) {
+  // Regression (chain suite bend-geodetic-003, seed 9): the sampled score passed a chain 6.9 mm
+  // inside the first risk's keep-out circle. The back-off tightened that circle by the chain's
+  // distance to the risk taken in the road's (s, d) frame against the risk's plane position, to
+  // 5.32 m instead of 2.80 m; no polish could meet it and the plan said "no feasible path". It now
+  // takes the exact report's distance, in the plane.
+  const Scenario s = load_scenario(std::string(RISKPATH_SOURCE_DIR) + "/bench/chain-suite/bend-geodetic-003.yaml");
+  OptimizerSettings settings = s.optimizer;
+  settings.iga.seed = 9;
+  const ChainPlanResult r = plan_chain(s.problem, settings);
+  ASSERT_EQ(r.status, PlanStatus::planned) << (r.reasons.empty() ? "" : r.reasons[0]);
+  const PlanningProblem& p = s.problem;
+  for (const PathSample& w : ChainFitness(p).chain(r.params).sample_on(*p.road, 0.01))
+    for (const RiskPoint& risk : p.risks) EXPECT_GT(distance(w.position, risk.position), keep_out_m(risk, p.vehicle));
+}
+
 TEST(ChainPlannerTest, ACorridorOfNoWidthKeepsThePathOnTheGlobalPath) {
   // Regression: with no room aside every knot's offset is fixed at 0; the detours' line is then
   // one point over and over (its minima must still be one start, not none), and the structured

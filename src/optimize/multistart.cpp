@@ -175,4 +175,21 @@ OptimizerResult detail::multistart(const ScoreFunction& score, const Bounds& bou
   return result;
 }
 
+void detail::restore_feasibility(const ScoreFunction& score, const Bounds& bounds, const MultistartParams& local,
+                                 const MarginSet& towards, int evaluations, OptimizerResult& result) {
+  detail::CobylaSettings search;
+  search.max_evaluations = evaluations;
+  search.initial_step = local.first_step;
+  search.margins = towards;
+  search.max_time_ms = local.max_time_ms;
+  const OptimizerResult restored = detail::cobyla_to_feasible(score, bounds, result.best, search);
+  result.evaluations += restored.evaluations;
+  if (!restored.best_score.feasible()) return;
+  const OptimizerResult run = detail::multistart(score, bounds, {restored.best}, local);
+  result.evaluations += run.evaluations;
+  result.best = run.best;
+  result.best_score = run.best_score;
+  result.converged = run.converged;
+}
+
 }  // namespace riskpath

@@ -63,22 +63,26 @@ std::uint64_t sides(const std::vector<double>& u, const Bounds& genes, std::size
   return bits;
 }
 
-/// `problem` with each limit the exact report says `chain` breaks (`e`) tightened by the excess
-/// (1e-6 more); each risk's keep-out radius by its own.
-PlanningProblem tightened(const PlanningProblem& problem, const PlanningProblem& original, const KnotChain& chain,
-                          const Evaluation& e) {
+/// `problem` with each limit the exact report `e` says is broken tightened by the excess (1e-6
+/// more); each risk's keep-out radius by its own, from the report's distance (in the plane, where
+/// the road bends).
+PlanningProblem tightened(const PlanningProblem& problem, const PlanningProblem& original, const Evaluation& e) {
   PlanningProblem p = problem;
   detail::tighten_vehicle(p.vehicle, original.vehicle, e.metrics);
-  for (std::size_t i = 0; i < p.risks.size(); ++i) {
-    const double needed = keep_out_m(original.risks[i], original.vehicle);
-    const double d = chain.min_distance_to(original.risks[i].position).value;
-    if (!(d > needed)) p.risks[i].radius_m = keep_out_m(p.risks[i], p.vehicle) * std::max(1.0 + 1e-9, needed / d * (1.0 + 1e-6));
+  for (const Violation& v : e.violations) {
+    if (v.limit != "min_distance" || !(v.value > 0.0)) continue;
+    RiskPoint& r = p.risks[v.risk < 0 ? 0 : static_cast<std::size_t>(v.risk)];
+    r.radius_m = keep_out_m(r, p.vehicle) * std::max(1.0 + 1e-9, v.bound / v.value * (1.0 + 1e-6));
   }
   return p;
 }
 
 /// Escalation rounds of plan_chain where nothing feasible is found (each 4x the samples, 2x the starts).
 constexpr int escalation_rounds = 2;
+
+/// Evaluations of the search towards feasibility under tightened limits, for n genes: the fast
+/// planner's 200 for five, times (n + 1) / 6 (chain_search).
+int restore_evaluations(std::size_t n) { return static_cast<int>(std::ceil(200.0 * static_cast<double>(n + 1) / 6.0)); }
 
 /// Starts for the multistart: the best sample of each pattern of sides first, then the best
 /// others, `count` in all (Deb's rule; `samples` sorted here).
@@ -402,15 +406,20 @@ ChainPlanResult plan_chain(const PlanningProblem& problem, const OptimizerSettin
   result.params = fitness.to_params(box.to_genes(run.best));
   result.evaluation = fitness.evaluate(result.params);
   // Where the exact report rejects what the sampled score passed, polish again against limits
-  // tightened by the excess, up to four times (each round from the last round's answer).
+  // tightened by the excess, up to four times (each round from the last round's answer); a polish
+  // that ends with nothing feasible under them searches towards feasibility, as the fast planner's
+  // back-off does.
   PlanningProblem tight = problem;
   std::vector<double> from = run.best;
   Evaluation last = result.evaluation;
   for (int round = 0; round < 4 && !result.evaluation.feasible() && run.best_score.feasible() && !out_of_time(); ++round) {
     try {
-      tight = tightened(tight, problem, fitness.chain(fitness.to_params(box.to_genes(from))), last);
+      tight = tightened(tight, problem, last);
       const ChainFitness strict(tight);
-      const OptimizerResult again = detail::multistart(unit_score(strict), unit, {from}, with_time_left(polish));
+      const ScoreFunction strict_score = unit_score(strict);
+      OptimizerResult again = detail::multistart(strict_score, unit, {from}, with_time_left(polish));
+      if (!again.best_score.feasible() && !out_of_time())
+        detail::restore_feasibility(strict_score, unit, with_time_left(polish), polish.margins, restore_evaluations(n), again);
       if (!again.best_score.feasible()) break;
       from = again.best;
     } catch (const Error&) {

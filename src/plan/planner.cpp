@@ -9,7 +9,6 @@
 #include "detail/random.hpp"
 #include "plan/detail/archive.hpp"
 #include "plan/detail/tighten.hpp"
-#include "optimize/detail/cobyla.hpp"
 #include "optimize/detail/iga.hpp"
 #include "optimize/detail/multistart.hpp"
 #include "riskpath/error.hpp"
@@ -129,26 +128,11 @@ std::vector<std::vector<double>> distinct_best(std::vector<Sample>& samples, std
 /// Evaluations of the search towards feasibility after a round that found nothing feasible.
 constexpr int restore_evaluations = 200;
 
-/// Where a round found nothing feasible: COBYLA towards feasibility (the largest of the limits'
-/// margins minimised) from the round's best candidate, and from a feasible point so found, the
-/// round's search and polish. The round's COBYLA runs weigh the objective against the violation
-/// and can stall just short of a feasible region that this search crosses. `result` changes
-/// only where a feasible candidate turns up.
+/// Where a round found nothing feasible: the search towards feasibility, following the five
+/// limits' margins (detail::restore_feasibility).
 void restore_feasibility(const ScoreFunction& score, const Bounds& bounds, const MultistartParams& local,
                          bool steer_limit, OptimizerResult& result) {
-  detail::CobylaSettings towards;
-  towards.max_evaluations = restore_evaluations;
-  towards.initial_step = local.first_step;
-  towards.margins = followed_margins(steer_limit, true);
-  towards.max_time_ms = local.max_time_ms;
-  const OptimizerResult restored = detail::cobyla_to_feasible(score, bounds, result.best, towards);
-  result.evaluations += restored.evaluations;
-  if (!restored.best_score.feasible()) return;
-  const OptimizerResult run = detail::multistart(score, bounds, {restored.best}, local);
-  result.evaluations += run.evaluations;
-  result.best = run.best;
-  result.best_score = run.best_score;
-  result.converged = run.converged;
+  detail::restore_feasibility(score, bounds, local, followed_margins(steer_limit, true), restore_evaluations, result);
 }
 
 bool mirror_symmetric(const PlanningProblem& problem) {

@@ -13,4 +13,13 @@ OptimizerResult multistart(const ScoreFunction& score, const Bounds& bounds,
                            const std::vector<std::vector<double>>& starts, const MultistartParams& params,
                            const GroupFunction& group = {});
 
+/// Where `result`'s best is not feasible: COBYLA towards feasibility from it (cobyla_to_feasible,
+/// the largest of `towards` margins minimised, at most `evaluations`, `local`'s first step and
+/// time limit), and from a feasible point so found, the multistart with `local`. A search that
+/// weighs the objective against the violation can stall just short of a feasible region that this
+/// one crosses. `result` changes only where a feasible candidate turns up (its evaluation count
+/// always).
+void restore_feasibility(const ScoreFunction& score, const Bounds& bounds, const MultistartParams& local,
+                         const MarginSet& towards, int evaluations, OptimizerResult& result);
+
 }  // namespace riskpath::detail
