@@ -107,20 +107,51 @@ TEST(ChainPlannerTest, AFieldOfFiveRisksIsPassedAsFarOutAsTheHeadingLimitLetsThe
   for (const double risk : plan_every_seed(p, 2)) EXPECT_LT(risk, 1.01 * 167.44);
 }
 
+/// A scenario of the chain suite (bench/chain-suite) and its plan with `seed`.
+std::pair<Scenario, ChainPlanResult> plan_suite_scenario(const std::string& name, std::uint64_t seed) {
+  Scenario s = load_scenario(std::string(RISKPATH_SOURCE_DIR) + "/bench/chain-suite/" + name);
+  OptimizerSettings settings = s.optimizer;
+  settings.iga.seed = seed;
+  ChainPlanResult r = plan_chain(s.problem, settings);
+  return {std::move(s), std::move(r)};
+}
+
 TEST(ChainPlannerTest, OnABendTheBackOffTightensEachKeepOutByItsDistanceInThePlane) {
   // Regression (chain suite bend-geodetic-003, seed 9): the sampled score passed a chain 6.9 mm
   // inside the first risk's keep-out circle. The back-off tightened that circle by the chain's
   // distance to the risk taken in the road's (s, d) frame against the risk's plane position, to
   // 5.32 m instead of 2.80 m; no polish could meet it and the plan said "no feasible path". It now
   // takes the exact report's distance, in the plane.
-  const Scenario s = load_scenario(std::string(RISKPATH_SOURCE_DIR) + "/bench/chain-suite/bend-geodetic-003.yaml");
-  OptimizerSettings settings = s.optimizer;
-  settings.iga.seed = 9;
-  const ChainPlanResult r = plan_chain(s.problem, settings);
+  const auto [s, r] = plan_suite_scenario("bend-geodetic-003.yaml", 9);
   ASSERT_EQ(r.status, PlanStatus::planned) << (r.reasons.empty() ? "" : r.reasons[0]);
   const PlanningProblem& p = s.problem;
   for (const PathSample& w : ChainFitness(p).chain(r.params).sample_on(*p.road, 0.01))
     for (const RiskPoint& risk : p.risks) EXPECT_GT(distance(w.position, risk.position), keep_out_m(risk, p.vehicle));
+}
+
+TEST(ChainPlannerTest, RisksClearOfTheGlobalPathLetTheAvoidanceEndAtTheLastOfThem) {
+  // Regression (chain suite pair-opposite-012): both keep-out circles lie clear of the global
+  // path, and the least risk (38.71, the best known) stays on it and ends at the last risk's
+  // abscissa. The structured starts all took the last segment's span as the exit, and 9 of 10
+  // seeds ended 19-24% above it; the beam now also tries the shortest exit.
+  for (std::uint64_t seed = 1; seed <= 2; ++seed) {
+    const auto [s, r] = plan_suite_scenario("pair-opposite-012.yaml", seed);
+    ASSERT_EQ(r.status, PlanStatus::planned) << "seed " << seed;
+    expect_within_limits(r, s.problem);
+    EXPECT_LT(r.evaluation.metrics.risk, 1.01 * 38.71) << "seed " << seed;
+  }
+}
+
+TEST(ChainPlannerTest, ATenRiskFieldIsPassedAroundItsRisksAsFarAsTheLimitsLet) {
+  // Regression (chain suite field10-002): the even detours (every knot at one offset, within the
+  // heading limit) ran through the nearer risks' circles or past the curvature limit on short
+  // segments, and every seed ended at 545.24 (the best-known file's 543.30 came from the same
+  // planner). The detours around the risks (each segment rising as far as both limits let it,
+  // each knot past its risks) find 426.80.
+  const auto [s, r] = plan_suite_scenario("field10-002.yaml", 1);
+  ASSERT_EQ(r.status, PlanStatus::planned);
+  expect_within_limits(r, s.problem);
+  EXPECT_LT(r.evaluation.metrics.risk, 0.8 * 543.30);
 }
 
 TEST(ChainPlannerTest, ACorridorOfNoWidthKeepsThePathOnTheGlobalPath) {

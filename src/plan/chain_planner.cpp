@@ -1,11 +1,13 @@
 #include "riskpath/plan/chain_planner.hpp"
 
 #include <algorithm>
+#include <array>
 #include <atomic>
 #include <chrono>
 #include <cmath>
 #include <functional>
 #include <optional>
+#include <span>
 
 #include <fmt/format.h>
 
@@ -119,41 +121,55 @@ double unit_offset(const Bounds& genes, std::size_t k, double h_m, double if_fix
   return width > 0.0 ? std::clamp((h_m - genes.lower[k]) / width, 0.0, 1.0) : if_fixed;
 }
 
+/// How an inner knot passes the risks nearest it (at their offset d from the road where it
+/// bends): just left of them all or just right of them all (offsets, m, `pass_margin_m` outside
+/// their keep-out circles; -inf and +inf where none is nearest), and whether the global path
+/// clears them.
+struct KnotPass {
+  double left_m = -INFINITY, right_m = INFINITY;
+  bool road_clear = true;
+};
+constexpr double pass_margin_m = 0.3;
+
+std::vector<KnotPass> knot_passes(const ChainFitness& fitness) {
+  const PlanningProblem& problem = fitness.problem();
+  const std::vector<double>& knot_x = fitness.knot_x_m();
+  std::vector<KnotPass> passes(knot_x.size());
+  for (const RiskPoint& r : problem.risks) {
+    const Vec2 at = problem.road ? problem.road->project(r.position) : r.position;
+    const auto nearest = std::min_element(knot_x.begin(), knot_x.end(), [&](double a, double b) {
+      return std::abs(a - at.x) < std::abs(b - at.x);
+    });
+    KnotPass& pass = passes[static_cast<std::size_t>(nearest - knot_x.begin())];
+    const double radius = keep_out_m(r, problem.vehicle) + pass_margin_m;
+    pass.left_m = std::max(pass.left_m, at.y + radius), pass.right_m = std::min(pass.right_m, at.y - radius);
+    pass.road_clear = pass.road_clear && std::abs(at.y) > radius;
+  }
+  return passes;
+}
+
 /// Structured starts of the first stage: each inner knot passes its risks (at their offset d
 /// from the road where it bends) on the left, on the right (just outside their keep-out circles),
 /// or stays on the global path where that clears them; the segments take the paper's shape (shares 0.1 and 0.45) and the exit the span of the
 /// last segment. A beam search over the knots in order (the knots not yet chosen stay at their
-/// first choice) keeps the `width` best patterns; returns the best `count` of them (unit genes of
-/// the symmetric stage, best first). Stops at the knot where `out_of_time`.
+/// first choice), then over the exit (the last span or the shortest), keeps the `width` best
+/// patterns; returns the best `count` of them (unit genes of the symmetric stage, best first).
+/// Stops at the step where `out_of_time`.
 std::vector<std::vector<double>> patterned_starts(const ChainFitness& fitness, const ScoreFunction& symmetric_score,
                                                   std::size_t dimension, std::size_t width, std::size_t count,
                                                   const std::function<bool()>& out_of_time) {
-  constexpr double margin_m = 0.3, first_share = 0.1, second_share = 0.45;
-  const PlanningProblem& problem = fitness.problem();
+  constexpr double first_share = 0.1, second_share = 0.45;
   const Bounds& genes = fitness.bounds();
   const std::vector<double>& knot_x = fitness.knot_x_m();
   const std::size_t knots = knot_x.size();
-  // Each risk at (s, d): along the road where it bends.
-  std::vector<Vec2> at;
-  for (const RiskPoint& r : problem.risks) at.push_back(problem.road ? problem.road->project(r.position) : r.position);
   // Each knot's choices of offset, as unit genes.
+  const std::vector<KnotPass> passes = knot_passes(fitness);
   std::vector<std::vector<double>> choices(knots);
   for (std::size_t k = 0; k < knots; ++k) {
-    double left = -INFINITY, right = INFINITY;
-    bool road_clear = true;
-    for (std::size_t i = 0; i < problem.risks.size(); ++i) {
-      const auto nearest = std::min_element(knot_x.begin(), knot_x.end(), [&](double a, double b) {
-        return std::abs(a - at[i].x) < std::abs(b - at[i].x);
-      });
-      if (static_cast<std::size_t>(nearest - knot_x.begin()) != k) continue;
-      const double radius = keep_out_m(problem.risks[i], problem.vehicle) + margin_m;
-      left = std::max(left, at[i].y + radius), right = std::min(right, at[i].y - radius);
-      road_clear = road_clear && std::abs(at[i].y) > radius;
-    }
     const auto unit = [&](double h) { return unit_offset(genes, k, h, 0.0); };
-    if (road_clear) choices[k].push_back(unit(0.0));
-    choices[k].push_back(unit(left));
-    choices[k].push_back(unit(right));
+    if (passes[k].road_clear) choices[k].push_back(unit(0.0));
+    choices[k].push_back(unit(passes[k].left_m));
+    choices[k].push_back(unit(passes[k].right_m));
   }
   std::vector<double> base(dimension);
   for (std::size_t k = 0; k < knots; ++k) base[k] = choices[k][0];
@@ -162,13 +178,15 @@ std::vector<std::vector<double>> patterned_starts(const ChainFitness& fitness, c
   base.back() = std::clamp((last_span - genes.lower.back()) / (genes.upper.back() - genes.lower.back()), 0.0, 1.0);
   std::vector<std::pair<std::vector<double>, Score>> beam = {{base, symmetric_score(base)}};
   const auto by_score = [](const auto& a, const auto& b) { return better(a.second, b.second); };
-  for (std::size_t k = 0; k < knots && !out_of_time(); ++k) {
+  // One step of the beam: every pattern as it is and with gene `g` at each of `values`, the
+  // `width` best kept.
+  const auto widen = [&](std::size_t g, std::span<const double> values) {
     std::vector<std::pair<std::vector<double>, Score>> next;
     for (const auto& [u, score] : beam) {
       next.push_back({u, score});
-      for (std::size_t c = 1; c < choices[k].size(); ++c) {
+      for (const double value : values) {
         std::vector<double> v = u;
-        v[k] = choices[k][c];
+        v[g] = value;
         const Score s = symmetric_score(v);
         next.push_back({std::move(v), s});
       }
@@ -176,35 +194,66 @@ std::vector<std::vector<double>> patterned_starts(const ChainFitness& fitness, c
     std::stable_sort(next.begin(), next.end(), by_score);
     if (next.size() > width) next.resize(width);
     beam = std::move(next);
-  }
+  };
+  for (std::size_t k = 0; k < knots && !out_of_time(); ++k) widen(k, std::span<const double>(choices[k]).subspan(1));
+  // The exit too: the last segment's span, or the shortest (where the last knot is on the global
+  // path, the path may end there).
+  if (!out_of_time()) widen(dimension - 1, std::array{0.0});
   return best_genes(std::move(beam), count);
 }
 
 constexpr int detour_levels = 64;  // offsets of the detours on each side, evenly out to the widest bound
-/// The detours start from the paper's segment shape (shares 0.1 and 0.45), whose steepest slope,
-/// at its middle, is 5/3 of its rise over its run: within the heading limit where the rise is at
-/// most 0.6 run tan(heading). With a fifth to spare, a detour's knot at x along the road lies at
-/// most 0.5 x tan(heading) off it, and its exit is at least 2 h / tan(heading) long for offset h.
-constexpr double detour_reach_share = 0.5, detour_exit_factor = 2.0;
+
+/// How far a detour's segment may rise over a run L. The detours start from the paper's segment
+/// shape (shares 0.1 and 0.45): its steepest slope, at its middle, is 5/3 rise / L, and its largest
+/// curvature, for a small rise, 4.78 rise / L^2; with a fifth to spare. With `k_max` infinite, the
+/// heading limit only: 0.5 L tan(heading).
+struct DetourReach {
+  double tan_heading, k_max;
+  static constexpr double slope = 5.0 / 3.0, curvature = 4.78, spare = 1.2;
+  double rise_m(double run_m) const { return std::min(run_m * tan_heading / slope, k_max * run_m * run_m / curvature) / spare; }
+  /// The shortest run that rises `rise_m` (rise_m's inverse).
+  double run_m(double rise_m) const {
+    return std::max(spare * slope * rise_m / tan_heading, std::sqrt(spare * curvature * rise_m / k_max));
+  }
+};
+
+/// The two lines of detours: `even`, every knot at the line's offset as far as the heading limit
+/// lets it reach; `around`, as far as both the heading and the curvature limits let each segment
+/// rise, and past its knot's risks where the line's offset lies among them (detour_offset).
+enum class Detours { even, around };
+
+/// A detour's offset for a knot that `pass` tells how to pass: `h_m` to `side` (+1 left, -1
+/// right), at most `reach_m`; where that lies among the knot's risks, just past them on that side,
+/// or on the other where that side is out of reach.
+double detour_offset(const KnotPass& pass, double side, double h_m, double reach_m) {
+  const double h = side * std::min(h_m, reach_m);
+  if (!(h > pass.right_m && h < pass.left_m)) return h;
+  const double near = side > 0 ? pass.left_m : pass.right_m, far = side > 0 ? pass.right_m : pass.left_m;
+  return std::abs(near) <= reach_m ? near : far;
+}
 
 /// Detours of the first stage (unit genes of the symmetric stage): every inner knot at one offset
 /// h from the global path, on either side, at `detour_levels` even steps out to the widest bound,
-/// each knot at most as far as the heading limit lets it reach from the start and the exit long
-/// enough to come back (both as detour_reach_share and detour_exit_factor say; then clamped to the
-/// bounds); the segments as `base`. Returns the local minima of each side's line (no worse than a
+/// each knot at most as far as the segments before it can rise from the start's 0 (DetourReach),
+/// as `kind` says, and the exit long enough to come back from the last; then clamped to the
+/// bounds; the segments as `base`. Returns the local minima of each side's line (no worse than a
 /// neighbour; the ends have one), distinct, best first, at most `count`: at least one. A field
-/// that decays slowly is least costly passed wide of all its risks at once: a basin the
-/// structured starts do not reach.
+/// that decays slowly is least costly passed wide of all its risks at once: a basin the structured
+/// starts do not reach.
 std::vector<std::vector<double>> detour_starts(const std::vector<double>& base, const ChainFitness& fitness,
-                                               const ScoreFunction& symmetric_score, std::size_t count) {
+                                               const ScoreFunction& symmetric_score, std::size_t count, Detours kind) {
   const Bounds& genes = fitness.bounds();
   const std::vector<double>& knot_x = fitness.knot_x_m();
   const std::size_t knots = knot_x.size();
   const double tan_heading = std::tan(fitness.problem().vehicle.max_heading_rad);
-  const auto to_exit_gene = [&](double exit_m) {
-    return std::clamp((exit_m - genes.lower.back()) / (genes.upper.back() - genes.lower.back()), 0.0, 1.0);
-  };
-  const double base_exit_m = genes.lower.back() + base.back() * (genes.upper.back() - genes.lower.back());
+  const DetourReach can{tan_heading, kind == Detours::even ? INFINITY : fitness.max_curvature()};
+  const std::vector<KnotPass> passes = knot_passes(fitness);
+  std::vector<double> knot_reach_m(knots);  // how far off the road each knot can be
+  for (std::size_t k = 0; k < knots; ++k)
+    knot_reach_m[k] = (k > 0 ? knot_reach_m[k - 1] : 0.0) + can.rise_m(knot_x[k] - (k > 0 ? knot_x[k - 1] : 0.0));
+  const double exit_lower = genes.lower.back(), exit_width = genes.upper.back() - exit_lower;
+  const double base_exit_m = exit_lower + base.back() * exit_width;
   double reach_m = 0.0;
   for (std::size_t k = 0; k < knots; ++k) reach_m = std::max({reach_m, genes.upper[k], -genes.lower[k]});
   std::vector<std::pair<std::vector<double>, Score>> best;  // the local minima along each side
@@ -213,9 +262,12 @@ std::vector<std::vector<double>> detour_starts(const std::vector<double>& base, 
     for (int level = 1; level <= detour_levels; ++level) {
       std::vector<double> v = base;
       const double h_m = reach_m * level / detour_levels;
-      for (std::size_t k = 0; k < knots; ++k)
-        v[k] = unit_offset(genes, k, side * std::min(h_m, detour_reach_share * knot_x[k] * tan_heading), v[k]);
-      v.back() = to_exit_gene(std::max(base_exit_m, detour_exit_factor * h_m / tan_heading));
+      double last_m = 0.0;  // the last knot's offset
+      for (std::size_t k = 0; k < knots; ++k) {
+        last_m = kind == Detours::even ? side * std::min(h_m, knot_reach_m[k]) : detour_offset(passes[k], side, h_m, knot_reach_m[k]);
+        v[k] = unit_offset(genes, k, last_m, v[k]);
+      }
+      v.back() = std::clamp((std::max(base_exit_m, can.run_m(std::abs(last_m))) - exit_lower) / exit_width, 0.0, 1.0);
       const Score s = symmetric_score(v);
       line.push_back({std::move(v), s});
     }
@@ -344,13 +396,18 @@ ChainPlanResult plan_chain(const PlanningProblem& problem, const OptimizerSettin
     if (round == 0) search.first_evaluations *= 2;
     sample_count *= 4, starts_now *= 2;
   }
-  // Detours: a multistart of their own, as the first round's (the halving would judge them against
-  // the structured starts before either had converged). Its answer stands in for the first
-  // stage's where that found nothing feasible; otherwise it is polished beside it, below.
+  // Detours: each line's a multistart of its own, as the first round's (the halving would judge
+  // them against the structured starts, or against each other, before either had converged); the
+  // better answer stands in for the first stage's where that found nothing feasible, and is
+  // polished beside it otherwise, below.
   std::optional<OptimizerResult> detour;
   if (!patterned.empty() && !out_of_time()) {
-    const std::vector<std::vector<double>> wide = detour_starts(patterned.front(), fitness, symmetric_score, (start_count + 1) / 2);
-    detour = detail::multistart(symmetric_score, symmetric_cube, wide, with_time_left(chain_search(settings, m, start_corridor)));
+    for (const Detours kind : {Detours::even, Detours::around}) {
+      if (out_of_time()) break;
+      const std::vector<std::vector<double>> wide = detour_starts(patterned.front(), fitness, symmetric_score, (start_count + 1) / 2, kind);
+      const OptimizerResult d = detail::multistart(symmetric_score, symmetric_cube, wide, with_time_left(chain_search(settings, m, start_corridor)));
+      if (!detour || better(d.best_score, detour->best_score)) detour = d;
+    }
     if (!first.best_score.feasible() && better(detour->best_score, first.best_score)) {
       first.best = detour->best, first.best_score = detour->best_score;
       first.history.push_back({first.best_score.objective, first.best_score.violation, int{detour->best_score.feasible()}});
