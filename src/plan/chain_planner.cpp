@@ -6,7 +6,6 @@
 #include <chrono>
 #include <cmath>
 #include <functional>
-#include <optional>
 #include <span>
 
 #include <fmt/format.h>
@@ -397,23 +396,21 @@ ChainPlanResult plan_chain(const PlanningProblem& problem, const OptimizerSettin
     sample_count *= 4, starts_now *= 2;
   }
   // Detours: each line's a multistart of its own, as the first round's (the halving would judge
-  // them against the structured starts, or against each other, before either had converged); the
-  // better answer stands in for the first stage's where that found nothing feasible, and is
-  // polished beside it otherwise, below.
-  std::optional<OptimizerResult> detour;
-  if (!patterned.empty() && !out_of_time()) {
-    for (const Detours kind : {Detours::even, Detours::around}) {
-      if (out_of_time()) break;
-      const std::vector<std::vector<double>> wide = detour_starts(patterned.front(), fitness, symmetric_score, (start_count + 1) / 2, kind);
-      const OptimizerResult d = detail::multistart(symmetric_score, symmetric_cube, wide, with_time_left(chain_search(settings, m, start_corridor)));
-      if (!detour || better(d.best_score, detour->best_score)) detour = d;
-    }
-    if (!first.best_score.feasible() && better(detour->best_score, first.best_score)) {
-      first.best = detour->best, first.best_score = detour->best_score;
-      first.history.push_back({first.best_score.objective, first.best_score.violation, int{detour->best_score.feasible()}});
-      ++first.generations;
-      detour.reset();  // now the first stage's answer
-    }
+  // them against the structured starts, or against each other, before either had converged). The
+  // better answer stands in for the first stage's where that found nothing feasible; otherwise
+  // each is polished beside it, below (which of them polishes to the least is told only then).
+  std::vector<OptimizerResult> detours;
+  for (const Detours kind : {Detours::even, Detours::around}) {
+    if (patterned.empty() || out_of_time()) break;
+    const std::vector<std::vector<double>> wide = detour_starts(patterned.front(), fitness, symmetric_score, (start_count + 1) / 2, kind);
+    detours.push_back(detail::multistart(symmetric_score, symmetric_cube, wide, with_time_left(chain_search(settings, m, start_corridor))));
+  }
+  const auto best_detour = std::min_element(detours.begin(), detours.end(), [](const auto& a, const auto& b) { return better(a.best_score, b.best_score); });
+  if (best_detour != detours.end() && !first.best_score.feasible() && better(best_detour->best_score, first.best_score)) {
+    first.best = best_detour->best, first.best_score = best_detour->best_score;
+    first.history.push_back({first.best_score.objective, first.best_score.violation, int{first.best_score.feasible()}});
+    ++first.generations;
+    detours.erase(best_detour);  // now the first stage's answer
   }
   // Side moves: from each, a local search with the halving's last round's evaluations (and the
   // polish), the best kept.
@@ -446,9 +443,11 @@ ChainPlanResult plan_chain(const PlanningProblem& problem, const OptimizerSettin
     run.generations += free.generations;
     run.converged = free.converged;
   }
-  // The detours' answer, polished as the first stage's; the better kept (one best-ever record).
-  if (detour && detour->best_score.feasible() && first.best_score.feasible() && !out_of_time()) {
-    answers.push_back(symmetric.full(detour->best));
+  // The detours' answers, each polished as the first stage's; the best kept (a best-ever record
+  // each time one betters it).
+  for (const OptimizerResult& detour : detours) {
+    if (!detour.best_score.feasible() || !first.best_score.feasible() || out_of_time()) continue;
+    answers.push_back(symmetric.full(detour.best));
     const OptimizerResult free = detail::multistart(score, unit, {answers.back()}, with_time_left(polish));
     if (better(free.best_score, run.best_score)) {
       run.best = free.best, run.best_score = free.best_score;
