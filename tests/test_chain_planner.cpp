@@ -93,7 +93,8 @@ TEST(ChainPlannerTest, AFieldOfFiveRisksIsPassedWideOfTheirSlowFields) {
 }
 
 TEST(ChainPlannerTest, AFieldOfFiveRisksIsPassedAsFarOutAsTheHeadingLimitLetsTheDetoursReach) {
-  // Regression (chain suite field5-005): the least risk (167.44, the best known) passes four of
+  // Regression (chain suite field5-005): the least risk (167.44, the best known before this
+  // planner's detours; 166.10 since) passes four of
   // the five risks 8 to 9 m to the right, with a 36 m exit. The detours put every knot at one
   // offset with the exit of the segment before: past 5 m the first knot, 13.7 m along the road
   // with a 30 deg heading limit, and the short exit broke the heading limit, and the plan settled
@@ -145,9 +146,9 @@ TEST(ChainPlannerTest, RisksClearOfTheGlobalPathLetTheAvoidanceEndAtTheLastOfThe
 TEST(ChainPlannerTest, ATenRiskFieldIsPassedAroundItsRisksAsFarAsTheLimitsLet) {
   // Regression (chain suite field10-002): the even detours (every knot at one offset, within the
   // heading limit) ran through the nearer risks' circles or past the curvature limit on short
-  // segments, and every seed ended at 545.24 (the best-known file's 543.30 came from the same
-  // planner). The detours around the risks (each segment rising as far as both limits let it,
-  // each knot past its risks) find 426.80.
+  // segments, and every seed ended at 545.24 (the best-known file's 543.30 then came from the
+  // same planner; 428.12 since). The detours around the risks (each segment rising as far as both
+  // limits let it, each knot past its risks) find less than 0.8 of 543.30.
   const auto [s, r] = plan_suite_scenario("field10-002.yaml", 1);
   ASSERT_EQ(r.status, PlanStatus::planned);
   expect_within_limits(r, s.problem);

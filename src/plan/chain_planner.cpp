@@ -81,9 +81,9 @@ PlanningProblem tightened(const PlanningProblem& problem, const PlanningProblem&
 /// Escalation rounds of plan_chain where nothing feasible is found (each 4x the samples, 2x the starts).
 constexpr int escalation_rounds = 2;
 
-/// Evaluations of the search towards feasibility under tightened limits, for n genes: the fast
-/// planner's 200 for five, times (n + 1) / 6 (chain_search).
-int restore_evaluations(std::size_t n) { return static_cast<int>(std::ceil(200.0 * static_cast<double>(n + 1) / 6.0)); }
+/// A budget set for the paper's five genes, for n: COBYLA spends n + 1 evaluations on its first
+/// linear model, so the budgets grow as (n + 1) / 6.
+int per_genes(double evaluations, std::size_t n) { return static_cast<int>(std::ceil(evaluations * static_cast<double>(n + 1) / 6.0)); }
 
 /// Starts for the multistart: the best sample of each pattern of sides first, then the best
 /// others, `count` in all (Deb's rule; `samples` sorted here).
@@ -149,8 +149,8 @@ std::vector<KnotPass> knot_passes(const ChainFitness& fitness) {
 
 /// Structured starts of the first stage: each inner knot passes its risks (at their offset d
 /// from the road where it bends) on the left, on the right (just outside their keep-out circles),
-/// or stays on the global path where that clears them; the segments take the paper's shape (shares 0.1 and 0.45) and the exit the span of the
-/// last segment. A beam search over the knots in order (the knots not yet chosen stay at their
+/// or stays on the global path where that clears them; the segments take the paper's shape
+/// (shares 0.1 and 0.45) and the exit the span of the last segment. A beam search over the knots in order (the knots not yet chosen stay at their
 /// first choice), then over the exit (the last span or the shortest), keeps the `width` best
 /// patterns; returns the best `count` of them (unit genes of the symmetric stage, best first).
 /// Stops at the step where `out_of_time`.
@@ -177,13 +177,14 @@ std::vector<std::vector<double>> patterned_starts(const ChainFitness& fitness, c
   base.back() = std::clamp((last_span - genes.lower.back()) / (genes.upper.back() - genes.lower.back()), 0.0, 1.0);
   std::vector<std::pair<std::vector<double>, Score>> beam = {{base, symmetric_score(base)}};
   const auto by_score = [](const auto& a, const auto& b) { return better(a.second, b.second); };
-  // One step of the beam: every pattern as it is and with gene `g` at each of `values`, the
+  // One step of the beam: every pattern as it is and with gene `g` at each other of `values`, the
   // `width` best kept.
   const auto widen = [&](std::size_t g, std::span<const double> values) {
     std::vector<std::pair<std::vector<double>, Score>> next;
     for (const auto& [u, score] : beam) {
       next.push_back({u, score});
       for (const double value : values) {
+        if (value == u[g]) continue;  // (the pattern as it is, once)
         std::vector<double> v = u;
         v[g] = value;
         const Score s = symmetric_score(v);
@@ -208,12 +209,18 @@ constexpr int detour_levels = 64;  // offsets of the detours on each side, evenl
 /// curvature, for a small rise, 4.78 rise / L^2; with a fifth to spare. With `k_max` infinite, the
 /// heading limit only: 0.5 L tan(heading).
 struct DetourReach {
-  double tan_heading, k_max;
+  double tan_heading;  ///< tan of the heading limit, > 0
+  double k_max;        ///< the curvature limit, 1/m; infinite for the heading limit only
   static constexpr double slope = 5.0 / 3.0, curvature = 4.78, spare = 1.2;
-  double rise_m(double run_m) const { return std::min(run_m * tan_heading / slope, k_max * run_m * run_m / curvature) / spare; }
-  /// The shortest run that rises `rise_m` (rise_m's inverse).
+  /// The largest rise, m, over a run of `run_m`.
+  double rise_m(double run_m) const {
+    const double by_heading = run_m * tan_heading / slope;
+    return (std::isinf(k_max) ? by_heading : std::min(by_heading, k_max * run_m * run_m / curvature)) / spare;
+  }
+  /// The shortest run, m, that rises `rise_m` (rise_m's inverse).
   double run_m(double rise_m) const {
-    return std::max(spare * slope * rise_m / tan_heading, std::sqrt(spare * curvature * rise_m / k_max));
+    const double by_heading = spare * slope * rise_m / tan_heading;
+    return std::isinf(k_max) ? by_heading : std::max(by_heading, std::sqrt(spare * curvature * rise_m / k_max));
   }
 };
 
@@ -222,9 +229,9 @@ struct DetourReach {
 /// rise, and past its knot's risks where the line's offset lies among them (detour_offset).
 enum class Detours { even, around };
 
-/// A detour's offset for a knot that `pass` tells how to pass: `h_m` to `side` (+1 left, -1
+/// A detour's offset, m, for a knot that `pass` tells how to pass: `h_m` to `side` (+1 left, -1
 /// right), at most `reach_m`; where that lies among the knot's risks, just past them on that side,
-/// or on the other where that side is out of reach.
+/// or on the other where that side is out of reach (however far: the bounds clamp it later).
 double detour_offset(const KnotPass& pass, double side, double h_m, double reach_m) {
   const double h = side * std::min(h_m, reach_m);
   if (!(h > pass.right_m && h < pass.left_m)) return h;
@@ -234,9 +241,10 @@ double detour_offset(const KnotPass& pass, double side, double h_m, double reach
 
 /// Detours of the first stage (unit genes of the symmetric stage): every inner knot at one offset
 /// h from the global path, on either side, at `detour_levels` even steps out to the widest bound,
-/// each knot at most as far as the segments before it can rise from the start's 0 (DetourReach),
-/// as `kind` says, and the exit long enough to come back from the last; then clamped to the
-/// bounds; the segments as `base`. Returns the local minima of each side's line (no worse than a
+/// each knot at most as far as the segments before it can rise from the global path (DetourReach;
+/// from the road, not from a start state's offset: these are starts only), as `kind` says, then
+/// clamped to the bounds, and the exit long enough to come back from the last; the segments as
+/// `base`. Returns the local minima of each side's line (no worse than a
 /// neighbour; the ends have one), distinct, best first, at most `count`: at least one. A field
 /// that decays slowly is least costly passed wide of all its risks at once: a basin the structured
 /// starts do not reach.
@@ -261,11 +269,11 @@ std::vector<std::vector<double>> detour_starts(const std::vector<double>& base, 
     for (int level = 1; level <= detour_levels; ++level) {
       std::vector<double> v = base;
       const double h_m = reach_m * level / detour_levels;
-      double last_m = 0.0;  // the last knot's offset
       for (std::size_t k = 0; k < knots; ++k) {
-        last_m = kind == Detours::even ? side * std::min(h_m, knot_reach_m[k]) : detour_offset(passes[k], side, h_m, knot_reach_m[k]);
-        v[k] = unit_offset(genes, k, last_m, v[k]);
+        const double h = kind == Detours::even ? side * std::min(h_m, knot_reach_m[k]) : detour_offset(passes[k], side, h_m, knot_reach_m[k]);
+        v[k] = unit_offset(genes, k, h, v[k]);
       }
+      const double last_m = genes.lower[knots - 1] + v[knots - 1] * (genes.upper[knots - 1] - genes.lower[knots - 1]);
       v.back() = std::clamp((std::max(base_exit_m, can.run_m(std::abs(last_m))) - exit_lower) / exit_width, 0.0, 1.0);
       const Score s = symmetric_score(v);
       line.push_back({std::move(v), s});
@@ -307,17 +315,15 @@ double last_round_factor(const MultistartParams& p, std::size_t starts) {
   return std::pow(p.growth, rounds - 1);
 }
 
-/// The fast planner's rounds and polish for n genes: COBYLA spends n + 1 evaluations on its first
-/// linear model, so the budgets, set for the paper's five genes, grow with the chain's. COBYLA
-/// follows the chain's margins, and the start's corridor margin where `start_corridor`.
+/// The fast planner's rounds and polish for n genes, their budgets per_genes; COBYLA follows the
+/// chain's margins, and the start's corridor margin where `start_corridor`.
 MultistartParams chain_search(const OptimizerSettings& settings, std::size_t n, bool start_corridor) {
   const FastParams& fast = settings.fast;
   MultistartParams local = fast.local;
-  const double per_gene = static_cast<double>(n + 1) / 6.0;
-  local.first_evaluations = static_cast<int>(std::ceil(local.first_evaluations * per_gene));
-  local.polish_evaluations = static_cast<int>(std::ceil(local.polish_evaluations * per_gene));
-  local.polish_extension_evaluations = static_cast<int>(std::ceil(local.polish_extension_evaluations * per_gene));
-  local.pattern_move_evaluations = static_cast<int>(std::ceil(local.pattern_move_evaluations * per_gene));
+  local.first_evaluations = per_genes(local.first_evaluations, n);
+  local.polish_evaluations = per_genes(local.polish_evaluations, n);
+  local.polish_extension_evaluations = per_genes(local.polish_extension_evaluations, n);
+  local.pattern_move_evaluations = per_genes(local.pattern_move_evaluations, n);
   local.first_step = fast.local_step_share;
   local.polish_step = fast.polish_step_share;
   local.threads = settings.threads;
@@ -474,8 +480,8 @@ ChainPlanResult plan_chain(const PlanningProblem& problem, const OptimizerSettin
       const ChainFitness strict(tight);
       const ScoreFunction strict_score = unit_score(strict);
       OptimizerResult again = detail::multistart(strict_score, unit, {from}, with_time_left(polish));
-      if (!again.best_score.feasible() && !out_of_time())
-        detail::restore_feasibility(strict_score, unit, with_time_left(polish), polish.margins, restore_evaluations(n), again);
+      if (!again.best_score.feasible() && settings.fast.escalation_evaluations > 0 && !out_of_time())  // (none within a fixed budget)
+        detail::restore_feasibility(strict_score, unit, with_time_left(polish), polish.margins, per_genes(detail::restore_evaluations, n), again);
       if (!again.best_score.feasible()) break;
       from = again.best;
     } catch (const Error&) {

@@ -125,14 +125,11 @@ std::vector<std::vector<double>> distinct_best(std::vector<Sample>& samples, std
   return starts;
 }
 
-/// Evaluations of the search towards feasibility after a round that found nothing feasible.
-constexpr int restore_evaluations = 200;
-
 /// Where a round found nothing feasible: the search towards feasibility, following the five
 /// limits' margins (detail::restore_feasibility).
 void restore_feasibility(const ScoreFunction& score, const Bounds& bounds, const MultistartParams& local,
                          bool steer_limit, OptimizerResult& result) {
-  detail::restore_feasibility(score, bounds, local, followed_margins(steer_limit, true), restore_evaluations, result);
+  detail::restore_feasibility(score, bounds, local, followed_margins(steer_limit, true), detail::restore_evaluations, result);
 }
 
 bool mirror_symmetric(const PlanningProblem& problem) {

@@ -23,8 +23,8 @@ struct MultistartParams {
   double polish_step = 0.2;     ///< the polish's first step, gene units, > 0; halved at each restart; default 0.2
   int polish_restarts = 3;      ///< COBYLA runs of the polish, each from the best so far, [1, 100]; default 3
   /// Where the polish still improved the objective by more than `polish_extension_gain` (a share
-  /// of it), further runs of 50 evaluations ((n + 1) / 6 times that for n genes) from the best so
-  /// far, each with 5x the polish step,
+  /// of it), further runs of 50 evaluations ((n + 1) / 6 times that for n > 5 genes) from the best
+  /// so far, each with 5x the polish step,
   /// until one improves it by less or these evaluations are spent, [0, 1000000]; default 300.
   /// Optima on a long ridge of several active limits (far, steep fields) are still moving there.
   int polish_extension_evaluations = 300;

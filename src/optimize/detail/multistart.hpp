@@ -1,6 +1,7 @@
 #pragma once
 // run_multistart without the checks of its parameters, for a caller that checked them once at its
-// own edge (the planner: validate(OptimizerSettings)).
+// own edge (the planner: validate(OptimizerSettings)), and the search towards feasibility both
+// planners run where a search found nothing feasible.
 
 #include <vector>
 

@@ -9,6 +9,9 @@
 
 namespace riskpath::detail {
 
+/// Evaluations of the search towards feasibility (restore_feasibility) for the paper's five genes.
+constexpr int restore_evaluations = 200;
+
 /// Tightens each limit of `tight` (`original`, or `original` tightened before) that the curve of
 /// metrics `m` breaks, by its excess over `original`'s and 1e-6 more: curvature, heading and the
 /// steering rate.
