@@ -15,7 +15,8 @@
 //  - infeasible: at least one reason, violations in the evaluation, and the argument of
 //    infeasibility_argument where it proves one; planned: no such argument (a proof it contradicts);
 //  - both: the result JSON (plan_to_json) holds no null (a NaN or infinity) and no non-finite
-//    number; a plan takes less than 10 s; 1 in 50 is planned twice and must be bit-identical.
+//    number; a plan takes less than 10 s (30 s under AddressSanitizer); 1 in 50 is planned twice
+//    and must be bit-identical.
 // `--chain`: random scenarios of several risks (some with their own keep-out radius), on straight
 // and bending roads (global_path), with and without a corridor, planned by plan_chain and checked
 // likewise: the chain starts on the path and rejoins it; 4001 samples per segment, mapped through
@@ -62,7 +63,14 @@ namespace {
 using namespace riskpath;
 constexpr double deg = std::numbers::pi / 180.0;
 constexpr int samples = 20000;  // intervals per quintic: 20001 samples
+// A plan takes less than 10 s: a bound on runaway work, not a speed target (benchmarks hold
+// those). Under AddressSanitizer (scripts/reliability: -O1 and instrumented) the same work takes
+// longer: the chain sweep's slowest plan, 4.7 s here, took 10.7 s there; the bound is 3 times.
+#if defined(__SANITIZE_ADDRESS__)
+constexpr double max_plan_ms = 3 * 10000.0;
+#else
 constexpr double max_plan_ms = 10000.0;
+#endif
 constexpr auto max_scenario_time = std::chrono::seconds(120);
 
 struct Options {
