@@ -36,10 +36,8 @@ namespace {
 /// Most evaluations of one COBYLA run, however many rounds grow them.
 constexpr double max_search_evaluations = 1e6;
 /// The polish's extension (MultistartParams::polish_extension_evaluations): evaluations per run
-/// for five genes or fewer, (n + 1) / 6 times that for n more (COBYLA's first linear model takes
-/// n + 1), and its
-/// first step as a multiple of the polish step (a larger step moves along the ridge; the restarts'
-/// halved steps had stalled on it).
+/// for five genes or fewer (per_genes for more), and its first step as a multiple of the polish
+/// step (a larger step moves along the ridge; the restarts' halved steps had stalled on it).
 constexpr int extension_run_evaluations = 50;
 constexpr double extension_step_factor = 5.0;
 
@@ -153,7 +151,7 @@ OptimizerResult detail::multistart(const ScoreFunction& score, const Bounds& bou
     local.initial_step *= 0.5;
   }
   local.initial_step = extension_step_factor * params.polish_step;
-  const int extension_run = std::max(extension_run_evaluations, static_cast<int>(std::ceil(extension_run_evaluations * static_cast<double>(bounds.dimension() + 1) / 6.0)));
+  const int extension_run = std::max(extension_run_evaluations, detail::per_genes(extension_run_evaluations, bounds.dimension()));
   for (int extra = params.polish_extension_evaluations;
        extra > 0 && gain(before, result.best_score.objective) > params.polish_extension_gain;) {
     before = result.best_score.objective;

@@ -81,10 +81,6 @@ PlanningProblem tightened(const PlanningProblem& problem, const PlanningProblem&
 /// Escalation rounds of plan_chain where nothing feasible is found (each 4x the samples, 2x the starts).
 constexpr int escalation_rounds = 2;
 
-/// A budget set for the paper's five genes, for n: COBYLA spends n + 1 evaluations on its first
-/// linear model, so the budgets grow as (n + 1) / 6.
-int per_genes(double evaluations, std::size_t n) { return static_cast<int>(std::ceil(evaluations * static_cast<double>(n + 1) / 6.0)); }
-
 /// Starts for the multistart: the best sample of each pattern of sides first, then the best
 /// others, `count` in all (Deb's rule; `samples` sorted here).
 std::vector<std::vector<double>> starts_of(std::vector<std::pair<std::vector<double>, Score>>& samples,
@@ -320,10 +316,10 @@ double last_round_factor(const MultistartParams& p, std::size_t starts) {
 MultistartParams chain_search(const OptimizerSettings& settings, std::size_t n, bool start_corridor) {
   const FastParams& fast = settings.fast;
   MultistartParams local = fast.local;
-  local.first_evaluations = per_genes(local.first_evaluations, n);
-  local.polish_evaluations = per_genes(local.polish_evaluations, n);
-  local.polish_extension_evaluations = per_genes(local.polish_extension_evaluations, n);
-  local.pattern_move_evaluations = per_genes(local.pattern_move_evaluations, n);
+  local.first_evaluations = detail::per_genes(local.first_evaluations, n);
+  local.polish_evaluations = detail::per_genes(local.polish_evaluations, n);
+  local.polish_extension_evaluations = detail::per_genes(local.polish_extension_evaluations, n);
+  local.pattern_move_evaluations = detail::per_genes(local.pattern_move_evaluations, n);
   local.first_step = fast.local_step_share;
   local.polish_step = fast.polish_step_share;
   local.threads = settings.threads;
@@ -481,7 +477,7 @@ ChainPlanResult plan_chain(const PlanningProblem& problem, const OptimizerSettin
       const ScoreFunction strict_score = unit_score(strict);
       OptimizerResult again = detail::multistart(strict_score, unit, {from}, with_time_left(polish));
       if (!again.best_score.feasible() && settings.fast.escalation_evaluations > 0 && !out_of_time())  // (none within a fixed budget)
-        detail::restore_feasibility(strict_score, unit, with_time_left(polish), polish.margins, per_genes(detail::restore_evaluations, n), again);
+        detail::restore_feasibility(strict_score, unit, with_time_left(polish), polish.margins, detail::per_genes(detail::restore_evaluations, n), again);
       if (!again.best_score.feasible()) break;
       from = again.best;
     } catch (const Error&) {

@@ -3,11 +3,19 @@
 // own edge (the planner: validate(OptimizerSettings)), and the search towards feasibility both
 // planners run where a search found nothing feasible.
 
+#include <cmath>
+#include <cstddef>
 #include <vector>
 
 #include "riskpath/optimize/multistart.hpp"
 
 namespace riskpath::detail {
+
+/// A budget of `evaluations` set for the paper's five genes, for n genes: COBYLA spends n + 1
+/// evaluations on its first linear model, so budgets grow as (n + 1) / 6.
+inline int per_genes(double evaluations, std::size_t n) {
+  return static_cast<int>(std::ceil(evaluations * static_cast<double>(n + 1) / 6.0));
+}
 
 /// run_multistart for valid `params` and at least one start.
 OptimizerResult multistart(const ScoreFunction& score, const Bounds& bounds,
