@@ -3,8 +3,10 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <numbers>
 
+#include <boost/math/tools/minima.hpp>
 #include <fmt/format.h>
 
 #include "geometry/detail/gauss_legendre.hpp"
@@ -127,21 +129,13 @@ Segment segment_of(const std::vector<Vec2>& p, const Road* road) {
   return {Poly5(bx), Poly5(by), road};
 }
 
-/// The largest f on [a, b] by golden-section search (to ~1e-9 of b - a in u), f unimodal there;
-/// `at_least` where no probe is larger.
+/// The largest f on [a, b] by Brent's method (to about 1.5e-8 of u), f unimodal there; `at_least`
+/// where no probe is larger.
 template <class F>
-double golden_max(const F& f, double a, double b, double at_least) {
-  constexpr double inv_phi = 0.6180339887498949;
-  constexpr int steps = 40;
-  double c = b - inv_phi * (b - a), d = a + inv_phi * (b - a), fc = f(c), fd = f(d);
-  for (int i = 0; i < steps; ++i) {
-    if (fc > fd) {
-      b = d, d = c, fd = fc, c = b - inv_phi * (b - a), fc = f(c);
-    } else {
-      a = c, c = d, fc = fd, d = a + inv_phi * (b - a), fd = f(d);
-    }
-  }
-  return std::max({at_least, fc, fd});
+double max_between(const F& f, double a, double b, double at_least) {
+  const auto [u, negated] =
+      boost::math::tools::brent_find_minima([&f](double t) { return -f(t); }, a, b, std::numeric_limits<double>::digits / 2);
+  return std::max(at_least, -negated);
 }
 
 /// The peak of f over [0, 1] from `values` on the uniform grid: every local maximum within
@@ -156,7 +150,7 @@ double peak_of(const std::vector<double>& values, const F& f, double lobe_share 
   for (int j = 0; j <= intervals; ++j) {
     const double v = values[j];
     if (!(v >= least) || (j > 0 && v < values[j - 1]) || (j < intervals && v < values[j + 1])) continue;
-    best = golden_max(f, std::max(0, j - 1) * h, std::min(intervals, j + 1) * h, best);
+    best = max_between(f, std::max(0, j - 1) * h, std::min(intervals, j + 1) * h, best);
   }
   return best;
 }
@@ -450,7 +444,7 @@ Score ChainFitness::score(const std::vector<double>& genes) const {
         if (l.k > top_k) top_k = l.k, top = r;
       }
       if (top_k >= ladder_refine_share * k_limit && top > 0 && top + 1 < ladder_rungs.size())
-        seg_k = golden_max(k_from_end, ladder_rungs[top - 1], ladder_rungs[top + 1], seg_k);
+        seg_k = max_between(k_from_end, ladder_rungs[top - 1], ladder_rungs[top + 1], seg_k);
     }
     if (!(min_speed2 > speed_dip_share * speed_dip_share * max_speed2)) {
       int fine_top = 0;
@@ -460,7 +454,7 @@ Score ChainFitness::score(const std::vector<double>& genes) const {
         take(l);
         if (l.k > fine_k) fine_k = l.k, fine_top = j;
       }
-      seg_k = golden_max(k_at, static_cast<double>(fine_top) / fine_intervals, (fine_top + 1.0) / fine_intervals, seg_k);
+      seg_k = max_between(k_at, static_cast<double>(fine_top) / fine_intervals, (fine_top + 1.0) / fine_intervals, seg_k);
     }
     const std::size_t slot = group_of(g, segments);
     s.margins[first_curvature + slot] = std::max(s.margins[first_curvature + slot], seg_k / k_limit - 1.0);
