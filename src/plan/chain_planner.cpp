@@ -10,6 +10,7 @@
 
 #include <fmt/format.h>
 
+#include "detail/parallel.hpp"
 #include "detail/random.hpp"
 #include "optimize/detail/multistart.hpp"
 #include "plan/detail/archive.hpp"
@@ -109,6 +110,18 @@ std::vector<std::vector<double>> best_genes(std::vector<std::pair<std::vector<do
   return genes;
 }
 
+/// Each of `genes` with its score, in their order, scored side by side on at most `threads`
+/// threads (detail::parallel_for; the scores do not depend on the threads).
+std::vector<std::pair<std::vector<double>, Score>> scored(std::vector<std::vector<double>> genes, const ScoreFunction& score,
+                                                          unsigned threads) {
+  std::vector<std::pair<std::vector<double>, Score>> out(genes.size());
+  detail::parallel_for(genes.size(), threads, [&](std::size_t i) {
+    const Score s = score(genes[i]);
+    out[i] = {std::move(genes[i]), s};
+  });
+  return out;
+}
+
 /// Inner knot k's offset `h_m` as a unit gene (clamped to its bounds); `if_fixed` where its bounds
 /// leave it no width (a corridor of none), where every unit gene gives the same offset.
 double unit_offset(const Bounds& genes, std::size_t k, double h_m, double if_fixed) {
@@ -152,7 +165,7 @@ std::vector<KnotPass> knot_passes(const ChainFitness& fitness) {
 /// Stops at the step where `out_of_time`.
 std::vector<std::vector<double>> patterned_starts(const ChainFitness& fitness, const ScoreFunction& symmetric_score,
                                                   std::size_t dimension, std::size_t width, std::size_t count,
-                                                  const std::function<bool()>& out_of_time) {
+                                                  const std::function<bool()>& out_of_time, unsigned threads) {
   constexpr double first_share = 0.1, second_share = 0.45;
   const Bounds& genes = fitness.bounds();
   const std::vector<double>& knot_x = fitness.knot_x_m();
@@ -176,16 +189,20 @@ std::vector<std::vector<double>> patterned_starts(const ChainFitness& fitness, c
   // One step of the beam: every pattern as it is and with gene `g` at each other of `values`, the
   // `width` best kept.
   const auto widen = [&](std::size_t g, std::span<const double> values) {
-    std::vector<std::pair<std::vector<double>, Score>> next;
-    for (const auto& [u, score] : beam) {
-      next.push_back({u, score});
+    std::vector<std::vector<double>> moved;
+    std::vector<std::size_t> moves_of(beam.size(), 0);
+    for (std::size_t b = 0; b < beam.size(); ++b) {
       for (const double value : values) {
-        if (value == u[g]) continue;  // (the pattern as it is, once)
-        std::vector<double> v = u;
-        v[g] = value;
-        const Score s = symmetric_score(v);
-        next.push_back({std::move(v), s});
+        if (value == beam[b].first[g]) continue;  // (the pattern as it is, once)
+        moved.push_back(beam[b].first);
+        moved.back()[g] = value;
+        ++moves_of[b];
       }
+    }
+    std::vector<std::pair<std::vector<double>, Score>> moves = scored(std::move(moved), symmetric_score, threads), next;
+    for (std::size_t b = 0, i = 0; b < beam.size(); ++b) {  // each pattern, then its moves
+      next.push_back(std::move(beam[b]));
+      for (std::size_t j = 0; j < moves_of[b]; ++j) next.push_back(std::move(moves[i++]));
     }
     std::stable_sort(next.begin(), next.end(), by_score);
     if (next.size() > width) next.resize(width);
@@ -245,7 +262,8 @@ double detour_offset(const KnotPass& pass, double side, double h_m, double reach
 /// that decays slowly is least costly passed wide of all its risks at once: a basin the structured
 /// starts do not reach.
 std::vector<std::vector<double>> detour_starts(const std::vector<double>& base, const ChainFitness& fitness,
-                                               const ScoreFunction& symmetric_score, std::size_t count, Detours kind) {
+                                               const ScoreFunction& symmetric_score, std::size_t count, Detours kind,
+                                               unsigned threads) {
   const Bounds& genes = fitness.bounds();
   const std::vector<double>& knot_x = fitness.knot_x_m();
   const std::size_t knots = knot_x.size();
@@ -261,7 +279,7 @@ std::vector<std::vector<double>> detour_starts(const std::vector<double>& base, 
   for (std::size_t k = 0; k < knots; ++k) reach_m = std::max({reach_m, genes.upper[k], -genes.lower[k]});
   std::vector<std::pair<std::vector<double>, Score>> best;  // the local minima along each side
   for (const double side : {-1.0, 1.0}) {
-    std::vector<std::pair<std::vector<double>, Score>> line;
+    std::vector<std::vector<double>> levels;
     for (int level = 1; level <= detour_levels; ++level) {
       std::vector<double> v = base;
       const double h_m = reach_m * level / detour_levels;
@@ -271,9 +289,9 @@ std::vector<std::vector<double>> detour_starts(const std::vector<double>& base, 
       }
       const double last_m = genes.lower[knots - 1] + v[knots - 1] * (genes.upper[knots - 1] - genes.lower[knots - 1]);
       v.back() = std::clamp((std::max(base_exit_m, can.run_m(std::abs(last_m))) - exit_lower) / exit_width, 0.0, 1.0);
-      const Score s = symmetric_score(v);
-      line.push_back({std::move(v), s});
+      levels.push_back(std::move(v));
     }
+    const std::vector<std::pair<std::vector<double>, Score>> line = scored(std::move(levels), symmetric_score, threads);
     for (std::size_t i = 0; i < line.size(); ++i) {
       const bool low = (i == 0 || !better(line[i - 1].second, line[i].second)) &&
                        (i + 1 == line.size() || !better(line[i + 1].second, line[i].second));
@@ -375,18 +393,18 @@ ChainPlanResult plan_chain(const PlanningProblem& problem, const OptimizerSettin
   const Bounds symmetric_cube{std::vector<double>(m, 0.0), std::vector<double>(m, 1.0)};
   const std::size_t start_count = static_cast<std::size_t>(settings.fast.starts);
   const std::vector<std::vector<double>> patterned =
-      patterned_starts(fitness, symmetric_score, m, 2 * start_count, (start_count + 1) / 2, out_of_time);
+      patterned_starts(fitness, symmetric_score, m, 2 * start_count, (start_count + 1) / 2, out_of_time, settings.threads);
   // Where nothing feasible is found, escalation as the fast planner's (run_fast): rounds of 4x the
   // samples and 2x the starts, each with twice the evaluations, before the planner says no.
   OptimizerResult first;
   std::size_t sample_count = static_cast<std::size_t>(settings.fast.samples) * (knots + 1), starts_now = start_count;
   MultistartParams search = chain_search(settings, m, start_corridor);
   for (int round = 0; round <= escalation_rounds; ++round) {
-    while (samples.size() < sample_count && !(samples.size() % 64 == 63 && out_of_time())) {
-      std::vector<double> r(m);
-      for (double& v : r) v = random.uniform();
-      const Score s = symmetric_score(r);
-      samples.push_back({std::move(r), s});
+    while (samples.size() < sample_count && !(samples.size() > 0 && out_of_time())) {  // 64 at a time
+      std::vector<std::vector<double>> batch(std::min<std::size_t>(64, sample_count - samples.size()), std::vector<double>(m));
+      for (std::vector<double>& r : batch)
+        for (double& v : r) v = random.uniform();
+      for (auto& entry : scored(std::move(batch), symmetric_score, settings.threads)) samples.push_back(std::move(entry));
     }
     std::vector<std::vector<double>> starts = round == 0 ? patterned : std::vector<std::vector<double>>{};
     for (std::vector<double>& u : starts_of(samples, fitness.bounds(), knots, starts_now - starts.size()))
@@ -404,7 +422,7 @@ ChainPlanResult plan_chain(const PlanningProblem& problem, const OptimizerSettin
   std::vector<OptimizerResult> detours;
   for (const Detours kind : {Detours::even, Detours::around}) {
     if (patterned.empty() || out_of_time()) break;
-    const std::vector<std::vector<double>> wide = detour_starts(patterned.front(), fitness, symmetric_score, (start_count + 1) / 2, kind);
+    const std::vector<std::vector<double>> wide = detour_starts(patterned.front(), fitness, symmetric_score, (start_count + 1) / 2, kind, settings.threads);
     detours.push_back(detail::multistart(symmetric_score, symmetric_cube, wide, with_time_left(chain_search(settings, m, start_corridor))));
   }
   const auto best_detour = std::min_element(detours.begin(), detours.end(), [](const auto& a, const auto& b) { return better(a.best_score, b.best_score); });
@@ -421,12 +439,16 @@ ChainPlanResult plan_chain(const PlanningProblem& problem, const OptimizerSettin
   if (first.best_score.feasible()) {
     MultistartParams move = search;
     move.first_evaluations = static_cast<int>(std::min(1e6, std::ceil(search.first_evaluations * last_round_factor(search, starts_now))));
+    const std::vector<std::vector<double>> moves = side_moves(first.best, fitness.bounds(), knots);
+    std::vector<OptimizerResult> moved(moves.size());
+    detail::parallel_for(moves.size(), settings.threads, [&](std::size_t i) {
+      if (!out_of_time()) moved[i] = detail::multistart(symmetric_score, symmetric_cube, {moves[i]}, with_time_left(move));
+    });
     int feasible = 0;
-    for (const std::vector<double>& from : side_moves(first.best, fitness.bounds(), knots)) {
-      if (out_of_time()) break;
-      const OptimizerResult moved = detail::multistart(symmetric_score, symmetric_cube, {from}, with_time_left(move));
-      feasible += moved.best_score.feasible();
-      if (better(moved.best_score, first.best_score)) first.best = moved.best, first.best_score = moved.best_score;
+    for (const OptimizerResult& r : moved) {
+      if (r.best.empty()) continue;  // (not run: out of time)
+      feasible += r.best_score.feasible();
+      if (better(r.best_score, first.best_score)) first.best = r.best, first.best_score = r.best_score;
     }
     // One record for them all: the best ever, and how many of the moves ended feasible.
     first.history.push_back({first.best_score.objective, first.best_score.violation, feasible});
@@ -438,20 +460,27 @@ ChainPlanResult plan_chain(const PlanningProblem& problem, const OptimizerSettin
   polish.first_step = polish.polish_step;
   OptimizerResult run = first;
   run.best = symmetric.full(first.best);
-  if (!out_of_time()) {
-    const OptimizerResult free = detail::multistart(score, unit, {run.best}, with_time_left(polish));
-    if (better(free.best_score, run.best_score)) run.best = free.best, run.best_score = free.best_score;
-    run.history.insert(run.history.end(), free.history.begin(), free.history.end());
-    run.generations += free.generations;
-    run.converged = free.converged;
-  }
-  // The detours' answers, each polished as the first stage's; the best kept (a best-ever record
-  // each time one betters it).
+  // The first stage's answer polished, and beside it the detours' answers, each as the first
+  // stage's; the best kept (a best-ever record each time a detour's betters it).
+  std::vector<std::vector<double>> polish_from{run.best};
   for (const OptimizerResult& detour : detours) {
-    if (!detour.best_score.feasible() || !first.best_score.feasible() || out_of_time()) continue;
+    if (!detour.best_score.feasible() || !first.best_score.feasible()) continue;
     answers.push_back(symmetric.full(detour.best));
-    const OptimizerResult free = detail::multistart(score, unit, {answers.back()}, with_time_left(polish));
-    if (better(free.best_score, run.best_score)) {
+    polish_from.push_back(answers.back());
+  }
+  std::vector<OptimizerResult> polished(polish_from.size());
+  detail::parallel_for(polish_from.size(), settings.threads, [&](std::size_t i) {
+    if (!out_of_time()) polished[i] = detail::multistart(score, unit, {polish_from[i]}, with_time_left(polish));
+  });
+  for (std::size_t i = 0; i < polished.size(); ++i) {
+    const OptimizerResult& free = polished[i];
+    if (free.best.empty()) continue;  // (not run: out of time)
+    if (i == 0) {
+      if (better(free.best_score, run.best_score)) run.best = free.best, run.best_score = free.best_score;
+      run.history.insert(run.history.end(), free.history.begin(), free.history.end());
+      run.generations += free.generations;
+      run.converged = free.converged;
+    } else if (better(free.best_score, run.best_score)) {
       run.best = free.best, run.best_score = free.best_score;
       run.history.push_back({run.best_score.objective, run.best_score.violation, 1});
       ++run.generations;
