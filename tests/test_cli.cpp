@@ -180,6 +180,21 @@ TEST_F(CliTest, PlansPaperScenario1) {
   EXPECT_EQ(lines[1].rfind("paper-scenario-1.yaml: planned, risk ", 0), 0u) << lines[1];
 }
 
+// Regression (issue #15): from the suite's start-state-021 (heading 38.2 deg at 11 m/s) the paper's
+// family has no path, since its Q1 is parallel to the global path at the risk's abscissa (7.13 m)
+// and turning parallel takes 20.3 m; `plan` said "no feasible path". The knot chain plans it, as
+// `simulate` does.
+TEST_F(CliTest, AStartHeadingThePapersFamilyCannotTurnInTimeIsPlannedByTheChain) {
+  const CliRun run = run_cli("plan " + source("bench/suite/start-state-021.yaml"));
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const json result = run.out_json();
+  EXPECT_EQ(result.at("status"), "ok");
+  EXPECT_TRUE(result.contains("chain")) << run.out;
+  EXPECT_EQ(result.at("metrics").at("feasible"), true);
+  EXPECT_NE(run.err.find("turns parallel in less than"), std::string::npos) << run.err;
+  EXPECT_NE(run.err.find("planned by the knot chain"), std::string::npos) << run.err;
+}
+
 TEST_F(CliTest, QuietPlanWritesNothingOnStderr) {
   const CliRun& run = seeded_plan(true);
   EXPECT_EQ(run.exit_code, 0);

@@ -65,6 +65,37 @@ TEST(InfeasibilityTest, NoCurveGetsFartherAsideThanItsOwnLimitsAllow) {
   EXPECT_GT(checked, 1000);
 }
 
+TEST(InfeasibilityTest, NoCurveTurnsParallelSoonerThanAnArcAtTheCurvatureLimit) {
+  // Random curvature profiles, piecewise constant within +-k_max, from a start heading until the
+  // heading first reaches 0 (below 90 deg throughout): the x they advance is never less than
+  // turn_parallel_m; the arc at k_max advances exactly that.
+  detail::Random random(20261224);
+  int checked = 0;
+  for (int i = 0; i < 2000; ++i) {
+    const double k_max = random.uniform(0.01, 0.5), psi = random.uniform(1.0, 80.0) * deg;
+    const double ds = 1e-3 / k_max;  // 1e-3 rad a step at most
+    double heading = psi, x = 0.0, k = 0.0;
+    bool reached = false;
+    for (int step = 0; step < 2000000 && heading < 89.0 * deg; ++step) {
+      if (step % 200 == 0) k = random.uniform(-0.3, 1.0) * k_max;  // mostly turning back
+      const double next = heading - k * ds;
+      if (next <= 0.0) {  // the rest of this step, to heading 0 exactly
+        x += std::cos(heading) * heading / k;  // (heading / k <= ds; cos over it ~ cos(heading))
+        reached = true;
+        break;
+      }
+      x += 0.5 * (std::cos(heading) + std::cos(next)) * ds;
+      heading = next;
+    }
+    if (!reached) continue;
+    EXPECT_GE(x, turn_parallel_m(psi, k_max) * (1.0 - 1e-4)) << "profile " << i;
+    ++checked;
+  }
+  EXPECT_GT(checked, 1000);
+  EXPECT_NEAR(turn_parallel_m(30.0 * deg, 0.1), 5.0, 1e-12);      // R sin 30 deg, R = 10 m
+  EXPECT_DOUBLE_EQ(turn_parallel_m(-30.0 * deg, 0.1), turn_parallel_m(30.0 * deg, 0.1));
+}
+
 PlanningProblem risk_ahead(double x_m, double y_m) {
   PlanningProblem p;
   p.risks = {{{x_m, y_m}, 1.0, 0.02}};
@@ -91,6 +122,24 @@ TEST(InfeasibilityTest, ARiskTooCloseToTurnAsideIsProvenByTheReach) {
   EXPECT_NE(argument->find("than arc-straight-arc"), std::string::npos) << *argument;
   p.vehicle.speed_mps = 4.0;  // the paper's vehicle: planned (test_planner.cpp)
   EXPECT_FALSE(infeasibility_argument(p));
+}
+
+// Issue #15: the suite's start-state-021 (38.2 deg, 11 m/s) has no path of the paper's family, whose
+// Q1 is parallel to the global path at x_risk 7.13 m: turning parallel takes 20.3 m. Planned by the
+// knot chain instead (test_cli.cpp).
+TEST(InfeasibilityTest, AStartHeadingThatCannotTurnParallelByTheRiskIsProven) {
+  PlanningProblem p = risk_ahead(7.126965, -5.427302);
+  p.vehicle.speed_mps = 10.974173;
+  p.vehicle.wheelbase_m = 3.088687;
+  p.vehicle.max_lateral_accel_mps2 = 0.373494 * standard_gravity_mps2;
+  p.vehicle.max_heading_rad = 51.98428 * deg;
+  p.start_state.heading_rad = 38.200669 * deg;
+  const auto argument = infeasibility_argument(p);
+  ASSERT_TRUE(argument);
+  EXPECT_NE(argument->find("turns parallel in less than sin|heading| / k_max = 20.3"), std::string::npos) << *argument;
+  p.start_state.heading_rad = 5.0 * deg;  // 2.86 m: in time
+  const auto in_time = infeasibility_argument(p);
+  EXPECT_TRUE(!in_time || in_time->find("turns parallel") == std::string::npos) << *in_time;
 }
 
 // Issue #16: a chain's "no feasible path" carries a proof where a keep-out circle covers the

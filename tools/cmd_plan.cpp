@@ -235,22 +235,24 @@ struct Outcome {
   std::int64_t evaluations = 0;
   double runtime_ms = 0.0;
   bool converged = true;
+  std::string fallback;  ///< why the chain planned a one-risk scenario, where it did
 };
 
-/// Plans the scenario: the paper's two quintics (plan), or a chain (plan_chain) where the problem
-/// is the chain's (several risks, a road that bends, a risk with its own keep-out radius).
-Outcome plan_scenario(const Scenario& scenario, const OutputOptions& options) {
-  require_planner_for(scenario.problem, scenario.optimizer);
+/// The paper's two quintics (plan).
+Outcome plan_paper(const Scenario& scenario, const OutputOptions& options) {
   Outcome o;
-  if (!needs_chain(scenario.problem)) {
-    const auto r = std::make_shared<const PlanResult>(plan(scenario.problem, scenario.optimizer));
-    o.result = [&scenario, r](const OutputOptions& opt) { return plan_to_json(scenario, *r, opt); };
-    o.planned = r->status == PlanStatus::planned;
-    o.samples = [&scenario, r, options] { return output_samples(path_of(scenario.problem, r->params), options); };
-    o.reasons = r->reasons, o.argument = r->argument, o.metrics = r->evaluation.metrics;
-    o.evaluations = r->optimizer.evaluations, o.runtime_ms = r->runtime_ms, o.converged = r->converged;
-    return o;
-  }
+  const auto r = std::make_shared<const PlanResult>(plan(scenario.problem, scenario.optimizer));
+  o.result = [&scenario, r](const OutputOptions& opt) { return plan_to_json(scenario, *r, opt); };
+  o.planned = r->status == PlanStatus::planned;
+  o.samples = [&scenario, r, options] { return output_samples(path_of(scenario.problem, r->params), options); };
+  o.reasons = r->reasons, o.argument = r->argument, o.metrics = r->evaluation.metrics;
+  o.evaluations = r->optimizer.evaluations, o.runtime_ms = r->runtime_ms, o.converged = r->converged;
+  return o;
+}
+
+/// A chain (plan_chain).
+Outcome plan_chain_of(const Scenario& scenario, const OutputOptions& options) {
+  Outcome o;
   const auto r = std::make_shared<const ChainPlanResult>(plan_chain(scenario.problem, scenario.optimizer));
   o.result = [&scenario, r](const OutputOptions& opt) { return chain_plan_to_json(scenario, *r, opt); };
   o.planned = r->status == PlanStatus::planned;
@@ -260,6 +262,24 @@ Outcome plan_scenario(const Scenario& scenario, const OutputOptions& options) {
   o.reasons = r->reasons, o.argument = r->argument, o.metrics = r->evaluation.metrics;
   o.evaluations = r->optimizer.evaluations, o.runtime_ms = r->runtime_ms, o.converged = r->optimizer.converged;
   return o;
+}
+
+/// Plans the scenario: the paper's two quintics (plan), or a chain (plan_chain) where the problem
+/// is the chain's (several risks, a road that bends, a risk with its own keep-out radius). From a
+/// start state off the global path where the paper's family has no path (its Q1 is parallel to
+/// the global path at the risk's abscissa, which a steep start heading may not reach in time), the
+/// chain plans it, as `simulate` does; where the chain finds none either, the paper's result stands.
+Outcome plan_scenario(const Scenario& scenario, const OutputOptions& options) {
+  require_planner_for(scenario.problem, scenario.optimizer);
+  if (needs_chain(scenario.problem)) return plan_chain_of(scenario, options);
+  Outcome o = plan_paper(scenario, options);
+  if (o.planned || scenario.problem.start_state.on_global_path() || scenario.optimizer.algorithm != Algorithm::fast) return o;
+  Outcome chain = plan_chain_of(scenario, options);
+  if (!chain.planned) return o;
+  chain.fallback = fmt::format("no path in the paper's family from this start state ({}); planned by the knot chain",
+                               o.argument.empty() ? fmt::format("{}", fmt::join(o.reasons, "; ")) : o.argument);
+  chain.runtime_ms += o.runtime_ms, chain.evaluations += o.evaluations;
+  return chain;
 }
 
 int run_plan(const CommonArgs& args, const PlanOverrides& overrides) {
@@ -288,6 +308,7 @@ int run_plan(const CommonArgs& args, const PlanOverrides& overrides) {
   const std::vector<PathSample> samples = o.samples();
   stage_outputs(outputs, run, o.result, &samples, o.metrics.risk);
   outputs.commit();
+  if (!o.fallback.empty()) log(args, fmt::format("{}: {}", run.name, o.fallback));
   log(args, fmt::format("{}: planned, {}, {} evaluations, {:.1f} ms{}", run.name,
                         metrics_summary(run.scenario.problem, o.metrics), o.evaluations, o.runtime_ms,
                         o.converged ? "" : " (time budget reached before convergence)"));

@@ -129,13 +129,23 @@ Segment segment_of(const std::vector<Vec2>& p, const Road* road) {
   return {Poly5(bx), Poly5(by), road};
 }
 
-/// The largest f on [a, b] by Brent's method (to about 1.5e-8 of u), f unimodal there; `at_least`
-/// where no probe is larger.
+/// The largest f on [a, b] by Brent's method, f unimodal there, at most 100 probes; `at_least`
+/// where no probe is larger. Its tolerance is about 1.5e-8 |u| + 7.5e-9 in u, fine against a
+/// grid's brackets (a few hundredths or thousandths of u wide); where the bracket is narrower
+/// than 1e-4 (a ladder's, near an end: down to ~4e-6), it is searched as a share of the bracket,
+/// so that the tolerance is one of it. A NaN probe counts as the least.
 template <class F>
 double max_between(const F& f, double a, double b, double at_least) {
-  const auto [u, negated] =
-      boost::math::tools::brent_find_minima([&f](double t) { return -f(t); }, a, b, std::numeric_limits<double>::digits / 2);
-  return std::max(at_least, -negated);
+  constexpr double narrow = 1e-4;
+  const double width = b - a, scale = width < narrow ? width : 1.0, from = width < narrow ? a : 0.0;
+  const auto negated = [&](double s) {
+    const double v = f(from + s * scale);
+    return v == v ? -v : INFINITY;
+  };
+  std::uintmax_t probes = 100;
+  const auto best = boost::math::tools::brent_find_minima(negated, (a - from) / scale, (b - from) / scale,
+                                                          std::numeric_limits<double>::digits / 2, probes);
+  return std::max(at_least, -best.second);
 }
 
 /// The peak of f over [0, 1] from `values` on the uniform grid: every local maximum within

@@ -15,14 +15,22 @@ double reach_m(double x_risk_m, double k_max_per_m, double max_heading_rad) {
          (x_risk_m - 2.0 * r * std::sin(max_heading_rad)) * std::tan(max_heading_rad);
 }
 
+double turn_parallel_m(double heading_rad, double k_max_per_m) { return std::sin(std::abs(heading_rad)) / k_max_per_m; }
+
 std::optional<std::string> infeasibility_argument(const PlanningProblem& problem) {
   const double x = single_risk(problem).position.x, y = single_risk(problem).position.y;
   const double radius = problem.vehicle.radius_m, theta = problem.vehicle.max_heading_rad;
   const double k_max = max_curvature(problem.vehicle);
+  constexpr double margin = 1e-9;  // a proof only beyond rounding, m
+  const double heading = problem.start_state.heading_rad, turn = turn_parallel_m(heading, k_max);
+  if (turn > x + margin)
+    return fmt::format("proven: Q1 is parallel to the global path at x_risk {:.6g} m (P4 and P5 at h); from the start "
+                       "heading {:.6g} deg no curve within k_max {:.6g} 1/m and below 90 deg turns parallel in less "
+                       "than sin|heading| / k_max = {:.6g} m along the global path",
+                       x, heading * 180.0 / std::numbers::pi, k_max, turn);
   const double reach = reach_m(x, k_max, theta);
   const Bounds bounds = gene_bounds(problem);
   const double lower = bounds.lower[4], upper = bounds.upper[4];
-  constexpr double margin = 1e-9;  // a proof only beyond rounding, m
   const auto clears = [&](double lo, double hi) { return lo <= hi && (hi > y + radius - margin || lo < y - radius + margin); };
   if (clears(std::max(lower, -reach), std::min(upper, reach))) return std::nullopt;
   const std::string clearance = fmt::format(

@@ -112,14 +112,27 @@ std::vector<std::vector<double>> best_genes(std::vector<std::pair<std::vector<do
 
 /// Each of `genes` with its score, in their order, scored side by side on at most `threads`
 /// threads (detail::parallel_for; the scores do not depend on the threads).
-std::vector<std::pair<std::vector<double>, Score>> scored(std::vector<std::vector<double>> genes, const ScoreFunction& score,
-                                                          unsigned threads) {
+std::vector<std::pair<std::vector<double>, Score>> score_each(std::vector<std::vector<double>> genes, const ScoreFunction& score,
+                                                              unsigned threads) {
   std::vector<std::pair<std::vector<double>, Score>> out(genes.size());
   detail::parallel_for(genes.size(), threads, [&](std::size_t i) {
     const Score s = score(genes[i]);
     out[i] = {std::move(genes[i]), s};
   });
   return out;
+}
+
+/// A local search (detail::multistart) from each of `starts` alone, side by side on at most
+/// `threads` threads, in their order; one that finds the plan `out_of_time` as it begins is not
+/// run (its result empty).
+std::vector<OptimizerResult> search_each(const std::vector<std::vector<double>>& starts, const ScoreFunction& score,
+                                         const Bounds& bounds, const std::function<MultistartParams()>& params,
+                                         const std::function<bool()>& out_of_time, unsigned threads) {
+  std::vector<OptimizerResult> results(starts.size());
+  detail::parallel_for(starts.size(), threads, [&](std::size_t i) {
+    if (!out_of_time()) results[i] = detail::multistart(score, bounds, {starts[i]}, params());
+  });
+  return results;
 }
 
 /// Inner knot k's offset `h_m` as a unit gene (clamped to its bounds); `if_fixed` where its bounds
@@ -189,20 +202,21 @@ std::vector<std::vector<double>> patterned_starts(const ChainFitness& fitness, c
   // One step of the beam: every pattern as it is and with gene `g` at each other of `values`, the
   // `width` best kept.
   const auto widen = [&](std::size_t g, std::span<const double> values) {
-    std::vector<std::vector<double>> moved;
-    std::vector<std::size_t> moves_of(beam.size(), 0);
+    std::vector<std::vector<double>> variants;
+    std::vector<std::size_t> variants_of(beam.size(), 0);
     for (std::size_t b = 0; b < beam.size(); ++b) {
       for (const double value : values) {
         if (value == beam[b].first[g]) continue;  // (the pattern as it is, once)
-        moved.push_back(beam[b].first);
-        moved.back()[g] = value;
-        ++moves_of[b];
+        variants.push_back(beam[b].first);
+        variants.back()[g] = value;
+        ++variants_of[b];
       }
     }
-    std::vector<std::pair<std::vector<double>, Score>> moves = scored(std::move(moved), symmetric_score, threads), next;
-    for (std::size_t b = 0, i = 0; b < beam.size(); ++b) {  // each pattern, then its moves
+    std::vector<std::pair<std::vector<double>, Score>> scored = score_each(std::move(variants), symmetric_score, threads);
+    std::vector<std::pair<std::vector<double>, Score>> next;
+    for (std::size_t b = 0, i = 0; b < beam.size(); ++b) {  // each pattern, then its variants
       next.push_back(std::move(beam[b]));
-      for (std::size_t j = 0; j < moves_of[b]; ++j) next.push_back(std::move(moves[i++]));
+      for (std::size_t j = 0; j < variants_of[b]; ++j) next.push_back(std::move(scored[i++]));
     }
     std::stable_sort(next.begin(), next.end(), by_score);
     if (next.size() > width) next.resize(width);
@@ -215,6 +229,7 @@ std::vector<std::vector<double>> patterned_starts(const ChainFitness& fitness, c
   return best_genes(std::move(beam), count);
 }
 
+constexpr std::size_t sample_batch = 64;  // random samples drawn, then scored side by side, between checks of the time
 constexpr int detour_levels = 64;  // offsets of the detours on each side, evenly out to the widest bound
 
 /// How far a detour's segment may rise over a run L. The detours start from the paper's segment
@@ -291,7 +306,7 @@ std::vector<std::vector<double>> detour_starts(const std::vector<double>& base, 
       v.back() = std::clamp((std::max(base_exit_m, can.run_m(std::abs(last_m))) - exit_lower) / exit_width, 0.0, 1.0);
       levels.push_back(std::move(v));
     }
-    const std::vector<std::pair<std::vector<double>, Score>> line = scored(std::move(levels), symmetric_score, threads);
+    const std::vector<std::pair<std::vector<double>, Score>> line = score_each(std::move(levels), symmetric_score, threads);
     for (std::size_t i = 0; i < line.size(); ++i) {
       const bool low = (i == 0 || !better(line[i - 1].second, line[i].second)) &&
                        (i + 1 == line.size() || !better(line[i + 1].second, line[i].second));
@@ -400,11 +415,11 @@ ChainPlanResult plan_chain(const PlanningProblem& problem, const OptimizerSettin
   std::size_t sample_count = static_cast<std::size_t>(settings.fast.samples) * (knots + 1), starts_now = start_count;
   MultistartParams search = chain_search(settings, m, start_corridor);
   for (int round = 0; round <= escalation_rounds; ++round) {
-    while (samples.size() < sample_count && !(samples.size() > 0 && out_of_time())) {  // 64 at a time
-      std::vector<std::vector<double>> batch(std::min<std::size_t>(64, sample_count - samples.size()), std::vector<double>(m));
+    while (samples.size() < sample_count && !(samples.size() > 0 && out_of_time())) {
+      std::vector<std::vector<double>> batch(std::min(sample_batch, sample_count - samples.size()), std::vector<double>(m));
       for (std::vector<double>& r : batch)
         for (double& v : r) v = random.uniform();
-      for (auto& entry : scored(std::move(batch), symmetric_score, settings.threads)) samples.push_back(std::move(entry));
+      for (auto& entry : score_each(std::move(batch), symmetric_score, settings.threads)) samples.push_back(std::move(entry));
     }
     std::vector<std::vector<double>> starts = round == 0 ? patterned : std::vector<std::vector<double>>{};
     for (std::vector<double>& u : starts_of(samples, fitness.bounds(), knots, starts_now - starts.size()))
@@ -439,11 +454,8 @@ ChainPlanResult plan_chain(const PlanningProblem& problem, const OptimizerSettin
   if (first.best_score.feasible()) {
     MultistartParams move = search;
     move.first_evaluations = static_cast<int>(std::min(1e6, std::ceil(search.first_evaluations * last_round_factor(search, starts_now))));
-    const std::vector<std::vector<double>> moves = side_moves(first.best, fitness.bounds(), knots);
-    std::vector<OptimizerResult> moved(moves.size());
-    detail::parallel_for(moves.size(), settings.threads, [&](std::size_t i) {
-      if (!out_of_time()) moved[i] = detail::multistart(symmetric_score, symmetric_cube, {moves[i]}, with_time_left(move));
-    });
+    const std::vector<OptimizerResult> moved = search_each(side_moves(first.best, fitness.bounds(), knots), symmetric_score,
+                                                           symmetric_cube, [&] { return with_time_left(move); }, out_of_time, settings.threads);
     int feasible = 0;
     for (const OptimizerResult& r : moved) {
       if (r.best.empty()) continue;  // (not run: out of time)
@@ -468,24 +480,21 @@ ChainPlanResult plan_chain(const PlanningProblem& problem, const OptimizerSettin
     answers.push_back(symmetric.full(detour.best));
     polish_from.push_back(answers.back());
   }
-  std::vector<OptimizerResult> polished(polish_from.size());
-  detail::parallel_for(polish_from.size(), settings.threads, [&](std::size_t i) {
-    if (!out_of_time()) polished[i] = detail::multistart(score, unit, {polish_from[i]}, with_time_left(polish));
-  });
-  for (std::size_t i = 0; i < polished.size(); ++i) {
+  const std::vector<OptimizerResult> polished =
+      search_each(polish_from, score, unit, [&] { return with_time_left(polish); }, out_of_time, settings.threads);
+  if (const OptimizerResult& free = polished.front(); !free.best.empty()) {  // (empty: not run, out of time)
+    if (better(free.best_score, run.best_score)) run.best = free.best, run.best_score = free.best_score;
+    run.history.insert(run.history.end(), free.history.begin(), free.history.end());
+    run.generations += free.generations;
+    run.converged = free.converged;
+  }
+  for (std::size_t i = 1; i < polished.size(); ++i) {
     const OptimizerResult& free = polished[i];
-    if (free.best.empty()) continue;  // (not run: out of time)
-    if (i == 0) {
-      if (better(free.best_score, run.best_score)) run.best = free.best, run.best_score = free.best_score;
-      run.history.insert(run.history.end(), free.history.begin(), free.history.end());
-      run.generations += free.generations;
-      run.converged = free.converged;
-    } else if (better(free.best_score, run.best_score)) {
-      run.best = free.best, run.best_score = free.best_score;
-      run.history.push_back({run.best_score.objective, run.best_score.violation, 1});
-      ++run.generations;
-      run.converged = free.converged;
-    }
+    if (free.best.empty() || !better(free.best_score, run.best_score)) continue;
+    run.best = free.best, run.best_score = free.best_score;
+    run.history.push_back({run.best_score.objective, run.best_score.violation, 1});
+    ++run.generations;
+    run.converged = free.converged;
   }
 
   ChainPlanResult result;

@@ -1,8 +1,9 @@
 #pragma once
-// A proof that a planning problem has no feasible path, from three facts every path of the model
-// obeys (docs/model.md §11): it passes through P5 = (x_risk, h), h lies within the gene bounds,
-// and no curve from heading 0 back to heading 0 within k_max and the heading limit gets farther
-// aside at x_risk than two arcs joined by a straight.
+// A proof that a planning problem has no feasible path in the paper's family, from four facts
+// every path of it obeys (docs/model.md §11): it passes through P5 = (x_risk, h) parallel to the
+// global path, h lies within the gene bounds, no curve from heading 0 back to heading 0 within
+// k_max and the heading limit gets farther aside at x_risk than two arcs joined by a straight, and
+// none from a start heading turns parallel in less than sin|heading| / k_max.
 
 #include <optional>
 #include <string>
@@ -16,7 +17,15 @@ namespace riskpath {
 /// 1/k_max, joined by a straight at the heading limit where the arcs alone would pass it.
 double reach_m(double x_risk_m, double k_max_per_m, double max_heading_rad);
 
-/// The argument, with its numbers, that no h is left for a feasible path ("proven: ..."), or none
+/// The least distance, m, along the global path in which a curve from heading `heading_rad` (to
+/// it) turns parallel to it with |k| <= `k_max_per_m` and every heading below 90 deg:
+/// sin|heading| / k_max (an arc at k_max; dx >= cos(heading) d(heading) / k_max at each heading
+/// it passes).
+double turn_parallel_m(double heading_rad, double k_max_per_m);
+
+/// The argument that the paper's family, Q1 parallel to the global path at x_risk, cannot turn
+/// parallel in time from the start state's heading (turn_parallel_m > x_risk); failing that, the
+/// argument, with its numbers, that no h is left for a feasible path ("proven: ..."), or none
 /// where the three facts leave some h (the problem may still be infeasible). Claims a proof only
 /// where every h misses by more than 1e-9 m. From a start state too: Q2 runs from heading 0 at P5
 /// back to heading 0 on the global path over the same x_risk, so the reach bound holds for it.
