@@ -195,6 +195,18 @@ TEST_F(CliTest, AStartHeadingThePapersFamilyCannotTurnInTimeIsPlannedByTheChain)
   EXPECT_NE(run.err.find("planned by the knot chain"), std::string::npos) << run.err;
 }
 
+// From start-state-004 (21.6 deg into the risk at 14 m/s) the chain finds no path either: the
+// paper's result stands, exit 2, its proof for the family and the chain's miss on one line.
+TEST_F(CliTest, WhereTheChainFindsNoPathEitherThePapersResultStands) {
+  const CliRun run = run_cli("plan " + source("bench/suite/start-state-004.yaml") + " -q");
+  EXPECT_EQ(run.exit_code, 2) << run.err;
+  EXPECT_EQ(run.out_json().at("status"), "infeasible");
+  const std::vector<std::string> lines = run.err_lines();
+  ASSERT_EQ(lines.size(), 1u) << run.err;
+  EXPECT_NE(lines[0].find("turns parallel in less than"), std::string::npos) << lines[0];
+  EXPECT_NE(lines[0].find("nor by the knot chain: "), std::string::npos) << lines[0];
+}
+
 TEST_F(CliTest, QuietPlanWritesNothingOnStderr) {
   const CliRun& run = seeded_plan(true);
   EXPECT_EQ(run.exit_code, 0);

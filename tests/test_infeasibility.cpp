@@ -92,6 +92,15 @@ TEST(InfeasibilityTest, NoCurveTurnsParallelSoonerThanAnArcAtTheCurvatureLimit) 
     ++checked;
   }
   EXPECT_GT(checked, 1000);
+  // The arc at k_max meets the bound: the same integration at k = k_max throughout.
+  const double k_max = 0.1, psi = 40.0 * deg, ds = 1e-4;
+  double heading = psi, x = 0.0;
+  while (heading - k_max * ds > 0.0) {
+    x += 0.5 * (std::cos(heading) + std::cos(heading - k_max * ds)) * ds;
+    heading -= k_max * ds;
+  }
+  x += std::cos(heading) * heading / k_max;
+  EXPECT_NEAR(x, turn_parallel_m(psi, k_max), 1e-5 * x);
   EXPECT_NEAR(turn_parallel_m(30.0 * deg, 0.1), 5.0, 1e-12);      // R sin 30 deg, R = 10 m
   EXPECT_DOUBLE_EQ(turn_parallel_m(-30.0 * deg, 0.1), turn_parallel_m(30.0 * deg, 0.1));
 }

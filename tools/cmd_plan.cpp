@@ -250,10 +250,10 @@ Outcome plan_paper(const Scenario& scenario, const OutputOptions& options) {
   return o;
 }
 
-/// A chain (plan_chain).
-Outcome plan_chain_of(const Scenario& scenario, const OutputOptions& options) {
+/// A chain (plan_chain) with `settings`.
+Outcome plan_chain_of(const Scenario& scenario, const OptimizerSettings& settings, const OutputOptions& options) {
   Outcome o;
-  const auto r = std::make_shared<const ChainPlanResult>(plan_chain(scenario.problem, scenario.optimizer));
+  const auto r = std::make_shared<const ChainPlanResult>(plan_chain(scenario.problem, settings));
   o.result = [&scenario, r](const OutputOptions& opt) { return chain_plan_to_json(scenario, *r, opt); };
   o.planned = r->status == PlanStatus::planned;
   o.samples = [&scenario, r, options] {
@@ -268,17 +268,30 @@ Outcome plan_chain_of(const Scenario& scenario, const OutputOptions& options) {
 /// is the chain's (several risks, a road that bends, a risk with its own keep-out radius). From a
 /// start state off the global path where the paper's family has no path (its Q1 is parallel to
 /// the global path at the risk's abscissa, which a steep start heading may not reach in time), the
-/// chain plans it, as `simulate` does; where the chain finds none either, the paper's result stands.
+/// chain plans it within what is left of the time budget, as `simulate` does (with the default
+/// planner; the paper's GA, asked for, stays the paper's); where the chain finds none either, the
+/// paper's result stands, its reasons saying so.
 Outcome plan_scenario(const Scenario& scenario, const OutputOptions& options) {
   require_planner_for(scenario.problem, scenario.optimizer);
-  if (needs_chain(scenario.problem)) return plan_chain_of(scenario, options);
-  Outcome o = plan_paper(scenario, options);
-  if (o.planned || scenario.problem.start_state.on_global_path() || scenario.optimizer.algorithm != Algorithm::fast) return o;
-  Outcome chain = plan_chain_of(scenario, options);
-  if (!chain.planned) return o;
-  chain.fallback = fmt::format("no path in the paper's family from this start state ({}); planned by the knot chain",
-                               o.argument.empty() ? fmt::format("{}", fmt::join(o.reasons, "; ")) : o.argument);
-  chain.runtime_ms += o.runtime_ms, chain.evaluations += o.evaluations;
+  if (needs_chain(scenario.problem)) return plan_chain_of(scenario, scenario.optimizer, options);
+  Outcome paper = plan_paper(scenario, options);
+  if (paper.planned || scenario.problem.start_state.on_global_path() || scenario.optimizer.algorithm != Algorithm::fast)
+    return paper;
+  OptimizerSettings rest = scenario.optimizer;
+  if (rest.time_budget_ms > 0.0) {
+    if (paper.runtime_ms >= rest.time_budget_ms) return paper;
+    rest.time_budget_ms -= paper.runtime_ms;
+  }
+  Outcome chain = plan_chain_of(scenario, rest, options);
+  if (!chain.planned) {
+    paper.reasons.push_back(fmt::format("nor by the knot chain: {}", fmt::join(chain.reasons, "; ")));
+    return paper;
+  }
+  chain.fallback = paper.argument.empty()
+                       ? fmt::format("the paper's planner found no path from this start state in {:.1f} ms; planned by "
+                                     "the knot chain", paper.runtime_ms)
+                       : fmt::format("no path in the paper's family from this start state ({}); planned by the knot "
+                                     "chain after {:.1f} ms on that", paper.argument, paper.runtime_ms);
   return chain;
 }
 
@@ -399,7 +412,8 @@ int run_batch(const CommonArgs& args, const PlanOverrides& overrides, const std:
       const Outcome o = plan_scenario(scenario, frame_options(args));
       write_file_atomic(results[i], o.result(frame_options(args)).dump(2) + "\n");
       codes[i] = o.planned ? exit_ok : exit_infeasible;
-      lines[i] = o.planned ? fmt::format("{}: planned, risk {:.4f}, {:.2f} ms", name, o.metrics.risk, o.runtime_ms)
+      lines[i] = o.planned ? fmt::format("{}: planned, risk {:.4f}, {:.2f} ms{}", name, o.metrics.risk, o.runtime_ms,
+                                         o.fallback.empty() ? "" : " (by the knot chain: the paper's planner found no path from its start state)")
                            : fmt::format("{}: no feasible path{}: {}", name,
                                          o.argument.empty() ? "" : " (proven; its argument is in the result)",
                                          fmt::join(o.reasons, "; "));

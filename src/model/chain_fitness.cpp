@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <numbers>
 
@@ -130,10 +131,10 @@ Segment segment_of(const std::vector<Vec2>& p, const Road* road) {
 }
 
 /// The largest f on [a, b] by Brent's method, f unimodal there, at most 100 probes; `at_least`
-/// where no probe is larger. Its tolerance is about 1.5e-8 |u| + 7.5e-9 in u, fine against a
-/// grid's brackets (a few hundredths or thousandths of u wide); where the bracket is narrower
-/// than 1e-4 (a ladder's, near an end: down to ~4e-6), it is searched as a share of the bracket,
-/// so that the tolerance is one of it. A NaN probe counts as the least.
+/// where no probe is larger. Its tolerance is about 3e-8 |u| + 7.5e-9 in u, fine against a grid's
+/// brackets (a few hundredths or thousandths of u wide); where the bracket is narrower than 1e-4
+/// (a ladder's, near an end: down to ~4e-6), it is searched as a share of the bracket, to about
+/// 4e-8 of its width. A NaN probe counts as the least.
 template <class F>
 double max_between(const F& f, double a, double b, double at_least) {
   constexpr double narrow = 1e-4;

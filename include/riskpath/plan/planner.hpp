@@ -28,8 +28,9 @@ struct PlanResult {
   bool converged = true;      ///< false if the time budget cut the search short
   /// Why no path was planned (the best candidate's violations), one line each; empty when planned.
   std::vector<std::string> reasons;
-  /// Where no path was planned and infeasibility_argument proves that none exists: its argument
-  /// ("proven: ..."); the default planner then skips its escalation. Empty otherwise.
+  /// Where no path was planned and infeasibility_argument proves that none exists in the paper's
+  /// family: its argument ("proven: ..."); the default planner then skips its escalation. Empty
+  /// otherwise.
   std::string argument;
 };
 
