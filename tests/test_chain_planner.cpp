@@ -209,6 +209,15 @@ TEST(ChainPlannerTest, TwoRisksPlanFromAStartStateOffTheGlobalPath) {
   }
 }
 
+TEST(ChainPlannerTest, AStartPastTheHeadingLimitIsProvenInfeasible) {
+  // Heading 50 deg against the limit of 45: every path breaks it at its start; the verdict says so.
+  PlanningProblem problem = two_risks_on_opposite_sides();
+  problem.start_state.heading_rad = 50.0 * std::numbers::pi / 180.0;
+  const ChainPlanResult r = plan_chain(problem, OptimizerSettings{});
+  EXPECT_EQ(r.status, PlanStatus::infeasible);
+  EXPECT_NE(r.argument.find("past the heading limit 45 deg"), std::string::npos) << r.argument;
+}
+
 TEST(ChainPlannerTest, AStartHeadingOutOfTheCorridorStaysWithinIt) {
   // Regression: the corridor bounded the knots' offsets only, which bounds the whole chain while
   // every control point lies at one. From 3 m left, heading 20 deg further left, with the

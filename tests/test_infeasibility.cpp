@@ -151,6 +151,26 @@ TEST(InfeasibilityTest, AStartHeadingThatCannotTurnParallelByTheRiskIsProven) {
   EXPECT_TRUE(!in_time || in_time->find("turns parallel") == std::string::npos) << *in_time;
 }
 
+// A start state past a limit every path holds at its start is a proof for both families; on a
+// bend the curvature is not claimed (the road's own adds to it).
+TEST(InfeasibilityTest, AStartPastTheHeadingOrCurvatureLimitIsProvenForEveryPath) {
+  PlanningProblem p = risk_ahead(20.0, 0.0);  // 45 deg, k_max 0.4 g / 16 = 0.245 1/m
+  p.start_state.heading_rad = 46.0 * deg;
+  auto argument = start_state_argument(p);
+  ASSERT_TRUE(argument);
+  EXPECT_NE(argument->find("past the heading limit 45 deg"), std::string::npos) << *argument;
+  EXPECT_EQ(infeasibility_argument(p), argument);
+  p.start_state.heading_rad = -45.0 * deg;  // at the limit: no proof
+  EXPECT_FALSE(start_state_argument(p));
+  p.start_state.heading_rad = 0.0;
+  p.start_state.curvature = -1.01 * max_curvature(p.vehicle);
+  argument = start_state_argument(p);
+  ASSERT_TRUE(argument);
+  EXPECT_NE(argument->find("past k_max"), std::string::npos) << *argument;
+  p.start_state.curvature = max_curvature(p.vehicle);
+  EXPECT_FALSE(start_state_argument(p));
+}
+
 // Issue #16: a chain's "no feasible path" carries a proof where a keep-out circle covers the
 // corridor's whole width at the risk's station, on a straight road and along a bend.
 TEST(InfeasibilityTest, AKeepOutCircleAcrossTheCorridorIsAProof) {

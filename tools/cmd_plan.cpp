@@ -27,6 +27,7 @@
 #include "outputs.hpp"
 #include "riskpath/error.hpp"
 #include "riskpath/io/result_io.hpp"
+#include "riskpath/model/infeasibility.hpp"
 
 namespace riskpath::cli {
 namespace {
@@ -275,7 +276,8 @@ Outcome plan_scenario(const Scenario& scenario, const OutputOptions& options) {
   require_planner_for(scenario.problem, scenario.optimizer);
   if (needs_chain(scenario.problem)) return plan_chain_of(scenario, scenario.optimizer, options);
   Outcome paper = plan_paper(scenario, options);
-  if (paper.planned || scenario.problem.start_state.on_global_path() || scenario.optimizer.algorithm != Algorithm::fast)
+  if (paper.planned || scenario.problem.start_state.on_global_path() || scenario.optimizer.algorithm != Algorithm::fast ||
+      start_state_argument(scenario.problem))  // (then no path of the chain either)
     return paper;
   OptimizerSettings rest = scenario.optimizer;
   if (rest.time_budget_ms > 0.0) {

@@ -17,7 +17,21 @@ double reach_m(double x_risk_m, double k_max_per_m, double max_heading_rad) {
 
 double turn_parallel_m(double heading_rad, double k_max_per_m) { return std::sin(std::abs(heading_rad)) / k_max_per_m; }
 
+std::optional<std::string> start_state_argument(const PlanningProblem& problem) {
+  constexpr double margin = 1e-9;  // a proof only beyond rounding, rad or 1/m
+  const StartState& s = problem.start_state;
+  const double limit = problem.vehicle.max_heading_rad, k_max = max_curvature(problem.vehicle);
+  if (std::abs(s.heading_rad) > limit + margin)
+    return fmt::format("proven: every path starts with the vehicle's heading, {:.6g} deg from the global path, past "
+                       "the heading limit {:.6g} deg", s.heading_rad * 180.0 / std::numbers::pi, limit * 180.0 / std::numbers::pi);
+  if (!problem.road && std::abs(s.curvature) > k_max + margin)
+    return fmt::format("proven: every path starts with the vehicle's curvature, {:.6g} 1/m, past k_max {:.6g} 1/m",
+                       s.curvature, k_max);
+  return std::nullopt;
+}
+
 std::optional<std::string> infeasibility_argument(const PlanningProblem& problem) {
+  if (std::optional<std::string> start = start_state_argument(problem)) return start;
   const double x = single_risk(problem).position.x, y = single_risk(problem).position.y;
   const double radius = problem.vehicle.radius_m, theta = problem.vehicle.max_heading_rad;
   const double k_max = max_curvature(problem.vehicle);

@@ -542,7 +542,8 @@ ChainPlanResult plan_chain(const PlanningProblem& problem, const OptimizerSettin
   result.runtime_ms = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
   result.status = result.evaluation.feasible() ? PlanStatus::planned : PlanStatus::infeasible;
   for (const Violation& v : result.evaluation.violations) result.reasons.push_back(v.describe());
-  if (result.status == PlanStatus::infeasible) result.argument = corridor_blocked_argument(problem).value_or("");
+  if (result.status == PlanStatus::infeasible)
+    result.argument = start_state_argument(problem).value_or(corridor_blocked_argument(problem).value_or(""));
   return result;
 }
 

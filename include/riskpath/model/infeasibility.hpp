@@ -23,7 +23,14 @@ double reach_m(double x_risk_m, double k_max_per_m, double max_heading_rad);
 /// it passes).
 double turn_parallel_m(double heading_rad, double k_max_per_m);
 
-/// The argument that the paper's family, Q1 parallel to the global path at x_risk, cannot turn
+/// For any path (the paper's family and the knot chain's): the argument that the start state
+/// already breaks a limit every path must hold at its start ("proven: ..."): its heading from the
+/// global path past the heading limit, or, on a straight global path, its curvature past k_max
+/// (along a bend the road's own curvature adds to it, docs/model.md §12). None otherwise; claims a
+/// proof only beyond 1e-9 (rad, 1/m).
+std::optional<std::string> start_state_argument(const PlanningProblem& problem);
+
+/// Where start_state_argument has none: the argument that the paper's family, Q1 parallel to the global path at x_risk, cannot turn
 /// parallel in time from the start state's heading (turn_parallel_m > x_risk); failing that, the
 /// argument, with its numbers, that no h is left for a feasible path ("proven: ..."), or none
 /// where the three facts leave some h (the problem may still be infeasible). Claims a proof only
