@@ -171,20 +171,21 @@ std::vector<KnotPass> knot_passes(const ChainFitness& fitness) {
 
 /// Structured starts of the first stage: each inner knot passes its risks (at their offset d
 /// from the road where it bends) on the left, on the right (just outside their keep-out circles),
-/// or stays on the global path where that clears them; the segments take the paper's shape
-/// (shares 0.1 and 0.45) and the exit the span of the last segment. A beam search over the knots in order (the knots not yet chosen stay at their
-/// first choice), then over the exit (the last span or the shortest), keeps the `width` best
-/// patterns; returns the best `count` of them (unit genes of the symmetric stage, best first).
-/// Stops at the step where `out_of_time`.
-std::vector<std::vector<double>> patterned_starts(const ChainFitness& fitness, const ScoreFunction& symmetric_score,
-                                                  std::size_t dimension, std::size_t width, std::size_t count,
+/// or stays on the global path where that clears them (`passes`, knot_passes); the segments take
+/// the paper's shape (shares 0.1 and 0.45) and the exit the span of the last segment. A beam
+/// search over the knots in order (the knots not yet chosen stay at their first choice), then
+/// over the exit (the last span or the shortest), keeps the `width` best patterns; returns the
+/// best `count` of them (unit genes of the symmetric stage, best first). Stops at the step where
+/// `out_of_time`.
+std::vector<std::vector<double>> patterned_starts(const ChainFitness& fitness, const std::vector<KnotPass>& passes,
+                                                  const ScoreFunction& symmetric_score, std::size_t dimension,
+                                                  std::size_t width, std::size_t count,
                                                   const std::function<bool()>& out_of_time, unsigned threads) {
   constexpr double first_share = 0.1, second_share = 0.45;
   const Bounds& genes = fitness.bounds();
   const std::vector<double>& knot_x = fitness.knot_x_m();
   const std::size_t knots = knot_x.size();
   // Each knot's choices of offset, as unit genes.
-  const std::vector<KnotPass> passes = knot_passes(fitness);
   std::vector<std::vector<double>> choices(knots);
   for (std::size_t k = 0; k < knots; ++k) {
     const auto unit = [&](double h) { return unit_offset(genes, k, h, 0.0); };
@@ -270,21 +271,20 @@ double detour_offset(const KnotPass& pass, double side, double h_m, double reach
 /// Detours of the first stage (unit genes of the symmetric stage): every inner knot at one offset
 /// h from the global path, on either side, at `detour_levels` even steps out to the widest bound,
 /// each knot at most as far as the segments before it can rise from the global path (DetourReach;
-/// from the road, not from a start state's offset: these are starts only), as `kind` says, then
-/// clamped to the bounds, and the exit long enough to come back from the last; the segments as
-/// `base`. Returns the local minima of each side's line (no worse than a
-/// neighbour; the ends have one), distinct, best first, at most `count`: at least one. A field
-/// that decays slowly is least costly passed wide of all its risks at once: a basin the structured
-/// starts do not reach.
+/// from the road, not from a start state's offset: these are starts only), as `kind` says (past
+/// the risks as `passes` tells, knot_passes), then clamped to the bounds, and the exit long enough
+/// to come back from the last; the segments as `base`. Returns the local minima of each side's
+/// line (no worse than a neighbour; the ends have one), distinct, best first, at most `count`: at
+/// least one. A field that decays slowly is least costly passed wide of all its risks at once: a
+/// basin the structured starts do not reach.
 std::vector<std::vector<double>> detour_starts(const std::vector<double>& base, const ChainFitness& fitness,
-                                               const ScoreFunction& symmetric_score, std::size_t count, Detours kind,
-                                               unsigned threads) {
+                                               const std::vector<KnotPass>& passes, const ScoreFunction& symmetric_score,
+                                               std::size_t count, Detours kind, unsigned threads) {
   const Bounds& genes = fitness.bounds();
   const std::vector<double>& knot_x = fitness.knot_x_m();
   const std::size_t knots = knot_x.size();
   const double tan_heading = std::tan(fitness.problem().vehicle.max_heading_rad);
   const DetourReach can{tan_heading, kind == Detours::even ? INFINITY : fitness.max_curvature()};
-  const std::vector<KnotPass> passes = knot_passes(fitness);
   std::vector<double> knot_reach_m(knots);  // how far off the road each knot can be
   for (std::size_t k = 0; k < knots; ++k)
     knot_reach_m[k] = (k > 0 ? knot_reach_m[k - 1] : 0.0) + can.rise_m(knot_x[k] - (k > 0 ? knot_x[k - 1] : 0.0));
@@ -407,8 +407,9 @@ ChainPlanResult plan_chain(const PlanningProblem& problem, const OptimizerSettin
   std::vector<std::pair<std::vector<double>, Score>> samples;
   const Bounds symmetric_cube{std::vector<double>(m, 0.0), std::vector<double>(m, 1.0)};
   const std::size_t start_count = static_cast<std::size_t>(settings.fast.starts);
-  const std::vector<std::vector<double>> patterned =
-      patterned_starts(fitness, symmetric_score, m, 2 * start_count, (start_count + 1) / 2, out_of_time, settings.threads);
+  const std::vector<KnotPass> passes = knot_passes(fitness);
+  const std::vector<std::vector<double>> patterned = patterned_starts(fitness, passes, symmetric_score, m, 2 * start_count,
+                                                                      (start_count + 1) / 2, out_of_time, settings.threads);
   // Where nothing feasible is found, escalation as the fast planner's (run_fast): rounds of 4x the
   // samples and 2x the starts, each with twice the evaluations, before the planner says no.
   OptimizerResult first;
@@ -437,7 +438,8 @@ ChainPlanResult plan_chain(const PlanningProblem& problem, const OptimizerSettin
   std::vector<OptimizerResult> detours;
   for (const Detours kind : {Detours::even, Detours::around}) {
     if (patterned.empty() || out_of_time()) break;
-    const std::vector<std::vector<double>> wide = detour_starts(patterned.front(), fitness, symmetric_score, (start_count + 1) / 2, kind, settings.threads);
+    const std::vector<std::vector<double>> wide =
+        detour_starts(patterned.front(), fitness, passes, symmetric_score, (start_count + 1) / 2, kind, settings.threads);
     detours.push_back(detail::multistart(symmetric_score, symmetric_cube, wide, with_time_left(chain_search(settings, m, start_corridor))));
   }
   const auto best_detour = std::min_element(detours.begin(), detours.end(), [](const auto& a, const auto& b) { return better(a.best_score, b.best_score); });

@@ -30,9 +30,9 @@ double turn_parallel_m(double heading_rad, double k_max_per_m);
 /// proof only beyond 1e-9 (rad, 1/m).
 std::optional<std::string> start_state_argument(const PlanningProblem& problem);
 
-/// Where start_state_argument has none: the argument that the paper's family, Q1 parallel to the global path at x_risk, cannot turn
-/// parallel in time from the start state's heading (turn_parallel_m > x_risk); failing that, the
-/// argument, with its numbers, that no h is left for a feasible path ("proven: ..."), or none
+/// Where start_state_argument has none: the argument that the paper's family, Q1 parallel to the
+/// global path at x_risk, cannot turn parallel in time from the start state's heading
+/// (turn_parallel_m > x_risk); failing that, the argument, with its numbers, that no h is left for a feasible path ("proven: ..."), or none
 /// where the three facts leave some h (the problem may still be infeasible). Claims a proof only
 /// where every h misses by more than 1e-9 m. From a start state too: Q2 runs from heading 0 at P5
 /// back to heading 0 on the global path over the same x_risk, so the reach bound holds for it.
