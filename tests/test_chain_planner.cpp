@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "riskpath/io/scenario.hpp"
+#include "riskpath/model/infeasibility.hpp"
 #include "riskpath/plan/chain_planner.hpp"
 
 namespace riskpath {
@@ -216,6 +217,23 @@ TEST(ChainPlannerTest, AStartPastTheHeadingLimitIsProvenInfeasible) {
   const ChainPlanResult r = plan_chain(problem, OptimizerSettings{});
   EXPECT_EQ(r.status, PlanStatus::infeasible);
   EXPECT_NE(r.argument.find("past the heading limit 45 deg"), std::string::npos) << r.argument;
+}
+
+TEST(ChainPlannerTest, TheChainPlansInsteadOnlyFromOffThePathWithTheDefaultPlannerAndNoProof) {
+  // The rule `riskpath plan` and `simulate` share for a one-risk problem the paper's planner
+  // found no path for.
+  PlanningProblem problem;
+  problem.risks = {{{10, 0.0}, 1.0, 0.05}};
+  const OptimizerSettings fast;
+  EXPECT_FALSE(chain_plans_instead(problem, fast));  // on the global path: the paper's case
+  problem.start_state = {0.5, 20.0 * std::numbers::pi / 180.0, 0.0};
+  EXPECT_TRUE(chain_plans_instead(problem, fast));
+  OptimizerSettings iga;
+  iga.algorithm = Algorithm::iga;
+  EXPECT_FALSE(chain_plans_instead(problem, iga));  // the paper's GA, asked for, stays the paper's
+  problem.start_state.heading_rad = 50.0 * std::numbers::pi / 180.0;  // past the limit of 45: proven
+  ASSERT_TRUE(start_state_argument(problem).has_value());
+  EXPECT_FALSE(chain_plans_instead(problem, fast));
 }
 
 TEST(ChainPlannerTest, AStartHeadingOutOfTheCorridorStaysWithinIt) {

@@ -11,7 +11,6 @@
 #include <fstream>
 #include <functional>
 #include <iostream>
-#include <numbers>
 #include <memory>
 #include <optional>
 #include <string>
@@ -27,7 +26,7 @@
 #include "outputs.hpp"
 #include "riskpath/error.hpp"
 #include "riskpath/io/result_io.hpp"
-#include "riskpath/model/infeasibility.hpp"
+#include "riskpath/units.hpp"
 
 namespace riskpath::cli {
 namespace {
@@ -154,7 +153,6 @@ ChainParams parse_chain_params(const std::string& text, const ChainFitness& fitn
   return fitness.to_params(genes);
 }
 
-constexpr double deg_per_rad = 180.0 / std::numbers::pi;
 
 /// "risk 21.35 (edge), length 23.10 m, max |k| ... min distance 5.10 m": a curve's metrics
 /// against the problem's limits.
@@ -164,7 +162,7 @@ std::string metrics_summary(const PlanningProblem& problem, const PathMetrics& m
       "risk {:.2f} ({}), length {:.2f} m, max |k| {:.4f} of {:.4f} 1/m, max heading {:.1f} of {:.1f} deg, "
       "min distance {:.2f} m",
       m.risk, to_string(problem.risk_distance), m.length_m, m.max_curvature, max_curvature(vehicle),
-      m.max_heading_rad * deg_per_rad, vehicle.max_heading_rad * deg_per_rad, m.min_distance_m);
+      to_deg(m.max_heading_rad), to_deg(vehicle.max_heading_rad), m.min_distance_m);
 }
 
 /// Claims the run's outputs before any work (outputs.hpp): the result JSON (--out, else stdout),
@@ -266,19 +264,15 @@ Outcome plan_chain_of(const Scenario& scenario, const OptimizerSettings& setting
 }
 
 /// Plans the scenario: the paper's two quintics (plan), or a chain (plan_chain) where the problem
-/// is the chain's (several risks, a road that bends, a risk with its own keep-out radius). From a
-/// start state off the global path where the paper's family has no path (its Q1 is parallel to
-/// the global path at the risk's abscissa, which a steep start heading may not reach in time), the
-/// chain plans it within what is left of the time budget, as `simulate` does (with the default
-/// planner; the paper's GA, asked for, stays the paper's); where the chain finds none either, the
-/// paper's result stands, its reasons saying so.
+/// is the chain's (several risks, a road that bends, a risk with its own keep-out radius). Where
+/// the paper's planner finds no path and chain_plans_instead says so (a start state off the
+/// global path), the chain plans it within what is left of the time budget, as `simulate` does;
+/// where the chain finds none either, the paper's result stands, its reasons saying so.
 Outcome plan_scenario(const Scenario& scenario, const OutputOptions& options) {
   require_planner_for(scenario.problem, scenario.optimizer);
   if (needs_chain(scenario.problem)) return plan_chain_of(scenario, scenario.optimizer, options);
   Outcome paper = plan_paper(scenario, options);
-  if (paper.planned || scenario.problem.start_state.on_global_path() || scenario.optimizer.algorithm != Algorithm::fast ||
-      start_state_argument(scenario.problem))  // (then no path of the chain either)
-    return paper;
+  if (paper.planned || !chain_plans_instead(scenario.problem, scenario.optimizer)) return paper;
   OptimizerSettings rest = scenario.optimizer;
   if (rest.time_budget_ms > 0.0) {
     if (paper.runtime_ms >= rest.time_budget_ms) return paper;

@@ -14,6 +14,7 @@
 #include "riskpath/error.hpp"
 #include "riskpath/io/scenario.hpp"
 #include "riskpath/io/simulation_io.hpp"
+#include "riskpath/units.hpp"
 
 namespace riskpath::cli {
 namespace {
@@ -38,7 +39,7 @@ std::string summary_line(const Scenario& scenario, const SimulationResult& resul
       "max steer {:.1f} deg; max lateral accel {:.2f} of {:.2f} m/s^2",
       to_string(s.outcome), s.plans_made, s.plans_made == 1 ? "" : "s", s.max_planning_ms, s.min_distance_m,
       s.clear ? ">" : "<=", circle, s.closest_keep_out_m, s.clear ? "clear" : (several ? "NOT clear of it" : "NOT clear"), s.max_cross_track_m,
-      s.max_steer_rad * 180.0 / std::numbers::pi, s.max_lateral_accel_mps2, s.lateral_accel_limit_mps2);
+      to_deg(s.max_steer_rad), s.max_lateral_accel_mps2, s.lateral_accel_limit_mps2);
   if (!s.within_lateral_accel_limit) line += fmt::format(" (exceeded by {:.2f})", s.lateral_accel_excess_mps2);
   if (s.settled_after_m) line += fmt::format("; back on the global path {:.2f} m after the path's end", *s.settled_after_m);
   for (const ReplanRecord& r : result.plans)

@@ -15,6 +15,7 @@
 // output_samples(ChainFitness(problem).chain(result.params), problem.road, options) samples it.
 //
 // Errors are riskpath::Error (error.hpp), one line naming the field, its value and the bound.
+// Angles are radians; to_deg and to_rad (units.hpp) convert at the edges.
 
 #include "riskpath/error.hpp"
 #include "riskpath/geometry/avoidance_path.hpp"
@@ -24,6 +25,7 @@
 #include "riskpath/model/problem.hpp"
 #include "riskpath/plan/chain_planner.hpp"
 #include "riskpath/plan/planner.hpp"
+#include "riskpath/units.hpp"
 
 namespace riskpath {
 

@@ -6,7 +6,6 @@
 #include <filesystem>
 #include <limits>
 #include <mutex>
-#include <numbers>
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
@@ -16,13 +15,13 @@
 #include "riskpath/error.hpp"
 #include "riskpath/io/result_io.hpp"
 #include "riskpath/plan/cubic_baseline.hpp"
+#include "riskpath/units.hpp"
 
 namespace riskpath {
 namespace {
 
 using nlohmann::json;
 
-constexpr double deg_per_rad = 180.0 / std::numbers::pi;
 constexpr double nan = std::numeric_limits<double>::quiet_NaN();
 
 RunRecord record_of(const PlanningProblem& problem, const AvoidanceParams& params, const Evaluation& e) {
@@ -32,7 +31,7 @@ RunRecord record_of(const PlanningProblem& problem, const AvoidanceParams& param
   r.risk = e.metrics.risk;
   r.length_m = e.metrics.length_m;
   r.max_curvature = e.metrics.max_curvature;
-  r.max_heading_deg = e.metrics.max_heading_rad * deg_per_rad;
+  r.max_heading_deg = to_deg(e.metrics.max_heading_rad);
   r.min_distance_m = e.metrics.min_distance_m;
   r.pieces = {path.first(), path.second()};
   return r;
@@ -126,7 +125,7 @@ RunRecord run_algorithm(const std::string& algorithm, const Scenario& scenario, 
     r.risk = c.metrics.risk;
     r.length_m = c.metrics.length_m;
     r.max_curvature = c.metrics.max_curvature;
-    r.max_heading_deg = c.metrics.max_heading_rad * deg_per_rad;
+    r.max_heading_deg = to_deg(c.metrics.max_heading_rad);
     r.min_distance_m = c.metrics.min_distance_m;
     r.evaluations = c.evaluations;
     r.pieces = c.pieces;

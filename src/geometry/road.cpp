@@ -9,13 +9,14 @@
 #include "geometry/detail/gauss_legendre.hpp"
 #include "riskpath/geometry/geo.hpp"
 #include "riskpath/error.hpp"
+#include "riskpath/units.hpp"
 
 namespace riskpath {
 namespace {
 
 constexpr double table_step = 0.1;           // m between table entries
 constexpr double min_vertex_gap_m = 1e-3;    // consecutive vertices at least this far apart
-constexpr double max_turn_rad = 150.0 * std::numbers::pi / 180.0;  // at one vertex
+constexpr double max_turn_rad = to_rad(150.0);  // at one vertex
 constexpr double max_road_length_m = 20000;  // 200 000 table entries
 
 /// A natural cubic spline through (t_i, v_i): second derivatives 0 at both ends.
@@ -81,7 +82,7 @@ Road::Road(const std::vector<Vec2>& vertices, Vec2 origin, const char* field) : 
       const double turn = std::abs(std::atan2(cross(in, out), dot(in, out)));
       if (turn > max_turn_rad)
         throw Error(fmt::format("{}[{}]: the road turns by {:.4g} deg there; at most 150", field, i,
-                                turn * 180.0 / std::numbers::pi));
+                                to_deg(turn)));
     }
   }
   if (!(t.back() <= max_road_length_m))

@@ -10,13 +10,13 @@
 
 #include "riskpath/error.hpp"
 #include "riskpath/model/vehicle.hpp"
+#include "riskpath/units.hpp"
 
 namespace riskpath {
 namespace {
 
 using nlohmann::json;
 
-constexpr double deg_per_rad = 180.0 / std::numbers::pi;
 constexpr double road_spacing_m = 1.0;  // the road as a polyline in results and GeoJSON
 
 json xy(Vec2 p) { return json::array({number_or_null(p.x), number_or_null(p.y)}); }
@@ -77,9 +77,9 @@ json metrics_json(const Evaluation& evaluation) {
           {"travel_time_s", number_or_null(m.travel_time_s)},
           {"max_curvature", number_or_null(m.max_curvature)},
           {"max_lateral_accel_mps2", number_or_null(m.max_lateral_accel_mps2)},
-          {"max_heading_deg", number_or_null(m.max_heading_rad * deg_per_rad)},
+          {"max_heading_deg", number_or_null(to_deg(m.max_heading_rad))},
           {"min_distance_m", number_or_null(m.min_distance_m)},
-          {"max_steer_rate_deg_s", number_or_null(m.max_steer_rate_rad_s * deg_per_rad)},
+          {"max_steer_rate_deg_s", number_or_null(to_deg(m.max_steer_rate_rad_s))},
           {"feasible", evaluation.feasible()},
           {"violations", std::move(violations)}};
 }
@@ -120,7 +120,7 @@ std::vector<PathSample> output_samples(const KnotChain& chain, const std::option
 std::vector<ScenarioWaypoint> scenario_waypoints(const Scenario& scenario, const std::vector<PathSample>& samples) {
   const double speed = scenario.problem.vehicle.speed_mps;
   // The path frame's +X in the scenario's: the global path's heading, or (geodetic) CCW from east.
-  const double turn = scenario.geo ? (90.0 - scenario.geo->azimuth_deg()) / deg_per_rad : scenario.plane.heading_rad;
+  const double turn = scenario.geo ? to_rad(90.0 - scenario.geo->azimuth_deg()) : scenario.plane.heading_rad;
   std::vector<ScenarioWaypoint> out;
   for (const PathSample& p : samples) {
     ScenarioWaypoint w;
@@ -176,7 +176,7 @@ json waypoints_json(const Scenario& scenario, const std::vector<PathSample>& sam
     json w = {{"s", number_or_null(p.s)},
               {"x", number_or_null(p.position.x)},
               {"y", number_or_null(p.position.y)},
-              {"heading_deg", number_or_null(p.heading * deg_per_rad)},
+              {"heading_deg", number_or_null(to_deg(p.heading))},
               {"curvature", number_or_null(p.curvature)}};
     if (scenario.geo) {
       const GeoPoint g = scenario.geo->from_path(p.position);
@@ -336,7 +336,7 @@ json context_json(const Scenario& scenario) {
 
 json start_state_json(const StartState& state) {
   return {{"offset_m", number_or_null(state.offset_m)},
-          {"heading_deg", number_or_null(state.heading_rad * deg_per_rad)},
+          {"heading_deg", number_or_null(to_deg(state.heading_rad))},
           {"curvature", number_or_null(state.curvature)}};
 }
 
@@ -354,12 +354,12 @@ json frame_json(const Scenario& scenario) {
 
 json limits_json(const Vehicle& vehicle) {
   json limits = {{"max_curvature", number_or_null(max_curvature(vehicle))},
-                 {"max_heading_deg", number_or_null(vehicle.max_heading_rad * deg_per_rad)},
+                 {"max_heading_deg", number_or_null(to_deg(vehicle.max_heading_rad))},
                  {"radius_m", number_or_null(vehicle.radius_m)},
                  {"max_lateral_accel_mps2", number_or_null(vehicle.max_lateral_accel_mps2)},
                  {"speed_mps", number_or_null(vehicle.speed_mps)},
                  {"curvature_model", to_string(vehicle.curvature_model)}};
-  if (vehicle.max_steer_rate_rad_s) limits["max_steer_rate_deg_s"] = number_or_null(*vehicle.max_steer_rate_rad_s * deg_per_rad);
+  if (vehicle.max_steer_rate_rad_s) limits["max_steer_rate_deg_s"] = number_or_null(to_deg(*vehicle.max_steer_rate_rad_s));
   return limits;
 }
 
@@ -419,7 +419,7 @@ std::string waypoints_csv(const Scenario& scenario, const std::vector<PathSample
   }
   std::string out = "s,x,y,heading_deg,curvature" + geo_columns + road_columns + "\n";
   for (const PathSample& p : samples) {
-    out += fmt::format("{},{},{},{},{}", p.s, p.position.x, p.position.y, p.heading * deg_per_rad, p.curvature);
+    out += fmt::format("{},{},{},{},{}", p.s, p.position.x, p.position.y, to_deg(p.heading), p.curvature);
     if (scenario.geo) {
       const GeoPoint g = scenario.geo->from_path(p.position);
       out += fmt::format(",{},{}", g.lon_deg, g.lat_deg);

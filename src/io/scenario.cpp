@@ -17,7 +17,6 @@
 #include <optional>
 #include <span>
 #include <sstream>
-#include <numbers>
 #include <string>
 #include <system_error>
 #include <type_traits>
@@ -29,6 +28,7 @@
 #include "riskpath/error.hpp"
 #include "riskpath/optimize/iga.hpp"
 #include "riskpath/plan/planner.hpp"
+#include "riskpath/units.hpp"
 
 namespace riskpath {
 
@@ -36,7 +36,6 @@ namespace {
 
 constexpr std::size_t max_suggestion_distance = 2;
 
-double deg_to_rad(double deg) { return deg * std::numbers::pi / 180.0; }
 
 /// Levenshtein distance between a and b.
 std::size_t edit_distance(std::string_view a, std::string_view b) {
@@ -283,7 +282,7 @@ void read_global_path(const YAML::Node& node, const YAML::Node& start, Scenario&
     check_start_near(probe, from);
     const RoadPoint at = probe.at(0.0);
     scenario.plane = PlaneFrame{at.position, at.heading_rad};
-    scenario.heading_deg = at.heading_rad * 180.0 / std::numbers::pi;
+    scenario.heading_deg = to_deg(at.heading_rad);
     std::vector<Vec2> path;
     for (Vec2 p : user) path.push_back(scenario.plane.to_path(p));
     scenario.problem.road.emplace(path, Vec2{0.0, 0.0}, field);
@@ -306,7 +305,7 @@ void read_global_path(const YAML::Node& node, const YAML::Node& start, Scenario&
   const Road road(local, {0.0, 0.0}, field);
   check_start_near(road, {0.0, 0.0});
   const RoadPoint at = road.at(0.0);
-  const double azimuth = std::fmod(360.0 - at.heading_rad * 180.0 / std::numbers::pi, 360.0);  // CW from north
+  const double azimuth = std::fmod(360.0 - to_deg(at.heading_rad), 360.0);  // CW from north
   scenario.geo.emplace(probe.from_path(at.position), azimuth < 0.0 ? azimuth + 360.0 : azimuth);
   scenario.heading_deg = scenario.geo->azimuth_deg();
   std::vector<Vec2> path;
@@ -327,7 +326,7 @@ void read_frame(const MapReader& top, Scenario& scenario, const std::filesystem:
   }
   scenario.heading_deg = top.number_or("heading_deg", 0.0);
   if (scenario.frame == Frame::local) {
-    scenario.plane = PlaneFrame{read_local_point(start, "start"), deg_to_rad(scenario.heading_deg)};
+    scenario.plane = PlaneFrame{read_local_point(start, "start"), to_rad(scenario.heading_deg)};
   } else {
     scenario.geo.emplace(read_geo_point(start, "start"), scenario.heading_deg);
   }
@@ -425,7 +424,7 @@ StartState read_start_state(const YAML::Node& node) {
   const double heading_deg = map.number_or("heading_deg", 0.0);
   if (!(heading_deg > -90.0 && heading_deg < 90.0))
     throw_field_error(map.field("heading_deg"), heading_deg, "must be in (-90, 90)");
-  s.heading_rad = deg_to_rad(heading_deg);
+  s.heading_rad = to_rad(heading_deg);
   map.number_into("curvature", s.curvature);
   return s;
 }
@@ -435,7 +434,7 @@ double read_limit_angle(const MapReader& map, std::string_view key, double fallb
   if (!map.has(key)) return fallback_rad;
   const double deg = map.number(key);
   require_open_interval(map.field(key), deg, 0.0, 90.0);
-  return deg_to_rad(deg);
+  return to_rad(deg);
 }
 
 Vehicle read_vehicle(const YAML::Node& node) {
@@ -466,7 +465,7 @@ Vehicle read_vehicle(const YAML::Node& node) {
   vehicle.curvature_model = map.enumeration_or("curvature_model", vehicle.curvature_model,
                                                {CurvatureModel::lateral_accel, CurvatureModel::paper});
   if (map.has("max_curvature")) vehicle.max_curvature = map.positive("max_curvature");
-  if (map.has("max_steer_rate_deg_s")) vehicle.max_steer_rate_rad_s = deg_to_rad(map.positive("max_steer_rate_deg_s"));
+  if (map.has("max_steer_rate_deg_s")) vehicle.max_steer_rate_rad_s = to_rad(map.positive("max_steer_rate_deg_s"));
   return vehicle;
 }
 
@@ -560,14 +559,14 @@ SimulationSettings read_simulation(const YAML::Node& node) {
   map.number_into("start_before_m", s.start_before_m);
   s.tracker = map.enumeration_or("tracker", s.tracker, {TrackerKind::pure_pursuit});
   map.number_into("lookahead_m", s.pure_pursuit.lookahead_m);
-  if (map.has("max_steer_rate_deg_s")) s.max_steer_rate_rad_s = deg_to_rad(map.positive("max_steer_rate_deg_s"));
+  if (map.has("max_steer_rate_deg_s")) s.max_steer_rate_rad_s = to_rad(map.positive("max_steer_rate_deg_s"));
   map.number_into("planning_latency_s", s.planning_latency_s);
   map.number_into("clearance_margin_m", s.clearance_margin_m);
   map.number_into("replan_offset_m", s.replan_offset_m);
   if (map.has("replan_heading_deg")) {
     const double deg = map.number("replan_heading_deg");
     if (!(deg >= 0.0 && deg < 90.0)) throw_field_error(map.field("replan_heading_deg"), deg, "must be in [0, 90)");
-    s.replan_heading_rad = deg_to_rad(deg);
+    s.replan_heading_rad = to_rad(deg);
   }
   map.number_into("rejoin_tolerance_m", s.rejoin_tolerance_m);
   s.rejoin_heading_rad = read_limit_angle(map, "rejoin_heading_deg", s.rejoin_heading_rad);

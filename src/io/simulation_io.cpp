@@ -6,19 +6,16 @@
 #include <fmt/format.h>
 
 #include "riskpath/io/result_io.hpp"
+#include "riskpath/units.hpp"
 
 namespace riskpath {
 namespace {
 
 using nlohmann::json;
 
-constexpr double deg_per_rad = 180.0 / std::numbers::pi;
-
-json optional_number(const std::optional<double>& value, double scale = 1.0) {
-  return value ? number_or_null(*value * scale) : json(nullptr);
-}
+json optional_number(const std::optional<double>& value) { return value ? number_or_null(*value) : json(nullptr); }
 json xy(Vec2 p) { return json::array({number_or_null(p.x), number_or_null(p.y)}); }
-double wrapped_deg(double heading) { return std::remainder(heading, 2.0 * std::numbers::pi) * deg_per_rad; }
+double wrapped_deg(double heading) { return to_deg(std::remainder(heading, 2.0 * std::numbers::pi)); }
 
 json settings_json(const SimulationSettings& s, const Vehicle& vehicle) {
   return {{"dt_s", s.dt_s},
@@ -27,14 +24,14 @@ json settings_json(const SimulationSettings& s, const Vehicle& vehicle) {
           {"start_before_m", s.start_before_m},
           {"tracker", to_string(s.tracker)},
           {"lookahead_m", s.pure_pursuit.lookahead_m},
-          {"max_steer_deg", vehicle.max_steer_rad * deg_per_rad},
-          {"max_steer_rate_deg_s", s.max_steer_rate_rad_s * deg_per_rad},
+          {"max_steer_deg", to_deg(vehicle.max_steer_rad)},
+          {"max_steer_rate_deg_s", to_deg(s.max_steer_rate_rad_s)},
           {"planning_latency_s", s.planning_latency_s},
           {"clearance_margin_m", s.clearance_margin_m},
           {"replan_offset_m", s.replan_offset_m},
-          {"replan_heading_deg", s.replan_heading_rad * deg_per_rad},
+          {"replan_heading_deg", to_deg(s.replan_heading_rad)},
           {"rejoin_tolerance_m", s.rejoin_tolerance_m},
-          {"rejoin_heading_deg", s.rejoin_heading_rad * deg_per_rad},
+          {"rejoin_heading_deg", to_deg(s.rejoin_heading_rad)},
           {"brake_decel_mps2", s.brake_decel_mps2},
           {"run_out_m", s.run_out_m}};
 }
@@ -44,7 +41,7 @@ json state_json(const BicycleState& state) {
           {"y", number_or_null(state.position.y)},
           {"heading_deg", number_or_null(wrapped_deg(state.heading))},
           {"speed_mps", number_or_null(state.speed)},
-          {"steer_deg", number_or_null(state.steer * deg_per_rad)}};
+          {"steer_deg", number_or_null(to_deg(state.steer))}};
 }
 
 json plan_json(const Scenario& scenario, const ReplanRecord& r) {
@@ -71,7 +68,7 @@ json plan_json(const Scenario& scenario, const ReplanRecord& r) {
   out["status"] = to_string(r.chain ? r.chain->status : r.plan->status);
   out["x_start"] = number_or_null(r.x_start);
   out["frame_origin"] = xy(r.frame_origin);
-  out["frame_heading_deg"] = number_or_null(r.frame_heading_rad * deg_per_rad);
+  out["frame_heading_deg"] = number_or_null(to_deg(r.frame_heading_rad));
   out["start_state"] = start_state_json(r.start);
   if (!r.chain) {
     out["params"] = params_json(r.plan->params);
@@ -94,7 +91,7 @@ json plan_json(const Scenario& scenario, const ReplanRecord& r) {
                     {"length_m", number_or_null(m.length_m)},
                     {"max_curvature", number_or_null(m.max_curvature)},
                     {"max_lateral_accel_mps2", number_or_null(m.max_lateral_accel_mps2)},
-                    {"max_heading_deg", number_or_null(m.max_heading_rad * deg_per_rad)},
+                    {"max_heading_deg", number_or_null(to_deg(m.max_heading_rad))},
                     {"min_distance_to_estimate_m", number_or_null(m.min_distance_m)}};
   out["reasons"] = r.chain ? r.chain->reasons : r.plan->reasons;
   out["evaluations"] = (r.plan ? r.plan->optimizer.evaluations : 0) + (r.chain ? r.chain->optimizer.evaluations : 0);
@@ -114,8 +111,8 @@ json summary_json(const SimulationSummary& s, double radius_m) {
           {"closest_keep_out_m", number_or_null(s.closest_keep_out_m)},
           {"clear", s.clear},
           {"max_cross_track_m", number_or_null(s.max_cross_track_m)},
-          {"max_steer_deg", number_or_null(s.max_steer_rad * deg_per_rad)},
-          {"max_steer_rate_deg_s", number_or_null(s.max_steer_rate_rad_s * deg_per_rad)},
+          {"max_steer_deg", number_or_null(to_deg(s.max_steer_rad))},
+          {"max_steer_rate_deg_s", number_or_null(to_deg(s.max_steer_rate_rad_s))},
           {"max_lateral_accel_mps2", number_or_null(s.max_lateral_accel_mps2)},
           {"lateral_accel_limit_mps2", number_or_null(s.lateral_accel_limit_mps2)},
           {"within_lateral_accel_limit", s.within_lateral_accel_limit},
@@ -124,7 +121,7 @@ json summary_json(const SimulationSummary& s, double radius_m) {
           {"planned_max_lateral_accel_mps2", number_or_null(s.planned_max_lateral_accel_mps2)},
           {"rejoined", s.rejoined},
           {"offset_at_path_end_m", optional_number(s.offset_at_path_end_m)},
-          {"heading_at_path_end_deg", optional_number(s.heading_at_path_end_rad, deg_per_rad)},
+          {"heading_at_path_end_deg", s.heading_at_path_end_rad ? number_or_null(to_deg(*s.heading_at_path_end_rad)) : json(nullptr)},
           {"settled_after_m", optional_number(s.settled_after_m)},
           {"max_planning_ms", number_or_null(s.max_planning_ms)},
           {"total_planning_ms", number_or_null(s.total_planning_ms)},
@@ -143,7 +140,7 @@ json simulation_to_json(const Scenario& scenario, const SimulationResult& result
                 {"y", number_or_null(a.state.position.y)},
                 {"heading_deg", number_or_null(wrapped_deg(a.state.heading))},
                 {"speed_mps", number_or_null(a.state.speed)},
-                {"steer_deg", number_or_null(a.state.steer * deg_per_rad)},
+                {"steer_deg", number_or_null(to_deg(a.state.steer))},
                 {"s_m", number_or_null(a.station_m)},
                 {"d_m", number_or_null(a.offset_m)},
                 {"distance_m", number_or_null(a.distance_m)},
@@ -177,7 +174,7 @@ std::string trace_csv(const Scenario& scenario, const SimulationResult& result) 
   out += scenario.geo ? ",lon_deg,lat_deg\n" : "\n";
   for (const TraceSample& a : result.trace) {
     out += fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{},{}", a.t_s, a.state.position.x, a.state.position.y,
-                       wrapped_deg(a.state.heading), a.state.speed, a.state.steer * deg_per_rad, a.station_m, a.offset_m, a.distance_m,
+                       wrapped_deg(a.state.heading), a.state.speed, to_deg(a.state.steer), a.station_m, a.offset_m, a.distance_m,
                        a.cross_track_m, a.lateral_accel_mps2, a.plan >= 0 ? "avoidance" : "global",
                        a.plan >= 0 ? fmt::to_string(a.plan) : std::string(), a.braking ? 1 : 0);
     if (scenario.geo) {

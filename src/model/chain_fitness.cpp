@@ -5,7 +5,6 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
-#include <numbers>
 
 #include <boost/math/tools/minima.hpp>
 #include <fmt/format.h>
@@ -13,11 +12,11 @@
 #include "geometry/detail/gauss_legendre.hpp"
 #include "model/detail/violation.hpp"
 #include "riskpath/error.hpp"
+#include "riskpath/units.hpp"
 
 namespace riskpath {
 namespace {
 
-constexpr double rad_to_deg = 180.0 / std::numbers::pi;
 // The score's margin layout (ChainFitness::score).
 constexpr std::size_t margin_groups = 8;
 constexpr std::size_t first_curvature = 0, first_heading = 8, first_clearance = 16, order_slot = 24, steer_slot = 25;
@@ -323,10 +322,10 @@ Evaluation ChainFitness::evaluate(const ChainParams& params) const {
   m.max_lateral_accel_mps2 = lateral_accel(vehicle, m.max_curvature);
   if (!(m.max_curvature <= k_max_)) broken("max_curvature", m.max_curvature, k_max_, detail::excess(m.max_curvature, k_max_));
   if (!(m.max_heading_rad <= vehicle.max_heading_rad))
-    broken("max_heading", m.max_heading_rad * rad_to_deg, vehicle.max_heading_rad * rad_to_deg,
+    broken("max_heading", to_deg(m.max_heading_rad), to_deg(vehicle.max_heading_rad),
            detail::excess(m.max_heading_rad, vehicle.max_heading_rad));
   if (vehicle.max_steer_rate_rad_s && !(m.max_steer_rate_rad_s <= *vehicle.max_steer_rate_rad_s))
-    broken("max_steer_rate", m.max_steer_rate_rad_s * rad_to_deg, *vehicle.max_steer_rate_rad_s * rad_to_deg,
+    broken("max_steer_rate", to_deg(m.max_steer_rate_rad_s), to_deg(*vehicle.max_steer_rate_rad_s),
            detail::excess(m.max_steer_rate_rad_s, *vehicle.max_steer_rate_rad_s));
   // Fit3 for every risk; min_distance_m is the distance to the risk whose circle is nearest.
   double least_room = INFINITY;

@@ -2,18 +2,17 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numbers>
 
 #include <fmt/format.h>
 
 #include "model/detail/path_scorer.hpp"
 #include "model/detail/violation.hpp"
 #include "riskpath/error.hpp"
+#include "riskpath/units.hpp"
 
 namespace riskpath {
 namespace {
 
-constexpr double rad_to_deg = 180.0 / std::numbers::pi;
 
 }  // namespace
 
@@ -103,7 +102,7 @@ double check_limits(const Fitness& fitness, const AvoidancePath& path, PathMetri
   }
   // Fit2: max |theta| <= theta_max.
   if (!(m.max_heading_rad <= vehicle.max_heading_rad)) {
-    broken("max_heading", m.max_heading_rad * rad_to_deg, vehicle.max_heading_rad * rad_to_deg);
+    broken("max_heading", to_deg(m.max_heading_rad), to_deg(vehicle.max_heading_rad));
     graded += detail::excess(m.max_heading_rad, vehicle.max_heading_rad);
   }
   // Fit3: every path point farther than R_V from the risk centre.
@@ -113,7 +112,7 @@ double check_limits(const Fitness& fitness, const AvoidancePath& path, PathMetri
   }
   // |d delta / dt| <= the steering-rate limit, where the vehicle has one.
   if (vehicle.max_steer_rate_rad_s && !(m.max_steer_rate_rad_s <= *vehicle.max_steer_rate_rad_s)) {
-    broken("max_steer_rate", m.max_steer_rate_rad_s * rad_to_deg, *vehicle.max_steer_rate_rad_s * rad_to_deg);
+    broken("max_steer_rate", to_deg(m.max_steer_rate_rad_s), to_deg(*vehicle.max_steer_rate_rad_s));
     graded += detail::excess(m.max_steer_rate_rad_s, *vehicle.max_steer_rate_rad_s);
   }
   return graded;

@@ -1,8 +1,8 @@
 #include "riskpath/model/infeasibility.hpp"
+#include "riskpath/units.hpp"
 
 #include <algorithm>
 #include <cmath>
-#include <numbers>
 
 #include <fmt/core.h>
 
@@ -10,7 +10,6 @@ namespace riskpath {
 namespace {
 
 constexpr double proof_margin = 1e-9;  // a proof only beyond rounding: m, rad or 1/m
-constexpr double rad_to_deg = 180.0 / std::numbers::pi;
 
 }  // namespace
 
@@ -28,7 +27,7 @@ std::optional<std::string> start_state_argument(const PlanningProblem& problem) 
   const double limit = problem.vehicle.max_heading_rad, k_max = max_curvature(problem.vehicle);
   if (std::abs(s.heading_rad) > limit + proof_margin)
     return fmt::format("proven: every path starts with the vehicle's heading, {:.6g} deg from the global path, past "
-                       "the heading limit {:.6g} deg", s.heading_rad * rad_to_deg, limit * rad_to_deg);
+                       "the heading limit {:.6g} deg", to_deg(s.heading_rad), to_deg(limit));
   if (!problem.road && std::abs(s.curvature) > k_max + proof_margin)
     return fmt::format("proven: every path starts with the vehicle's curvature, {:.6g} 1/m, past k_max {:.6g} 1/m",
                        s.curvature, k_max);
@@ -45,7 +44,7 @@ std::optional<std::string> infeasibility_argument(const PlanningProblem& problem
     return fmt::format("proven: Q1 is parallel to the global path at x_risk {:.6g} m (P4 and P5 at h); from the start "
                        "heading {:.6g} deg no curve within k_max {:.6g} 1/m and below 90 deg turns parallel in less "
                        "than sin|heading| / k_max = {:.6g} m along the global path",
-                       x, heading * rad_to_deg, k_max, turn);
+                       x, to_deg(heading), k_max, turn);
   const double reach = reach_m(x, k_max, theta);
   const Bounds bounds = gene_bounds(problem);
   const double lower = bounds.lower[4], upper = bounds.upper[4];
@@ -61,7 +60,7 @@ std::optional<std::string> infeasibility_argument(const PlanningProblem& problem
   const std::string bound = fmt::format(
       "from heading 0 back to heading 0 within k_max {:.6g} 1/m and {:.6g} deg no curve gets farther aside at x_risk "
       "{:.6g} m than arc-straight-arc, |h| <= {:.6g} m",
-      k_max, theta * rad_to_deg, x, reach);
+      k_max, to_deg(theta), x, reach);
   if (!clears(-reach, reach)) return fmt::format("proven: {}; {}", clearance, bound);
   return fmt::format("proven: {}; {}; together with the corridor [{:.6g}, {:.6g}] m no h is left", clearance, bound,
                      lower, upper);

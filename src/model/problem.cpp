@@ -7,11 +7,11 @@
 #include <fmt/format.h>
 
 #include "riskpath/error.hpp"
+#include "riskpath/units.hpp"
 
 namespace riskpath {
 namespace {
 
-constexpr double rad_to_deg = 180.0 / std::numbers::pi;
 // Caps of validate(PlanningProblem) (docs/reliability.md).
 constexpr double max_coordinate_m = 1e6;
 constexpr double max_risk_peak = 1e100;
@@ -100,7 +100,7 @@ void validate(const PlanningProblem& problem) {
     const Vec2 r = problem.risks[i].position;
     return Error(fmt::format("risks[{}].position = ({}, {}) m: too close to avoid; within the heading limit of {} deg "
                              "no path can keep the vehicle circle clear of the risk centre (keep-out radius {} m)",
-                             i, r.x, r.y, theta * rad_to_deg, radius));
+                             i, r.x, r.y, to_deg(theta), radius));
   };
   if (problem.road) {  // room past the last risk to rejoin the road
     double last = 0.0;

@@ -371,6 +371,10 @@ void require_planner_for(const PlanningProblem& problem, const OptimizerSettings
                             "vehicle's keep-out radius; this scenario is planned by fast", to_string(settings.algorithm)));
 }
 
+bool chain_plans_instead(const PlanningProblem& problem, const OptimizerSettings& settings) {
+  return !problem.start_state.on_global_path() && settings.algorithm == Algorithm::fast && !start_state_argument(problem);
+}
+
 ChainPlanResult plan_chain(const PlanningProblem& problem, const OptimizerSettings& settings) {
   validate(settings);
   const ChainFitness fitness(problem);

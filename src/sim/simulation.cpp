@@ -11,11 +11,11 @@
 #include "detail/random.hpp"
 #include "riskpath/error.hpp"
 #include "riskpath/geometry/geo.hpp"
+#include "riskpath/units.hpp"
 
 namespace riskpath {
 namespace {
 
-constexpr double rad_to_deg = 180.0 / std::numbers::pi;
 /// Spacing of the waypoints the tracker follows along an avoidance path, m.
 constexpr double route_spacing_m = 0.02;
 /// ReplanRecord::path keeps every this many of the route's points (0.1 m apart).
@@ -421,11 +421,9 @@ class Loop {
         } else {
           record.reason = fmt::format("no feasible path: {}", fmt::join(planned.reasons, "; "));
         }
-        const bool off_path = !problem.start_state.on_global_path();
         record.plan = std::move(planned);
-        // The paper's path is parallel to the global path at the risk's abscissa (x5 = x_risk),
-        // which a steep start may not reach in time; the chain's first knot can lie beyond it.
-        if (record.action != ReplanAction::planned && off_path) plan_the_chain(record, problem, frame, now.station.x);
+        if (record.action != ReplanAction::planned && chain_plans_instead(problem, setup_.optimizer))
+          plan_the_chain(record, problem, frame, now.station.x);
       } else {
         plan_the_chain(record, problem, frame, now.station.x);
       }

@@ -29,6 +29,13 @@ struct ChainPlanResult {
 /// (needs_chain), which only the fast planner's search plans.
 void require_planner_for(const PlanningProblem& problem, const OptimizerSettings& settings);
 
+/// Whether the knot chain is to plan a one-risk problem where the paper's planner found no path:
+/// from a start state off the global path (the paper's Q1 is parallel to the global path at the
+/// risk's abscissa, x5 = x_risk, which a steep start heading may not reach in time; the chain's
+/// first knot can lie beyond it), with the default planner (the paper's GA, asked for, stays the
+/// paper's), and where start_state_argument does not prove that no path leaves that state.
+bool chain_plans_instead(const PlanningProblem& problem, const OptimizerSettings& settings);
+
 /// Plans a chain past the problem's risks with the fast planner's settings (samples x the knots
 /// + 1, starts, rounds, polish, seed). Throws Error on a malformed problem or settings.
 ChainPlanResult plan_chain(const PlanningProblem& problem, const OptimizerSettings& settings);

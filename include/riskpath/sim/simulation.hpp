@@ -20,6 +20,7 @@
 #include "riskpath/plan/planner.hpp"
 #include "riskpath/sim/tracker.hpp"
 #include "riskpath/geometry/vec2.hpp"
+#include "riskpath/units.hpp"
 
 namespace riskpath {
 
@@ -65,10 +66,10 @@ struct SimulationSettings {
   /// Within this lateral offset (m, >= 0) and heading (rad, in [0, pi/2)) of the global path a
   /// replan counts as from it (ReplanRecord::on_global_path); defaults 0.1 m and 3 deg.
   double replan_offset_m = 0.1;
-  double replan_heading_rad = 3.0 * std::numbers::pi / 180.0;
+  double replan_heading_rad = to_rad(3.0);
   /// Back on the global path: lateral offset and heading within these; defaults 0.1 m and 2 deg.
   double rejoin_tolerance_m = 0.1;
-  double rejoin_heading_rad = 2.0 * std::numbers::pi / 180.0;
+  double rejoin_heading_rad = to_rad(2.0);
   double brake_decel_mps2 = 5.0;  ///< emergency-stop deceleration, m/s^2, > 0; default 5 (about 0.5 g)
   double run_out_m = 10.0;        ///< the run ends this far past the avoidance path's end (or the last risk), m, > 0; default 10
 };
