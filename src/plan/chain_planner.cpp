@@ -82,6 +82,12 @@ PlanningProblem tightened(const PlanningProblem& problem, const PlanningProblem&
 /// Escalation rounds of plan_chain where nothing feasible is found (each 4x the samples, 2x the starts).
 constexpr int escalation_rounds = 2;
 
+/// The free shapes' polish budget (its first run's and its restarts'), times the first stage's for
+/// as many genes (per_genes): in the chain's 5 K + 5 genes a COBYLA run of that budget is still
+/// descending where the least risk lies on a long ridge of active limits (chain suite, seeds 1..3:
+/// gap p90 1.83% -> 1.35%, p99 9.45% -> 3.87%; field5-003 9.45% -> 3.87%).
+constexpr int free_polish_factor = 3;
+
 /// Starts for the multistart: the best sample of each pattern of sides first, then the best
 /// others, `count` in all (Deb's rule; `samples` sorted here).
 std::vector<std::vector<double>> starts_of(std::vector<std::pair<std::vector<double>, Score>>& samples,
@@ -259,62 +265,65 @@ struct DetourReach {
 enum class Detours { even, around };
 
 /// A detour's offset, m, for a knot that `pass` tells how to pass: `h_m` to `side` (+1 left, -1
-/// right), at most `reach_m`; where that lies among the knot's risks, just past them on that side,
-/// or on the other where that side is out of reach (however far: the bounds clamp it later).
-double detour_offset(const KnotPass& pass, double side, double h_m, double reach_m) {
-  const double h = side * std::min(h_m, reach_m);
+/// right), within the offsets [`lower_m`, `upper_m`] it can reach; where that lies among the
+/// knot's risks, just past them on that side, or on the other where that side is out of reach
+/// (however far: the bounds clamp it later).
+double detour_offset(const KnotPass& pass, double side, double h_m, double lower_m, double upper_m) {
+  const double h = std::clamp(side * h_m, lower_m, upper_m);
   if (!(h > pass.right_m && h < pass.left_m)) return h;
   const double near = side > 0 ? pass.left_m : pass.right_m, far = side > 0 ? pass.right_m : pass.left_m;
-  return std::abs(near) <= reach_m ? near : far;
+  return near >= lower_m && near <= upper_m ? near : far;
 }
 
-/// Detours of the first stage (unit genes of the symmetric stage): every inner knot at one offset
-/// h from the global path, on either side, at `detour_levels` even steps out to the widest bound,
-/// each knot at most as far as the segments before it can rise from the global path (DetourReach;
-/// from the road, not from a start state's offset: these are starts only), as `kind` says (past
-/// the risks as `passes` tells, knot_passes), then clamped to the bounds, and the exit long enough
-/// to come back from the last; the segments as `base`. Returns the local minima of each side's
-/// line (no worse than a neighbour; the ends have one), distinct, best first, at most `count`: at
-/// least one. A field that decays slowly is least costly passed wide of all its risks at once: a
-/// basin the structured starts do not reach.
-std::vector<std::vector<double>> detour_starts(const std::vector<double>& base, const ChainFitness& fitness,
-                                               const std::vector<KnotPass>& passes, const ScoreFunction& symmetric_score,
-                                               std::size_t count, Detours kind, unsigned threads) {
+/// Detours of the first stage (unit genes of the symmetric stage, scored): the inner knots from
+/// knot `from` on at one offset h from the global path (the detour leaves `base` there), on
+/// either side, at `detour_levels` even steps out to the widest bound, each knot at most as far
+/// from the knot before the detour (the road, for the first) as the segments between can rise
+/// (DetourReach; not from a start state's offset: these are starts only), as `kind` says (past
+/// the risks as `passes` tells, knot_passes), then clamped to the bounds, and the exit long
+/// enough to come back from the last; the knots before it and the segments as `base`. Appends to
+/// `minima` the local minima of each side's line (no worse than a neighbour; the ends have one)
+/// not in it yet. A field that decays slowly is least costly passed wide of its risks, all of
+/// them or, where the first leave a gap between them, the later ones: basins the structured
+/// starts do not reach.
+void detour_minima(const std::vector<double>& base, const ChainFitness& fitness, const std::vector<KnotPass>& passes,
+                   const ScoreFunction& symmetric_score, Detours kind, std::size_t from, unsigned threads,
+                   std::vector<std::pair<std::vector<double>, Score>>& minima) {
   const Bounds& genes = fitness.bounds();
   const std::vector<double>& knot_x = fitness.knot_x_m();
   const std::size_t knots = knot_x.size();
   const double tan_heading = std::tan(fitness.problem().vehicle.max_heading_rad);
   const DetourReach can{tan_heading, kind == Detours::even ? INFINITY : fitness.max_curvature()};
-  std::vector<double> knot_reach_m(knots);  // how far off the road each knot can be
-  for (std::size_t k = 0; k < knots; ++k)
-    knot_reach_m[k] = (k > 0 ? knot_reach_m[k - 1] : 0.0) + can.rise_m(knot_x[k] - (k > 0 ? knot_x[k - 1] : 0.0));
+  const auto offset_m = [&](const std::vector<double>& v, std::size_t k) { return genes.lower[k] + v[k] * (genes.upper[k] - genes.lower[k]); };
   const double exit_lower = genes.lower.back(), exit_width = genes.upper.back() - exit_lower;
   const double base_exit_m = exit_lower + base.back() * exit_width;
   double reach_m = 0.0;
   for (std::size_t k = 0; k < knots; ++k) reach_m = std::max({reach_m, genes.upper[k], -genes.lower[k]});
-  std::vector<std::pair<std::vector<double>, Score>> best;  // the local minima along each side
+  const double before_m = from > 0 ? offset_m(base, from - 1) : 0.0, before_x = from > 0 ? knot_x[from - 1] : 0.0;
   for (const double side : {-1.0, 1.0}) {
     std::vector<std::vector<double>> levels;
     for (int level = 1; level <= detour_levels; ++level) {
       std::vector<double> v = base;
       const double h_m = reach_m * level / detour_levels;
-      for (std::size_t k = 0; k < knots; ++k) {
-        const double h = kind == Detours::even ? side * std::min(h_m, knot_reach_m[k]) : detour_offset(passes[k], side, h_m, knot_reach_m[k]);
+      double knot_reach_m = 0.0;  // how far from the knot before the detour this knot can be
+      for (std::size_t k = from; k < knots; ++k) {
+        knot_reach_m += can.rise_m(knot_x[k] - (k > from ? knot_x[k - 1] : before_x));
+        const double lower_m = before_m - knot_reach_m, upper_m = before_m + knot_reach_m;
+        const double h = kind == Detours::even ? std::clamp(side * h_m, lower_m, upper_m)
+                                               : detour_offset(passes[k], side, h_m, lower_m, upper_m);
         v[k] = unit_offset(genes, k, h, v[k]);
       }
-      const double last_m = genes.lower[knots - 1] + v[knots - 1] * (genes.upper[knots - 1] - genes.lower[knots - 1]);
-      v.back() = std::clamp((std::max(base_exit_m, can.run_m(std::abs(last_m))) - exit_lower) / exit_width, 0.0, 1.0);
+      v.back() = std::clamp((std::max(base_exit_m, can.run_m(std::abs(offset_m(v, knots - 1)))) - exit_lower) / exit_width, 0.0, 1.0);
       levels.push_back(std::move(v));
     }
     const std::vector<std::pair<std::vector<double>, Score>> line = score_each(std::move(levels), symmetric_score, threads);
     for (std::size_t i = 0; i < line.size(); ++i) {
       const bool low = (i == 0 || !better(line[i - 1].second, line[i].second)) &&
                        (i + 1 == line.size() || !better(line[i + 1].second, line[i].second));
-      const bool seen = std::any_of(best.begin(), best.end(), [&](const auto& b) { return b.first == line[i].first; });
-      if (low && !seen) best.push_back(line[i]);
+      const bool seen = std::any_of(minima.begin(), minima.end(), [&](const auto& b) { return b.first == line[i].first; });
+      if (low && !seen) minima.push_back(line[i]);
     }
   }
-  return best_genes(std::move(best), count);
 }
 
 /// The first stage's answer (unit genes of the symmetric stage) with its inner knots moved to the
@@ -435,15 +444,23 @@ ChainPlanResult plan_chain(const PlanningProblem& problem, const OptimizerSettin
     if (round == 0) search.first_evaluations *= 2;
     sample_count *= 4, starts_now *= 2;
   }
-  // Detours: each line's a multistart of its own, as the first round's (the halving would judge
-  // them against the structured starts, or against each other, before either had converged). The
-  // better answer stands in for the first stage's where that found nothing feasible; otherwise
-  // each is polished beside it, below (which of them polishes to the least is told only then).
+  // Detours: a multistart each for the lines from the road of each kind, and one for the lines
+  // of both kinds that leave the best structured start at a later knot, as the first round's (the
+  // halving would judge them against the structured starts, or against each other, before either
+  // had converged). The best answer stands in for the first stage's where that found nothing
+  // feasible; otherwise each is polished beside it, below (which of them polishes to the least is
+  // told only then).
   std::vector<OptimizerResult> detours;
-  for (const Detours kind : {Detours::even, Detours::around}) {
+  std::vector<std::vector<std::pair<Detours, std::size_t>>> lines = {{{Detours::even, 0}}, {{Detours::around, 0}}};
+  if (knots > 1) lines.emplace_back();
+  for (const Detours kind : {Detours::even, Detours::around})
+    for (std::size_t from = 1; from < knots; ++from) lines.back().emplace_back(kind, from);
+  for (const auto& searched : lines) {
     if (patterned.empty() || out_of_time()) break;
-    const std::vector<std::vector<double>> wide =
-        detour_starts(patterned.front(), fitness, passes, symmetric_score, (start_count + 1) / 2, kind, settings.threads);
+    std::vector<std::pair<std::vector<double>, Score>> minima;
+    for (const auto& [kind, from] : searched)
+      detour_minima(patterned.front(), fitness, passes, symmetric_score, kind, from, settings.threads, minima);
+    const std::vector<std::vector<double>> wide = best_genes(std::move(minima), (start_count + 1) / 2);
     detours.push_back(detail::multistart(symmetric_score, symmetric_cube, wide, with_time_left(chain_search(settings, m, start_corridor))));
   }
   const auto best_detour = std::min_element(detours.begin(), detours.end(), [](const auto& a, const auto& b) { return better(a.best_score, b.best_score); });
@@ -454,8 +471,10 @@ ChainPlanResult plan_chain(const PlanningProblem& problem, const OptimizerSettin
     detours.erase(best_detour);  // now the first stage's answer
   }
   // Side moves: from each, a local search with the halving's last round's evaluations (and the
-  // polish), the best kept.
+  // polish), the best kept; the next best, where feasible, is polished beside it (two sides of
+  // much the same depth in the symmetric stage may not be so once the shapes are free).
   std::vector<std::vector<double>> answers;  // the stages' answers, for the exact report's fallback
+  std::vector<double> runner_up;  // the best other feasible end of the first stage and its side moves
   if (first.best_score.feasible()) answers.push_back(symmetric.full(first.best));
   if (first.best_score.feasible()) {
     MultistartParams move = search;
@@ -463,24 +482,35 @@ ChainPlanResult plan_chain(const PlanningProblem& problem, const OptimizerSettin
     const std::vector<OptimizerResult> moved = search_each(side_moves(first.best, fitness.bounds(), knots), symmetric_score,
                                                            symmetric_cube, [&] { return with_time_left(move); }, out_of_time, settings.threads);
     int feasible = 0;
+    std::vector<std::pair<std::vector<double>, Score>> ends{{first.best, first.best_score}};  // (ties: the earlier)
     for (const OptimizerResult& r : moved) {
       if (r.best.empty()) continue;  // (not run: out of time)
       feasible += r.best_score.feasible();
-      if (better(r.best_score, first.best_score)) first.best = r.best, first.best_score = r.best_score;
+      ends.emplace_back(r.best, r.best_score);
     }
+    std::stable_sort(ends.begin(), ends.end(), [](const auto& a, const auto& b) { return better(a.second, b.second); });
+    first.best = ends.front().first, first.best_score = ends.front().second;
+    const auto second = std::find_if(ends.begin() + 1, ends.end(), [&](const auto& e) { return e.second.feasible() && e.first != first.best; });
+    if (second != ends.end()) runner_up = second->first;
     // One record for them all: the best ever, and how many of the moves ended feasible.
     first.history.push_back({first.best_score.objective, first.best_score.violation, feasible});
     ++first.generations;
     answers.push_back(symmetric.full(first.best));
   }
   MultistartParams polish = chain_search(settings, n, start_corridor);
+  polish.polish_evaluations *= free_polish_factor;
   polish.first_evaluations = std::max(6, polish.polish_evaluations);
   polish.first_step = polish.polish_step;
   OptimizerResult run = first;
   run.best = symmetric.full(first.best);
-  // The first stage's answer polished, and beside it the detours' answers, each as the first
-  // stage's; the best kept (a best-ever record each time a detour's betters it).
+  // The first stage's answer polished, and beside it the runner-up of the side moves and the
+  // detours' answers, each as the first stage's; the best kept (a best-ever record each time one
+  // betters it).
   std::vector<std::vector<double>> polish_from{run.best};
+  if (!runner_up.empty()) {
+    answers.push_back(symmetric.full(runner_up));
+    polish_from.push_back(answers.back());
+  }
   for (const OptimizerResult& detour : detours) {
     if (!detour.best_score.feasible() || !first.best_score.feasible()) continue;
     answers.push_back(symmetric.full(detour.best));
