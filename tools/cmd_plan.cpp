@@ -31,7 +31,6 @@
 namespace riskpath::cli {
 namespace {
 
-
 using nlohmann::json;
 
 /// Options both subcommands share.
@@ -153,7 +152,6 @@ ChainParams parse_chain_params(const std::string& text, const ChainFitness& fitn
   return fitness.to_params(genes);
 }
 
-
 /// "risk 21.35 (edge), length 23.10 m, max |k| ... min distance 5.10 m": a curve's metrics
 /// against the problem's limits.
 std::string metrics_summary(const PlanningProblem& problem, const PathMetrics& m) {
@@ -266,7 +264,7 @@ Outcome plan_chain_of(const Scenario& scenario, const OptimizerSettings& setting
 /// Plans the scenario: the paper's two quintics (plan), or a chain (plan_chain) where the problem
 /// is the chain's (several risks, a road that bends, a risk with its own keep-out radius). Where
 /// the paper's planner finds no path and chain_plans_instead says so (a start state off the
-/// global path), the chain plans it within what is left of the time budget, as `simulate` does;
+/// global path), the chain plans it (as `simulate` does) within what is left of the time budget;
 /// where the chain finds none either, the paper's result stands, its reasons saying so.
 Outcome plan_scenario(const Scenario& scenario, const OutputOptions& options) {
   require_planner_for(scenario.problem, scenario.optimizer);

@@ -36,7 +36,6 @@ namespace {
 
 constexpr std::size_t max_suggestion_distance = 2;
 
-
 /// Levenshtein distance between a and b.
 std::size_t edit_distance(std::string_view a, std::string_view b) {
   std::vector<std::size_t> row(b.size() + 1);

@@ -11,10 +11,6 @@
 #include "riskpath/units.hpp"
 
 namespace riskpath {
-namespace {
-
-
-}  // namespace
 
 std::string Violation::describe() const {
   const double over = 100.0 * (value / bound - 1.0);

@@ -1,10 +1,11 @@
 #include "riskpath/model/infeasibility.hpp"
-#include "riskpath/units.hpp"
 
 #include <algorithm>
 #include <cmath>
 
 #include <fmt/core.h>
+
+#include "riskpath/units.hpp"
 
 namespace riskpath {
 namespace {

@@ -82,8 +82,9 @@ PlanningProblem tightened(const PlanningProblem& problem, const PlanningProblem&
 /// Escalation rounds of plan_chain where nothing feasible is found (each 4x the samples, 2x the starts).
 constexpr int escalation_rounds = 2;
 
-/// The free shapes' polish budget (its first run's and its restarts'), times the first stage's for
-/// as many genes (per_genes): in the chain's 5 K + 5 genes a COBYLA run of that budget is still
+/// The free shapes' polish budget (its first run's and its restarts', and so the back-off's polish
+/// against tightened limits), times the first stage's for as many genes (per_genes): in the
+/// chain's 5 K + 5 genes a COBYLA run of that budget is still
 /// descending where the least risk lies on a long ridge of active limits (chain suite, seeds 1..3:
 /// gap p90 1.83% -> 1.35%, p99 9.45% -> 3.87%; field5-003 9.45% -> 3.87%).
 constexpr int free_polish_factor = 3;
@@ -561,9 +562,9 @@ ChainPlanResult plan_chain(const PlanningProblem& problem, const OptimizerSettin
     last = fitness.evaluate(p);
     if (last.feasible()) result.params = p, result.evaluation = last;
   }
-  // Failing that, of the first stage's answers (before and after the side moves), the detours' and
-  // the archive (the later stages' best, and the archive, can all lie where the score passed what
-  // the report rejects), the least risk the exact report accepts.
+  // Failing that, of the first stage's answers (before and after the side moves, and the runner-up),
+  // the detours' and the archive (the later stages' best, and the archive, can all lie where the
+  // score passed what the report rejects), the least risk the exact report accepts.
   if (!result.evaluation.feasible()) {
     for (const auto& [u, risk] : archive.entries()) answers.push_back(u);
     for (const std::vector<double>& u : answers) {
