@@ -84,9 +84,9 @@ constexpr int escalation_rounds = 2;
 
 /// The free shapes' polish budget (its first run's and its restarts', and so the back-off's polish
 /// against tightened limits), times the first stage's for as many genes (per_genes): in the
-/// chain's 5 K + 5 genes a COBYLA run of that budget is still
-/// descending where the least risk lies on a long ridge of active limits (chain suite, seeds 1..3:
-/// gap p90 1.83% -> 1.35%, p99 9.45% -> 3.87%; field5-003 9.45% -> 3.87%).
+/// chain's 5 K + 5 genes a COBYLA run of that budget is still descending where the least risk lies
+/// on a long ridge of active limits (chain suite, seeds 1..3: gap p90 1.83% -> 1.35%, p99 9.45%
+/// -> 3.87%; field5-003 9.45% -> 3.87%).
 constexpr int free_polish_factor = 3;
 
 /// Starts for the multistart: the best sample of each pattern of sides first, then the best
@@ -260,9 +260,10 @@ struct DetourReach {
   }
 };
 
-/// The two lines of detours: `even`, every knot at the line's offset as far as the heading limit
-/// lets it reach; `around`, as far as both the heading and the curvature limits let each segment
-/// rise, and past its knot's risks where the line's offset lies among them (detour_offset).
+/// The two kinds of detour line: `even`, every knot of the detour at the line's offset as far as
+/// the heading limit lets it reach; `around`, as far as both the heading and the curvature limits
+/// let each segment rise, and past its knot's risks where the line's offset lies among them
+/// (detour_offset).
 enum class Detours { even, around };
 
 /// A detour's offset, m, for a knot that `pass` tells how to pass: `h_m` to `side` (+1 left, -1
