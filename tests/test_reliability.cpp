@@ -91,6 +91,30 @@ TEST(ReliabilityTest, ScorerSeesABackwardsDipBetweenItsNodes) {
   EXPECT_GT(fitness.score(Fitness::to_genes(a)).violation, 0.0);
 }
 
+// fuzz_evaluate: a backwards P2 -> P3 leg (x3 < x2) with x' positive throughout but slowing to a
+// near-cusp between the scorer's nodes: |heading| peaks there at 52.0 deg under a 44.3 deg limit,
+// while the nodes saw 37 deg and the scorer called the curve feasible.
+TEST(ReliabilityTest, ScorerSeesAHeadingPeakWhereABackwardsLegSlowsBetweenItsNodes) {
+  PlanningProblem p;
+  p.risks = {{{60.0, 20.0}, 10.0, 0.48287058823529411}};
+  p.vehicle.wheelbase_m = 3.1529411764705881;
+  p.vehicle.max_lateral_accel_mps2 = 6.5386757613253666e+286;
+  p.vehicle.speed_mps = 9.9058823529411768;
+  p.vehicle.radius_m = 2.5152941277402672;
+  p.vehicle.max_heading_rad = 0.77352941176470591;
+  p.vehicle.max_steer_rad = 1.4205882352941177;
+  p.vehicle.curvature_model = CurvatureModel::paper;
+  p.corridor = Corridor{18.274509803921568, 18.274509803921568};
+  const AvoidanceParams a{54.628604341955743, 54.823529411764703, 28.941176470588236, 54.823529411764611, -1.8768310546875};
+  const Fitness fitness(p);
+  const Evaluation e = fitness.evaluate(a);
+  EXPECT_FALSE(e.feasible());
+  EXPECT_GT(e.metrics.max_heading_rad, p.vehicle.max_heading_rad * 1.1);
+  const Score score = fitness.score(Fitness::to_genes(a));
+  EXPECT_GT(score.violation, 0.0);
+  EXPECT_GT(score.margins[2], 0.0);  // the heading's margin
+}
+
 TEST(ReliabilityTest, QuadratureStopsOnANonFiniteOrRoughIntegrand) {
   const auto t0 = Clock::now();
   const double nan = std::numeric_limits<double>::quiet_NaN();

@@ -555,10 +555,38 @@ std::size_t first_at(const double* values, double extreme, double at_start) {
 /// Fit2: the largest |heading|, from the sampled largest ratio refined near its limit (the extreme
 /// is at an inflection, N = 0), and where P2 -> P3 runs backwards (x3 < x2) the heading where x'
 /// dips below zero between the nodes (90 deg or more; 180 on a straight line: fuzz_evaluate found
-/// such a dip that no node saw); with the u where it lies.
+/// such a dip that no node saw), or else its peaks where the curve slows (near_cusp_heading);
+/// with the u where it lies.
 struct Extreme {
   double value, u;
 };
+
+/// Where P2 -> P3 runs backwards but x' stays positive, the curve can slow inside, and |heading|
+/// then peaks near the slowest point, narrower than the nodes resolve (fuzz_evaluate: a peak at
+/// 52 deg between nodes that saw 37): x' (Bernstein coefficients `d1`) on a uniform grid of
+/// cusp_samples intervals, and at each interior local minimum of the grid below speed_dip_share
+/// of the grid's largest x', the largest |heading| between its neighbours by Brent's method;
+/// `heading` and `found_u` raised to it.
+void near_cusp_heading(const Quintic& q, const double (&d1)[5], double& heading, double& found_u) {
+  constexpr int cusp_samples = 16;
+  std::array<double, cusp_samples + 1> x1;
+  for (int i = 0; i <= cusp_samples; ++i) {
+    const double u = static_cast<double>(i) / cusp_samples, t = 1.0 - u;
+    x1[i] = t * t * t * t * d1[0] + 4.0 * t * t * t * u * d1[1] + 6.0 * t * t * u * u * d1[2] + 4.0 * t * u * u * u * d1[3] +
+            u * u * u * u * d1[4];
+  }
+  const double fastest = *std::max_element(x1.begin(), x1.end());
+  for (int i = 1; i < cusp_samples; ++i) {
+    if (!(x1[i] <= x1[i - 1] && x1[i] <= x1[i + 1] && x1[i] < speed_dip_share * fastest)) continue;
+    const auto [u, negated] = boost::math::tools::brent_find_minima(
+        [&q](double at) {
+          const Jet j = q.at(at);
+          return -std::atan2(std::abs(j.y1), j.x1);
+        },
+        static_cast<double>(i - 1) / cusp_samples, static_cast<double>(i + 1) / cusp_samples, 40);
+    if (-negated > heading) heading = -negated, found_u = u;
+  }
+}
 
 Extreme max_heading(const Quintic& q, const Nodes& n, const Samples& at, double max_ratio, bool backwards,
                     const double (&d1)[5], double limit) {
@@ -588,6 +616,8 @@ Extreme max_heading(const Quintic& q, const Nodes& n, const Samples& at, double 
       const Jet j = q.at(dip);
       const double there = std::atan2(std::abs(j.y1), std::min(j.x1, -0.0));  // x' < 0 there
       if (there > heading) heading = there, found_u = dip;
+    } else {
+      near_cusp_heading(q, d1, heading, found_u);
     }
   }
   return {heading, found_u};
