@@ -37,7 +37,7 @@ constexpr int ladder_steps = 9;
 constexpr double ladder_ratio = 0.125;
 // Where the curve slows inside (an interior minimum of x' below this share of its largest value) it can turn
 // sharply between nodes: there the exact, root-based search decides the curvature (when every
-// other limit holds). Where its P2 -> P3 leg runs backwards (x3 < x2) the curvature is also
+// other limit holds), and Brent's method the heading between the slowest node's neighbours. Where its P2 -> P3 leg runs backwards (x3 < x2) the curvature is also
 // sampled on a uniform grid of backtrack_samples intervals, and on one of local_samples intervals
 // between the neighbours of each slowest risk node (spacing <= ~1/250 in u), before the local
 // maxima are refined.
@@ -555,41 +555,25 @@ std::size_t first_at(const double* values, double extreme, double at_start) {
 /// Fit2: the largest |heading|, from the sampled largest ratio refined near its limit (the extreme
 /// is at an inflection, N = 0), and where P2 -> P3 runs backwards (x3 < x2) the heading where x'
 /// dips below zero between the nodes (90 deg or more; 180 on a straight line: fuzz_evaluate found
-/// such a dip that no node saw), or else its peaks where the curve slows (near_cusp_heading);
-/// with the u where it lies.
+/// such a dip that no node saw), and where the curve slows inside, its peak near the slowest node
+/// (`full_x1`, for_each_slow_node); with the u where it lies.
 struct Extreme {
   double value, u;
 };
 
-/// Where P2 -> P3 runs backwards but x' stays positive, the curve can slow inside, and |heading|
-/// then peaks near the slowest point, narrower than the nodes resolve (fuzz_evaluate: a peak at
-/// 52 deg between nodes that saw 37): x' (Bernstein coefficients `d1`) on a uniform grid of
-/// cusp_samples intervals, and at each interior local minimum of the grid below speed_dip_share
-/// of the grid's largest x', the largest |heading| between its neighbours by Brent's method;
-/// `heading` and `found_u` raised to it.
-void near_cusp_heading(const Quintic& q, const double (&d1)[5], double& heading, double& found_u) {
-  constexpr int cusp_samples = 16;
-  std::array<double, cusp_samples + 1> x1;
-  for (int i = 0; i <= cusp_samples; ++i) {
-    const double u = static_cast<double>(i) / cusp_samples, t = 1.0 - u;
-    x1[i] = t * t * t * t * d1[0] + 4.0 * t * t * t * u * d1[1] + 6.0 * t * t * u * u * d1[2] + 4.0 * t * u * u * u * d1[3] +
-            u * u * u * u * d1[4];
-  }
-  const double fastest = *std::max_element(x1.begin(), x1.end());
-  for (int i = 1; i < cusp_samples; ++i) {
-    if (!(x1[i] <= x1[i - 1] && x1[i] <= x1[i + 1] && x1[i] < speed_dip_share * fastest)) continue;
-    const auto [u, negated] = boost::math::tools::brent_find_minima(
-        [&q](double at) {
-          const Jet j = q.at(at);
-          return -std::atan2(std::abs(j.y1), j.x1);
-        },
-        static_cast<double>(i - 1) / cusp_samples, static_cast<double>(i + 1) / cusp_samples, 40);
-    if (-negated > heading) heading = -negated, found_u = u;
-  }
+/// Calls f(m) for each interior full node m (`full_x1`: x' at the risk nodes and the ends, at
+/// n.full_u) where x' has a local minimum at most speed_dip_share of its largest: where the curve
+/// slows inside. (Small x' at the ends, from a short end leg, is what the end ladders sample.)
+template <class F>
+void for_each_slow_node(const double* full_x1, const F& f) {
+  constexpr std::size_t full = risk_nodes + 2;
+  const double max_x1 = *std::max_element(full_x1, full_x1 + full);
+  for (std::size_t i = 1; i + 1 < full; ++i)
+    if (full_x1[i] <= full_x1[i - 1] && full_x1[i] <= full_x1[i + 1] && !(full_x1[i] > speed_dip_share * max_x1)) f(i);
 }
 
 Extreme max_heading(const Quintic& q, const Nodes& n, const Samples& at, double max_ratio, bool backwards,
-                    const double (&d1)[5], double limit) {
+                    const double (&d1)[5], const double* full_x1, double limit) {
   double heading = std::atan(max_ratio);
   const std::size_t node = first_at(at.ratio, max_ratio, 0.0);
   double found = 0.0, found_u = n.u[node];
@@ -616,9 +600,21 @@ Extreme max_heading(const Quintic& q, const Nodes& n, const Samples& at, double 
       const Jet j = q.at(dip);
       const double there = std::atan2(std::abs(j.y1), std::min(j.x1, -0.0));  // x' < 0 there
       if (there > heading) heading = there, found_u = dip;
-    } else {
-      near_cusp_heading(q, d1, heading, found_u);
     }
+  }
+  // Where the curve slows inside, |heading| can peak near the slowest point, narrower than the
+  // nodes resolve (fuzz_evaluate: a backwards leg, x' positive throughout, a peak at 52 deg
+  // between nodes that saw 37): the largest between the slow node's neighbours, by Brent's method.
+  if (heading <= limit) {
+    for_each_slow_node(full_x1, [&](std::size_t m) {
+      const auto [u, negated] = boost::math::tools::brent_find_minima(
+          [&q](double at) {
+            const Jet j = q.at(at);
+            return -std::atan2(std::abs(j.y1), j.x1);
+          },
+          n.full_u[m - 1], n.full_u[m + 1], 26);
+      if (-negated > heading) heading = -negated, found_u = u;
+    });
   }
   return {heading, found_u};
 }
@@ -850,16 +846,10 @@ class CurvatureSearch {
   std::size_t over_[node_count], candidates_ = 0, half_[node_count], halves_ = 0;
 };
 
-/// Whether x' has an interior local minimum far below its largest value (`full_x1`: at the risk
-/// nodes and the ends): the curve slows inside, and the exact search decides the curvature. (Small
-/// x' at the ends, from a short end leg, is what the end ladders sample.)
+/// Whether the curve slows inside (for_each_slow_node): then the exact search decides the curvature.
 bool slows_inside(const double* full_x1) {
-  constexpr std::size_t full = risk_nodes + 2;
-  const double max_x1 = *std::max_element(full_x1, full_x1 + full);
   bool slow = false;
-  for (std::size_t i = 1; i + 1 < full; ++i)
-    if (full_x1[i] <= full_x1[i - 1] && full_x1[i] <= full_x1[i + 1] && !(full_x1[i] > speed_dip_share * max_x1))
-      slow = true;
+  for_each_slow_node(full_x1, [&slow](std::size_t) { slow = true; });
   return slow;
 }
 
@@ -972,7 +962,7 @@ CurveValues curve_values(const ScorerSetup& s, double scale, double unit_k_max, 
   const Quintic quintic = g ? Quintic(c.b, g->b) : Quintic(c.b, c.h);
   const bool backwards = p.x3 < p.x2;
 
-  Extreme top_heading = max_heading(quintic, n, at, e.max_ratio, backwards, c.d1, s.max_heading_rad);
+  Extreme top_heading = max_heading(quintic, n, at, e.max_ratio, backwards, c.d1, full_x1, s.max_heading_rad);
   if (g && std::abs(s.start.heading_rad) > top_heading.value) top_heading = {std::abs(s.start.heading_rad), 0.0};
   const double heading = top_heading.value;
   const EdgeValues edges = edge_values(n, c.d1, c.d2, c.h, g);
