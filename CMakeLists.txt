@@ -201,6 +201,9 @@ if(RISKPATH_BUILD_BENCH)
   add_executable(riskpath_bench bench/bench_riskpath.cpp)
   target_link_libraries(riskpath_bench PRIVATE riskpath::riskpath benchmark::benchmark)
   target_include_directories(riskpath_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+  # Replanning from the avoidance curve over a suite (docs/performance.md, "Replanning").
+  add_executable(riskpath_replan_sweep bench/replan_sweep.cpp)
+  target_link_libraries(riskpath_replan_sweep PRIVATE riskpath::riskpath)
 endif()
 
 # The Python module (python/, pybind11 from Debian's pybind11-dev), built for Debian's

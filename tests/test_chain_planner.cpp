@@ -41,17 +41,24 @@ void expect_within_limits(const ChainPlanResult& r, const PlanningProblem& probl
   EXPECT_DOUBLE_EQ(chain.segments().back().point(1.0).y, 0.0);  // back on the global path
 }
 
-/// Plans seeds 1..`seeds`, each planned and re-checked densely; their risks.
-std::vector<double> plan_every_seed(const PlanningProblem& problem, std::uint64_t seeds) {
-  std::vector<double> risks;
+/// Plans seeds 1..`seeds`, each planned and re-checked densely; the results.
+std::vector<ChainPlanResult> plans_of_every_seed(const PlanningProblem& problem, std::uint64_t seeds) {
+  std::vector<ChainPlanResult> plans;
   for (std::uint64_t seed = 1; seed <= seeds; ++seed) {
     OptimizerSettings s;
     s.iga.seed = seed;
     const ChainPlanResult r = plan_chain(problem, s);
     EXPECT_EQ(r.status, PlanStatus::planned) << "seed " << seed << ": " << (r.reasons.empty() ? "" : r.reasons[0]);
     if (r.status == PlanStatus::planned) expect_within_limits(r, problem);
-    risks.push_back(r.evaluation.metrics.risk);
+    plans.push_back(r);
   }
+  return plans;
+}
+
+/// plans_of_every_seed's risks.
+std::vector<double> plan_every_seed(const PlanningProblem& problem, std::uint64_t seeds) {
+  std::vector<double> risks;
+  for (const ChainPlanResult& r : plans_of_every_seed(problem, seeds)) risks.push_back(r.evaluation.metrics.risk);
   return risks;
 }
 
@@ -196,18 +203,56 @@ TEST(ChainPlannerTest, TwoRisksPlanFromAStartStateOffTheGlobalPath) {
   PlanningProblem problem = two_risks_on_opposite_sides();
   const double k_max = max_curvature(problem.vehicle);
   problem.start_state = {0.6, 8.0 * std::numbers::pi / 180.0, 0.25 * k_max};
-  for (std::uint64_t seed = 1; seed <= 3; ++seed) {
-    OptimizerSettings s;
-    s.iga.seed = seed;
-    const ChainPlanResult r = plan_chain(problem, s);
-    ASSERT_EQ(r.status, PlanStatus::planned) << "seed " << seed << ": " << (r.reasons.empty() ? "" : r.reasons[0]);
-    expect_within_limits(r, problem);
+  for (const ChainPlanResult& r : plans_of_every_seed(problem, 3)) {
+    if (r.status != PlanStatus::planned) continue;  // (said above)
     const KnotChain chain = ChainFitness(problem).chain(r.params);
     const BezierCurve& first = chain.segments().front();
     EXPECT_NEAR(first.point(0).y, 0.6, 1e-9);
     EXPECT_NEAR(first.heading(0), problem.start_state.heading_rad, 1e-9);
     EXPECT_NEAR(first.curvature(0), 0.25 * k_max, 1e-9);
   }
+}
+
+TEST(ChainPlannerTest, AReplanFromTheAvoidanceCurveHasRoomToTurnBack) {
+  // Regression (issue #15): the paper's scenario 1 within 90 deg/s of steering, replanned 5 m
+  // along its own plan (bench/replan/paper-scenario-1-from-s5.yaml: 1.26 m left, heading 25.7 deg,
+  // 5.23 m before the risk). The rest of that plan returns over 10 m; with the exit held to the
+  // last knot's 5.23 m, no chain turned back within the limits ("no feasible path": the loop
+  // would have braked on a path it could follow). From off the global path the exit may run
+  // 4 / k_max, and 2 h / tan(max heading) for the widest offset h the knots may take.
+  PlanningProblem problem;
+  problem.risks = {{{5.226372846, 0.0}, 1.0, 0.02}};
+  problem.vehicle.max_lateral_accel_mps2 = 4.0;  // 0.4 g with g = 10, the paper's k_max 0.31
+  problem.vehicle.curvature_model = CurvatureModel::paper;
+  problem.vehicle.max_steer_rate_rad_s = 90.0 * std::numbers::pi / 180.0;
+  problem.start_state = {1.255736398, 25.710865309 * std::numbers::pi / 180.0, 0.004810672};
+  const ChainFitness fitness(problem);
+  const Bounds& genes = fitness.bounds();
+  const double widest_m = std::max(genes.upper.front(), -genes.lower.front());  // (one knot)
+  const double turn_back_m = std::max(4.0 / fitness.max_curvature(), 2.0 * widest_m / std::tan(problem.vehicle.max_heading_rad));
+  EXPECT_DOUBLE_EQ(genes.upper.back(), turn_back_m);
+  for (const ChainPlanResult& r : plans_of_every_seed(problem, 3)) {
+    if (r.status != PlanStatus::planned) continue;  // (said above)
+    EXPECT_LE(r.evaluation.metrics.max_steer_rate_rad_s, *problem.vehicle.max_steer_rate_rad_s * (1 + 1e-9));
+    EXPECT_GT(r.params.exit_length_m, fitness.knot_x_m().back());  // a return longer than the approach left
+  }
+  problem.start_state = {};  // on the global path the exit keeps to the last knot's distance
+  EXPECT_DOUBLE_EQ(ChainFitness(problem).bounds().upper.back(), ChainFitness(problem).knot_x_m().back());
+}
+
+TEST(ChainPlannerTest, ThePapersAttemptBeforeTheChainHasNoEscalation) {
+  // Where the chain plans instead, it escalates itself before it says no; on the global path, or
+  // with the paper's GA, the settings stay as given.
+  PlanningProblem problem;
+  problem.risks = {{{10.0, 0.0}, 1.0, 0.02}};
+  OptimizerSettings s;
+  EXPECT_EQ(settings_before_chain(problem, s).fast.escalation_evaluations, s.fast.escalation_evaluations);
+  problem.start_state = {0.5, 0.1, 0.0};
+  ASSERT_TRUE(chain_plans_instead(problem, s));
+  EXPECT_EQ(settings_before_chain(problem, s).fast.escalation_evaluations, 0);
+  EXPECT_EQ(settings_before_chain(problem, s).fast.samples, s.fast.samples);
+  s.algorithm = Algorithm::iga;
+  EXPECT_EQ(settings_before_chain(problem, s).fast.escalation_evaluations, s.fast.escalation_evaluations);
 }
 
 TEST(ChainPlannerTest, AStartPastTheHeadingLimitIsProvenInfeasible) {

@@ -196,7 +196,7 @@ TEST(Loop, PathsWithinTheActuatorsSteeringRateAreTrackedWithinFiveCentimetres) {
 
 // --------------------------------------------------------------------------------- replanning
 
-TEST(Loop, MovingRiskReplansTwiceOnTheGlobalPathAndKeepsTheCurveOnce) {
+TEST(Loop, MovingRiskReplansTwiceOnTheGlobalPathAndOnceFromTheCurve) {
   const SimulationResult r = simulate(simulation_setup(example("simulate-moving-risk.yaml")));
   ASSERT_EQ(r.plans.size(), 3u);
   EXPECT_EQ(r.plans[0].trigger, ReplanTrigger::detection);
@@ -206,17 +206,20 @@ TEST(Loop, MovingRiskReplansTwiceOnTheGlobalPathAndKeepsTheCurveOnce) {
   EXPECT_EQ(r.plans[1].action, ReplanAction::planned);
   EXPECT_NEAR(r.plans[1].x_start, r.plans[1].state.position.x, 1e-12);  // starts where the vehicle is
   EXPECT_EQ(r.plans[1].start.offset_m, r.plans[1].state.position.y);
-  // At 2.5 s, 0.79 m off the global path and heading -18.6 deg: no path within 90 deg/s of
-  // steering clears the new estimate from there (a 30x budget finds none either, nor does the
-  // knot chain), and the current route does: kept.
+  // At 2.5 s, 0.78 m off the global path and heading -18.3 deg: the paper's family has no path
+  // within 90 deg/s of steering from there (its Q2 mirrors a Q1 that begins at the vehicle, too
+  // short a return), and the knot chain has one (from off the global path its exit may run as far
+  // as a return within the limits needs; held to the 7 m left to the risk, it had none and the
+  // route was kept): planned from the curve.
   EXPECT_FALSE(r.plans[2].on_global_path);
   ASSERT_TRUE(r.plans[2].plan);
   EXPECT_EQ(r.plans[2].plan->status, PlanStatus::infeasible);
   ASSERT_TRUE(r.plans[2].chain);
-  EXPECT_EQ(r.plans[2].chain->status, PlanStatus::infeasible);
-  EXPECT_EQ(r.plans[2].action, ReplanAction::kept);
+  EXPECT_EQ(r.plans[2].chain->status, PlanStatus::planned);
+  EXPECT_EQ(r.plans[2].action, ReplanAction::planned);
   EXPECT_EQ(r.summary.plans_made, 4);
   EXPECT_EQ(r.summary.outcome, Outcome::rejoined);
+  EXPECT_TRUE(r.summary.clear);
   EXPECT_TRUE(r.summary.within_lateral_accel_limit);
   // The vehicle ends back on the global path; the noise (seeded) moved each estimate.
   EXPECT_EQ(r.trace.back().plan, -1);

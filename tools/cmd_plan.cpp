@@ -235,10 +235,11 @@ struct Outcome {
   std::string fallback;  ///< why the chain planned a one-risk scenario, where it did
 };
 
-/// The paper's two quintics (plan).
+/// The paper's two quintics (plan), with settings_before_chain's settings.
 Outcome plan_paper(const Scenario& scenario, const OutputOptions& options) {
   Outcome o;
-  const auto r = std::make_shared<const PlanResult>(plan(scenario.problem, scenario.optimizer));
+  const OptimizerSettings settings = settings_before_chain(scenario.problem, scenario.optimizer);
+  const auto r = std::make_shared<const PlanResult>(plan(scenario.problem, settings));
   o.result = [&scenario, r](const OutputOptions& opt) { return plan_to_json(scenario, *r, opt); };
   o.planned = r->status == PlanStatus::planned;
   o.samples = [&scenario, r, options] { return output_samples(path_of(scenario.problem, r->params), options); };

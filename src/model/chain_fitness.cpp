@@ -29,6 +29,13 @@ constexpr int risk_nodes = 24;      // Gauss-Legendre nodes of each segment for 
 constexpr double knot_merge_turning_share = 0.25;
 // The first knot lies at least this many times sin|start heading| / k_max along the global path.
 constexpr double first_knot_turn_room = 3.0;
+// From a start off the global path, the exit may be at least this many times 1 / k_max long, and
+// this many times h / tan(max heading) for the widest offset h the knots may take (the paper's
+// segment shape rises at most 5/3 h over its run at its steepest, DetourReach, here with a fifth
+// to spare), however near the last knot is: a vehicle that replans on its avoidance curve has
+// come part of the way to the risk, and the rest of its own path returns over the span it came by.
+constexpr double start_exit_turns = 4.0;
+constexpr double start_exit_run_per_rise = 2.0;
 // A segment whose speed |B'| dips below this share of its largest on the grid slows inside: its
 // curvature can spike between grid points, which a grid of fine_intervals samples.
 constexpr double speed_dip_share = 0.05;
@@ -213,8 +220,14 @@ ChainFitness::ChainFitness(const PlanningProblem& problem) : problem_(problem), 
   }
   for (std::size_t s = 0; s <= knot_x_.size(); ++s)
     for (int i = 0; i < 4; ++i) bounds_.lower.push_back(0.0), bounds_.upper.push_back(1.0);
-  // The exit: back on the global path within the last knot's distance, and on a road before its end.
+  // The exit: back on the global path within the last knot's distance (from a start off the global
+  // path, at least as far as it may need to turn back), and on a road before its end.
   double exit_max = knot_x_.back();
+  if (!state.on_global_path()) {
+    double widest_m = 0.0;
+    for (std::size_t i = 0; i < knot_x_.size(); ++i) widest_m = std::max({widest_m, bounds_.upper[i], -bounds_.lower[i]});
+    exit_max = std::max({exit_max, start_exit_turns / k_max_, start_exit_run_per_rise * widest_m / tan_heading});
+  }
   if (problem.road) exit_max = std::min(exit_max, problem.road->end_s() - knot_x_.back());
   bounds_.lower.push_back(detail::min_gap_share * knot_x_.back());  // validate() leaves room past the last risk
   bounds_.upper.push_back(exit_max);

@@ -386,6 +386,12 @@ bool chain_plans_instead(const PlanningProblem& problem, const OptimizerSettings
   return !problem.start_state.on_global_path() && settings.algorithm == Algorithm::fast && !start_state_argument(problem);
 }
 
+OptimizerSettings settings_before_chain(const PlanningProblem& problem, const OptimizerSettings& settings) {
+  OptimizerSettings before = settings;
+  if (chain_plans_instead(problem, settings)) before.fast.escalation_evaluations = 0;
+  return before;
+}
+
 ChainPlanResult plan_chain(const PlanningProblem& problem, const OptimizerSettings& settings) {
   validate(settings);
   const ChainFitness fitness(problem);

@@ -413,7 +413,7 @@ class Loop {
       record.start = problem.start_state;
       for (const RiskPoint& r : problem.risks) record.estimates_planned.push_back(frame.from_path(r.position));
       if (!needs_chain(problem)) {
-        PlanResult planned = plan(problem, setup_.optimizer);
+        PlanResult planned = plan(problem, settings_before_chain(problem, setup_.optimizer));
         ++result_.summary.plans_made;
         if (planned.status == PlanStatus::planned) {
           const AvoidancePath path = path_of(problem, planned.params);

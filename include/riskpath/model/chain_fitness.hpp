@@ -57,7 +57,9 @@ class ChainFitness {
   /// [start_corridor_margin] as it says; the rest -1 (chain_margins).
   Score score(const std::vector<double>& genes) const;
   /// Offsets within the corridor (default |h| <= x tan(max heading) at each knot), shares in
-  /// [0, 1], the exit within (0, the last inner knot's abscissa].
+  /// [0, 1], the exit within (0, the last inner knot's abscissa] (from a start off the global
+  /// path, at least 4 / k_max and 2 h / tan(max heading) for the widest offset h the knots may
+  /// take: room to turn back when replanning on an avoidance curve).
   const Bounds& bounds() const { return bounds_; }
   ChainParams to_params(const std::vector<double>& genes) const;
   /// Genes: the offsets, then each shape's four shares, then the exit length.

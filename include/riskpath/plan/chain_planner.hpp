@@ -36,6 +36,13 @@ void require_planner_for(const PlanningProblem& problem, const OptimizerSettings
 /// paper's), and where start_state_argument does not prove that no path leaves that state.
 bool chain_plans_instead(const PlanningProblem& problem, const OptimizerSettings& settings);
 
+/// The settings of the paper's planner's attempt before the chain: where chain_plans_instead,
+/// without its escalation (the chain's own searches further before it says no; over 252 runs from
+/// start states of the suites and 2 097 replans from avoidance curves, docs/performance.md, the
+/// escalation found no path that the normal search had missed, and spent up to 49 ms failing);
+/// otherwise `settings`.
+OptimizerSettings settings_before_chain(const PlanningProblem& problem, const OptimizerSettings& settings);
+
 /// Plans a chain past the problem's risks with the fast planner's settings (samples x the knots
 /// + 1, starts, rounds, polish, seed). Throws Error on a malformed problem or settings.
 ChainPlanResult plan_chain(const PlanningProblem& problem, const OptimizerSettings& settings);
