@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
+#include <exception>
 #include <string>
 #include <vector>
 
@@ -62,6 +63,35 @@ double quantile(const std::vector<double>& sorted, double q) {
   return sorted.empty() ? 0.0 : sorted[std::min(sorted.size() - 1, static_cast<std::size_t>(q * sorted.size()))];
 }
 
+/// Each replan of one scenario file: its first plan from the global path, then from its Q1.
+void sweep(const std::string& file, double steer_rate_deg_s, const OptimizerSettings& settings, Tally& tally) {
+  PlanningProblem problem = load_scenario(file).problem;
+  if (needs_chain(problem) || !problem.start_state.on_global_path()) return;
+  if (steer_rate_deg_s > 0.0) problem.vehicle.max_steer_rate_rad_s = to_rad(steer_rate_deg_s);
+  const PlanResult first = plan(problem, settings);
+  if (first.status != PlanStatus::planned) return;
+  const AvoidancePath path = path_of(problem, first.params);
+  const std::string name = file.substr(file.rfind('/') + 1);
+  for (const double u : replan_at_u) {
+    const PlanningProblem from = from_state(problem, path, u);
+    try {
+      validate(from);
+    } catch (const Error&) {
+      continue;  // (the state too close to the risk to plan for: the loop's case, not a replan)
+    }
+    replan(from, settings, name, u, tally);
+  }
+}
+
+void report(Tally& tally) {
+  std::sort(tally.times_ms.begin(), tally.times_ms.end());
+  std::printf("%d replans: %d by the paper's planner, %d by the knot chain, %d no path; time per replan median %.2f, "
+              "p90 %.1f, p99 %.1f, max %.1f ms\n",
+              tally.tried, tally.by_paper, tally.by_chain, tally.none, quantile(tally.times_ms, 0.5),
+              quantile(tally.times_ms, 0.9), quantile(tally.times_ms, 0.99),
+              tally.times_ms.empty() ? 0.0 : tally.times_ms.back());
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -76,28 +106,13 @@ int main(int argc, char** argv) {
   OptimizerSettings settings;
   settings.iga.seed = 1;
   for (const std::string& file : files) {
-    PlanningProblem problem = load_scenario(file).problem;
-    if (needs_chain(problem) || !problem.start_state.on_global_path()) continue;
-    if (steer_rate_deg_s > 0.0) problem.vehicle.max_steer_rate_rad_s = to_rad(steer_rate_deg_s);
-    const PlanResult first = plan(problem, settings);
-    if (first.status != PlanStatus::planned) continue;
-    const AvoidancePath path({0.0, problem.risks.front().position.x, {}}, first.params);
-    const std::string name = file.substr(file.rfind('/') + 1);
-    for (const double u : replan_at_u) {
-      const PlanningProblem from = from_state(problem, path, u);
-      try {
-        validate(from);
-      } catch (const Error&) {
-        continue;  // (the state too close to the risk to plan for: the loop's case, not a replan)
-      }
-      replan(from, settings, name, u, tally);
+    try {
+      sweep(file, steer_rate_deg_s, settings, tally);
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "riskpath_replan_sweep: %s: %s\n", file.c_str(), e.what());
+      return 1;
     }
   }
-  std::sort(tally.times_ms.begin(), tally.times_ms.end());
-  std::printf("%d replans: %d by the paper's planner, %d by the knot chain, %d no path; time per replan median %.2f, "
-              "p90 %.1f, p99 %.1f, max %.1f ms\n",
-              tally.tried, tally.by_paper, tally.by_chain, tally.none, quantile(tally.times_ms, 0.5),
-              quantile(tally.times_ms, 0.9), quantile(tally.times_ms, 0.99),
-              tally.times_ms.empty() ? 0.0 : tally.times_ms.back());
+  report(tally);
   return 0;
 }

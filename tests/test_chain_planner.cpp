@@ -219,7 +219,7 @@ TEST(ChainPlannerTest, AReplanFromTheAvoidanceCurveHasRoomToTurnBack) {
   // 5.23 m before the risk). The rest of that plan returns over 10 m; with the exit held to the
   // last knot's 5.23 m, no chain turned back within the limits ("no feasible path": the loop
   // would have braked on a path it could follow). From off the global path the exit may run
-  // 4 / k_max, and 2 h / tan(max heading) for the widest offset h the knots may take.
+  // 4 / k_max, and 2 h / tan(max heading) for the widest offset h the knots can reach.
   PlanningProblem problem;
   problem.risks = {{{5.226372846, 0.0}, 1.0, 0.02}};
   problem.vehicle.max_lateral_accel_mps2 = 4.0;  // 0.4 g with g = 10, the paper's k_max 0.31
@@ -229,8 +229,8 @@ TEST(ChainPlannerTest, AReplanFromTheAvoidanceCurveHasRoomToTurnBack) {
   const ChainFitness fitness(problem);
   const Bounds& genes = fitness.bounds();
   const double widest_m = std::max(genes.upper.front(), -genes.lower.front());  // (one knot)
-  const double turn_back_m = std::max(4.0 / fitness.max_curvature(), 2.0 * widest_m / std::tan(problem.vehicle.max_heading_rad));
-  EXPECT_DOUBLE_EQ(genes.upper.back(), turn_back_m);
+  const double tan_heading = std::tan(problem.vehicle.max_heading_rad);
+  EXPECT_DOUBLE_EQ(genes.upper.back(), std::max(4.0 / fitness.max_curvature(), 2.0 * widest_m / tan_heading));
   for (const ChainPlanResult& r : plans_of_every_seed(problem, 3)) {
     if (r.status != PlanStatus::planned) continue;  // (said above)
     EXPECT_LE(r.evaluation.metrics.max_steer_rate_rad_s, *problem.vehicle.max_steer_rate_rad_s * (1 + 1e-9));
@@ -240,19 +240,37 @@ TEST(ChainPlannerTest, AReplanFromTheAvoidanceCurveHasRoomToTurnBack) {
   EXPECT_DOUBLE_EQ(ChainFitness(problem).bounds().upper.back(), ChainFitness(problem).knot_x_m().back());
 }
 
+TEST(ChainPlannerTest, AReplanInACorridorHasRoomToTurnBackFromTheCorridorsSideOnly) {
+  // The widest offset a knot can reach is the start's offset plus x tan(max heading), or the
+  // corridor's side where nearer: a wide corridor does not stretch the exit's range.
+  PlanningProblem problem;
+  problem.risks = {{{5.0, 0.0}, 1.0, 0.02}};
+  problem.start_state = {1.0, 0.2, 0.0};
+  problem.corridor = Corridor{20.0, 20.0};
+  const ChainFitness wide(problem);
+  const double tan_heading = std::tan(problem.vehicle.max_heading_rad);
+  const double reach_m = 1.0 + wide.knot_x_m().back() * tan_heading;
+  EXPECT_DOUBLE_EQ(wide.bounds().upper.back(), std::max(4.0 / wide.max_curvature(), 2.0 * reach_m / tan_heading));
+  problem.corridor = Corridor{1.5, 1.5};
+  const ChainFitness tight(problem);
+  EXPECT_DOUBLE_EQ(tight.bounds().upper.back(), std::max(4.0 / tight.max_curvature(), 2.0 * 1.5 / tan_heading));
+}
+
 TEST(ChainPlannerTest, ThePapersAttemptBeforeTheChainHasNoEscalation) {
   // Where the chain plans instead, it escalates itself before it says no; on the global path, or
   // with the paper's GA, the settings stay as given.
   PlanningProblem problem;
   problem.risks = {{{10.0, 0.0}, 1.0, 0.02}};
   OptimizerSettings s;
-  EXPECT_EQ(settings_before_chain(problem, s).fast.escalation_evaluations, s.fast.escalation_evaluations);
+  EXPECT_TRUE(settings_before_chain(problem, s).fast.escalate);
   problem.start_state = {0.5, 0.1, 0.0};
   ASSERT_TRUE(chain_plans_instead(problem, s));
-  EXPECT_EQ(settings_before_chain(problem, s).fast.escalation_evaluations, 0);
-  EXPECT_EQ(settings_before_chain(problem, s).fast.samples, s.fast.samples);
+  const OptimizerSettings before = settings_before_chain(problem, s);
+  EXPECT_FALSE(before.fast.escalate);
+  EXPECT_EQ(before.fast.escalation_evaluations, s.fast.escalation_evaluations);  // (the repair's gate)
+  EXPECT_EQ(before.fast.samples, s.fast.samples);
   s.algorithm = Algorithm::iga;
-  EXPECT_EQ(settings_before_chain(problem, s).fast.escalation_evaluations, s.fast.escalation_evaluations);
+  EXPECT_TRUE(settings_before_chain(problem, s).fast.escalate);
 }
 
 TEST(ChainPlannerTest, AStartPastTheHeadingLimitIsProvenInfeasible) {

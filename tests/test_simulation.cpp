@@ -209,8 +209,7 @@ TEST(Loop, MovingRiskReplansTwiceOnTheGlobalPathAndOnceFromTheCurve) {
   // At 2.5 s, 0.78 m off the global path and heading -18.3 deg: the paper's family has no path
   // within 90 deg/s of steering from there (its Q2 mirrors a Q1 that begins at the vehicle, too
   // short a return), and the knot chain has one (from off the global path its exit may run as far
-  // as a return within the limits needs; held to the 7 m left to the risk, it had none and the
-  // route was kept): planned from the curve.
+  // as a return within the limits needs, past the 7 m left to the risk): planned from the curve.
   EXPECT_FALSE(r.plans[2].on_global_path);
   ASSERT_TRUE(r.plans[2].plan);
   EXPECT_EQ(r.plans[2].plan->status, PlanStatus::infeasible);

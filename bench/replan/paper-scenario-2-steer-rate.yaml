@@ -1,5 +1,5 @@
-# Replanning benchmark (scripts/make-replan-bench): examples/paper-scenario-2.yaml with the simulated
-# actuator's steering-rate limit, planned by the default planner.
+# Replanning benchmark (scripts/make-replan-bench): examples/paper-scenario-2.yaml with the
+# simulated actuator's steering-rate limit, planned by the default planner.
 frame: local
 start: [0, 0]
 heading_deg: 0

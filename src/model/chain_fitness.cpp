@@ -29,12 +29,13 @@ constexpr int risk_nodes = 24;      // Gauss-Legendre nodes of each segment for 
 constexpr double knot_merge_turning_share = 0.25;
 // The first knot lies at least this many times sin|start heading| / k_max along the global path.
 constexpr double first_knot_turn_room = 3.0;
-// From a start off the global path, the exit may be at least this many times 1 / k_max long, and
-// this many times h / tan(max heading) for the widest offset h the knots may take (the paper's
-// segment shape rises at most 5/3 h over its run at its steepest, DetourReach, here with a fifth
-// to spare), however near the last knot is: a vehicle that replans on its avoidance curve has
-// come part of the way to the risk, and the rest of its own path returns over the span it came by.
-constexpr double start_exit_turns = 4.0;
+// From a start off the global path, the exit may be at least this many least turning radii
+// 1 / k_max long, and this many times h / tan(max heading) for the widest offset h the knots can
+// reach (the paper's segment shape, shares 0.1 and 0.45, is steepest at its middle, 5/3 h / L:
+// DetourReach; here with a fifth to spare), however near the last knot is: a vehicle that replans
+// on its avoidance curve has come part of the way to the risk, and the rest of its own path
+// returns over the span it came by.
+constexpr double start_exit_radii = 4.0;
 constexpr double start_exit_run_per_rise = 2.0;
 // A segment whose speed |B'| dips below this share of its largest on the grid slows inside: its
 // curvature can spike between grid points, which a grid of fine_intervals samples.
@@ -177,6 +178,19 @@ std::array<double, 4> share_gaps(const SegmentShape& q) { return {q.p1, q.p2 - q
 
 std::size_t group_of(std::size_t i, std::size_t count) { return count <= margin_groups ? i : i * margin_groups / count; }
 
+/// The longest exit, m, from a start off the global path at `offset_m` (start_exit_radii,
+/// start_exit_run_per_rise), or the last knot's distance where that is farther; the widest offset
+/// a knot can reach is |offset_m| + x tan(max heading), or its bound where nearer (a corridor).
+double off_path_exit_m(const std::vector<double>& knot_x, const Bounds& bounds, double offset_m, double tan_heading,
+                       double k_max) {
+  double widest_m = 0.0;
+  for (std::size_t i = 0; i < knot_x.size(); ++i) {
+    const double bound_m = std::max(bounds.upper[i], -bounds.lower[i]);
+    widest_m = std::max(widest_m, std::min(bound_m, std::abs(offset_m) + knot_x[i] * tan_heading));
+  }
+  return std::max({knot_x.back(), start_exit_radii / k_max, start_exit_run_per_rise * widest_m / tan_heading});
+}
+
 }  // namespace
 
 ChainFitness::ChainFitness(const PlanningProblem& problem) : problem_(problem), k_max_(0.0) {
@@ -220,14 +234,11 @@ ChainFitness::ChainFitness(const PlanningProblem& problem) : problem_(problem), 
   }
   for (std::size_t s = 0; s <= knot_x_.size(); ++s)
     for (int i = 0; i < 4; ++i) bounds_.lower.push_back(0.0), bounds_.upper.push_back(1.0);
-  // The exit: back on the global path within the last knot's distance (from a start off the global
-  // path, at least as far as it may need to turn back), and on a road before its end.
-  double exit_max = knot_x_.back();
-  if (!state.on_global_path()) {
-    double widest_m = 0.0;
-    for (std::size_t i = 0; i < knot_x_.size(); ++i) widest_m = std::max({widest_m, bounds_.upper[i], -bounds_.lower[i]});
-    exit_max = std::max({exit_max, start_exit_turns / k_max_, start_exit_run_per_rise * widest_m / tan_heading});
-  }
+  // The exit: back on the global path within the last knot's distance (from any start off the
+  // global path, as simulate's replans are, at least as far as it may need to turn back), and on a
+  // road before its end.
+  double exit_max = state.on_global_path() ? knot_x_.back()
+                                           : off_path_exit_m(knot_x_, bounds_, state.offset_m, tan_heading, k_max_);
   if (problem.road) exit_max = std::min(exit_max, problem.road->end_s() - knot_x_.back());
   bounds_.lower.push_back(detail::min_gap_share * knot_x_.back());  // validate() leaves room past the last risk
   bounds_.upper.push_back(exit_max);

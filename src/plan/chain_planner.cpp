@@ -388,7 +388,7 @@ bool chain_plans_instead(const PlanningProblem& problem, const OptimizerSettings
 
 OptimizerSettings settings_before_chain(const PlanningProblem& problem, const OptimizerSettings& settings) {
   OptimizerSettings before = settings;
-  if (chain_plans_instead(problem, settings)) before.fast.escalation_evaluations = 0;
+  if (chain_plans_instead(problem, settings)) before.fast.escalate = false;
   return before;
 }
 

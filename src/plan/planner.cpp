@@ -200,7 +200,7 @@ OptimizerResult run_fast(const PlanningProblem& problem, const ScoreFunction& sc
       restore_feasibility(counted, bounds, local, steer_limit, result);
       if (settings.time_budget_ms > 0.0 && elapsed_ms(start) >= settings.time_budget_ms) result.converged = false;
     }
-    if (result.best_score.feasible() || !result.converged) break;
+    if (result.best_score.feasible() || !result.converged || !fast.escalate) break;
     // Escalation: 4x the samples and 2x the starts a round, each start with twice the normal
     // evaluations (a thin feasible sliver takes more steps to reach), within what is left of the
     // escalation budget.

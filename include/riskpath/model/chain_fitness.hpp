@@ -58,8 +58,8 @@ class ChainFitness {
   Score score(const std::vector<double>& genes) const;
   /// Offsets within the corridor (default |h| <= x tan(max heading) at each knot), shares in
   /// [0, 1], the exit within (0, the last inner knot's abscissa] (from a start off the global
-  /// path, at least 4 / k_max and 2 h / tan(max heading) for the widest offset h the knots may
-  /// take: room to turn back when replanning on an avoidance curve).
+  /// path, at least 4 / k_max and 2 h / tan(max heading) for the widest offset h the knots can
+  /// reach: room to turn back when replanning on an avoidance curve), and before a road's end.
   const Bounds& bounds() const { return bounds_; }
   ChainParams to_params(const std::vector<double>& genes) const;
   /// Genes: the offsets, then each shape's four shares, then the exit length.

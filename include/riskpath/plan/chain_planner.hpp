@@ -37,10 +37,8 @@ void require_planner_for(const PlanningProblem& problem, const OptimizerSettings
 bool chain_plans_instead(const PlanningProblem& problem, const OptimizerSettings& settings);
 
 /// The settings of the paper's planner's attempt before the chain: where chain_plans_instead,
-/// without its escalation (the chain's own searches further before it says no; over 252 runs from
-/// start states of the suites and 2 097 replans from avoidance curves, docs/performance.md, the
-/// escalation found no path that the normal search had missed, and spent up to 49 ms failing);
-/// otherwise `settings`.
+/// without the escalation's rounds (FastParams::escalate; the chain escalates itself before it
+/// says no, docs/performance.md "Replanning from the avoidance curve"); otherwise `settings`.
 OptimizerSettings settings_before_chain(const PlanningProblem& problem, const OptimizerSettings& settings);
 
 /// Plans a chain past the problem's risks with the fast planner's settings (samples x the knots

@@ -35,6 +35,10 @@ struct FastParams {
   /// with it (one more search of that round's evaluations; run_multistart's `group`); default
   /// true. settings_for_budget turns it off, so that a budget holds exactly.
   bool last_round_both_sides = true;
+  /// Where nothing feasible is found, the escalation's rounds (within escalation_evaluations);
+  /// default true. settings_before_chain turns them off where the knot chain plans instead, which
+  /// escalates itself; the search towards feasibility after the normal round stays.
+  bool escalate = true;
 };
 
 /// Which optimiser plans, and its parameters.
