@@ -242,18 +242,23 @@ TEST(ChainPlannerTest, AReplanFromTheAvoidanceCurveHasRoomToTurnBack) {
 
 TEST(ChainPlannerTest, AReplanInACorridorHasRoomToTurnBackFromTheCorridorsSideOnly) {
   // The widest offset a knot can reach is the start's offset plus x tan(max heading), or the
-  // corridor's side where nearer: a wide corridor does not stretch the exit's range.
+  // corridor's side where nearer: a wide corridor does not stretch the exit's range; where that
+  // offset is small, 4 / k_max bounds it.
+  // (The default vehicle: tan(max heading) 1, 4 / k_max 16.3 m; the knot 10 m ahead reaches 11 m.)
   PlanningProblem problem;
-  problem.risks = {{{5.0, 0.0}, 1.0, 0.02}};
+  problem.risks = {{{10.0, 0.0}, 1.0, 0.02}};
   problem.start_state = {1.0, 0.2, 0.0};
   problem.corridor = Corridor{20.0, 20.0};
   const ChainFitness wide(problem);
+  ASSERT_EQ(wide.knot_x_m().size(), 1u);
   const double tan_heading = std::tan(problem.vehicle.max_heading_rad);
   const double reach_m = 1.0 + wide.knot_x_m().back() * tan_heading;
-  EXPECT_DOUBLE_EQ(wide.bounds().upper.back(), std::max(4.0 / wide.max_curvature(), 2.0 * reach_m / tan_heading));
-  problem.corridor = Corridor{1.5, 1.5};
-  const ChainFitness tight(problem);
-  EXPECT_DOUBLE_EQ(tight.bounds().upper.back(), std::max(4.0 / tight.max_curvature(), 2.0 * 1.5 / tan_heading));
+  ASSERT_GT(2.0 * 9.0 / tan_heading, 4.0 / wide.max_curvature());  // (both below: the reach's term binds)
+  EXPECT_DOUBLE_EQ(wide.bounds().upper.back(), 2.0 * reach_m / tan_heading);  // 22 m, not 2 x 20 m
+  problem.corridor = Corridor{9.0, 9.0};
+  EXPECT_DOUBLE_EQ(ChainFitness(problem).bounds().upper.back(), 2.0 * 9.0 / tan_heading);  // 18 m, not 22 m
+  problem.corridor = Corridor{1.5, 1.5};  // a return from 1.5 m: four least turning radii bind
+  EXPECT_DOUBLE_EQ(ChainFitness(problem).bounds().upper.back(), 4.0 / wide.max_curvature());
 }
 
 TEST(ChainPlannerTest, ThePapersAttemptBeforeTheChainHasNoEscalation) {
