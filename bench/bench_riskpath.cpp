@@ -6,6 +6,7 @@
 
 #include "riskpath/model/fitness.hpp"
 #include "riskpath/plan/planner.hpp"
+#include "riskpath/units.hpp"
 
 namespace {
 
@@ -67,10 +68,13 @@ void BM_IgaOneGeneration(benchmark::State& state) {
 }
 BENCHMARK(BM_IgaOneGeneration)->Arg(1)->Arg(2)->Unit(benchmark::kMicrosecond);
 
+// Whole plans of scenario 1: arg 0 the default planner, 1 the paper's IGA, 2 the default planner
+// within a 90 deg/s steering-rate limit (bench/replan/paper-scenario-1-steer-rate.yaml).
 void BM_Plan(benchmark::State& state) {
-  const PlanningProblem problem = scenario1();
+  PlanningProblem problem = scenario1();
+  if (state.range(0) == 2) problem.vehicle.max_steer_rate_rad_s = to_rad(90.0);
   OptimizerSettings settings;
-  settings.algorithm = state.range(0) == 0 ? Algorithm::fast : Algorithm::iga;
+  settings.algorithm = state.range(0) == 1 ? Algorithm::iga : Algorithm::fast;
   std::uint64_t seed = 1;
   for (auto _ : state) {
     settings.iga.seed = seed++;
@@ -78,7 +82,7 @@ void BM_Plan(benchmark::State& state) {
   }
   state.SetLabel(to_string(settings.algorithm));
 }
-BENCHMARK(BM_Plan)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Plan)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 
