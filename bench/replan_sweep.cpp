@@ -1,10 +1,11 @@
-// Replanning from the avoidance curve (issue #15; docs/performance.md, "Replanning"): each
-// one-risk scenario of a suite that starts on the global path is planned (default planner,
-// seed 1), then replanned from the vehicle's state at u = 0.25, 0.5 and 0.75 of that plan's Q1,
-// with the same risk and vehicle, so that the rest of its own path is a feasible answer. Each
-// replan runs as `riskpath plan` and `simulate` run it: the paper's planner (settings_before_chain),
-// then the knot chain where chain_plans_instead says so. Prints how many each planned, each replan that found no
-// path (with its first reason), and the time per replan (both planners' together).
+// Replanning from the avoidance curve (issue #15; docs/performance.md, "Replanning from the
+// avoidance curve"): each one-risk scenario of a suite that starts on the global path is planned
+// (default planner, seed 1), then replanned from the vehicle's state at u = 0.25, 0.5 and 0.75 of
+// that plan's Q1, with the same risk and vehicle, so that the rest of its own path is a feasible
+// answer. Each replan runs as `riskpath plan` and `simulate` run it: the paper's planner
+// (settings_before_chain), then the knot chain where chain_plans_instead says so. Prints how many
+// each planned, each replan that found no path (with its first reason), and the time per replan
+// (both planners' together).
 //
 // Run: build/riskpath_replan_sweep [--steer-rate-deg-s RATE] bench/suite/*.yaml
 #include <algorithm>
