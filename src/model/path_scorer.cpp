@@ -35,12 +35,13 @@ constexpr double refine_past_limit = 1.25;
 // to it. They sample the curvature only.
 constexpr int ladder_steps = 9;
 constexpr double ladder_ratio = 0.125;
-// Where the curve slows inside (an interior minimum of x' below this share of its largest value) it can turn
-// sharply between nodes: there the exact, root-based search decides the curvature (when every
-// other limit holds), and Brent's method the heading between the slowest node's neighbours. Where its P2 -> P3 leg runs backwards (x3 < x2) the curvature is also
-// sampled on a uniform grid of backtrack_samples intervals, and on one of local_samples intervals
-// between the neighbours of each slowest risk node (spacing <= ~1/250 in u), before the local
-// maxima are refined.
+// Where the curve slows inside (an interior minimum of x' below this share of its largest value)
+// it can turn sharply between nodes: there the exact, root-based search decides the curvature
+// (when every other limit holds), and Brent's method the heading between the slowest node's
+// neighbours. Where its P2 -> P3 leg runs backwards (x3 < x2) the curvature is also sampled on a
+// uniform grid of backtrack_samples intervals, and on one of local_samples intervals between the
+// neighbours of each slowest risk node (spacing <= ~1/250 in u), before the local maxima are
+// refined.
 constexpr double speed_dip_share = 0.05;
 constexpr int backtrack_samples = 64;  // at most 65: refine() takes up to 64 nodes
 constexpr int local_samples = 48;
@@ -577,6 +578,10 @@ Extreme max_heading(const Quintic& q, const Nodes& n, const Samples& at, double 
   double heading = std::atan(max_ratio);
   const std::size_t node = first_at(at.ratio, max_ratio, 0.0);
   double found = 0.0, found_u = n.u[node];
+  const auto abs_heading = [&q](double u) {
+    const Jet j = q.at(u);
+    return std::atan2(std::abs(j.y1), j.x1);
+  };
   if (heading <= refine_past_limit * limit && heading > heading_refine_share * limit && max_ratio < INFINITY) {
     // |heading| changes as sign(y') N / D; on the global path y' = h s' has the sign of h inside.
     const double sign = (q.general ? q.at(n.u[node]).y1 : q.h) < 0 ? -1.0 : 1.0;
@@ -586,10 +591,6 @@ Extreme max_heading(const Quintic& q, const Nodes& n, const Samples& at, double 
       const double d = j.x1 * j.x1 + j.y1 * j.y1;
       const double heading = std::atan2(std::abs(j.y1), j.x1);
       return Probe{nn, sign * (j.x1 * j.y3 - j.y1 * j.x3), 0.0, heading, heading * d};
-    };
-    const auto abs_heading = [&q](double u) {
-      const Jet j = q.at(u);
-      return std::atan2(std::abs(j.y1), j.x1);
     };
     heading = refine(n.u, {&node, 1}, nullptr, heading, curl, abs_heading, true, limit, &found, &found_u);
     if (!(found >= heading)) found_u = n.u[node];  // the sample itself is the largest
@@ -608,11 +609,7 @@ Extreme max_heading(const Quintic& q, const Nodes& n, const Samples& at, double 
   if (heading <= limit) {
     for_each_slow_node(full_x1, [&](std::size_t m) {
       const auto [u, negated] = boost::math::tools::brent_find_minima(
-          [&q](double at) {
-            const Jet j = q.at(at);
-            return -std::atan2(std::abs(j.y1), j.x1);
-          },
-          n.full_u[m - 1], n.full_u[m + 1], 26);
+          [&abs_heading](double at) { return -abs_heading(at); }, n.full_u[m - 1], n.full_u[m + 1], 26);
       if (-negated > heading) heading = -negated, found_u = u;
     });
   }
