@@ -203,7 +203,8 @@ if(RISKPATH_BUILD_BENCH)
   target_include_directories(riskpath_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
   # Replanning from the avoidance curve over a suite (docs/performance.md, "Replanning").
   add_executable(riskpath_replan_sweep bench/replan_sweep.cpp)
-  target_link_libraries(riskpath_replan_sweep PRIVATE riskpath::riskpath)
+  target_link_libraries(riskpath_replan_sweep PRIVATE riskpath::riskpath fmt::fmt)
+  target_include_directories(riskpath_replan_sweep PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/tools)  # bench_stats.hpp
 endif()
 
 # The Python module (python/, pybind11 from Debian's pybind11-dev), built for Debian's

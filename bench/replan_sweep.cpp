@@ -8,7 +8,6 @@
 // (both planners' together).
 //
 // Run: build/riskpath_replan_sweep [--steer-rate-deg-s RATE] bench/suite/*.yaml
-#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <exception>
@@ -16,6 +15,7 @@
 #include <vector>
 
 #include "riskpath/riskpath.hpp"
+#include "bench_stats.hpp"
 
 namespace {
 
@@ -60,10 +60,6 @@ void replan(const PlanningProblem& problem, const OptimizerSettings& settings, c
   std::printf("no path: %s from u = %.2f: %s\n", name.c_str(), u, reason.c_str());
 }
 
-double quantile(const std::vector<double>& sorted, double q) {
-  return sorted.empty() ? 0.0 : sorted[std::min(sorted.size() - 1, static_cast<std::size_t>(q * sorted.size()))];
-}
-
 /// Each replan of one scenario file: its first plan from the global path, then from its Q1.
 void sweep(const std::string& file, double steer_rate_deg_s, const OptimizerSettings& settings, Tally& tally) {
   PlanningProblem problem = load_scenario(file).problem;
@@ -84,13 +80,14 @@ void sweep(const std::string& file, double steer_rate_deg_s, const OptimizerSett
   }
 }
 
-void report(Tally& tally) {
-  std::sort(tally.times_ms.begin(), tally.times_ms.end());
-  std::printf("%d replans: %d by the paper's planner, %d by the knot chain, %d no path; time per replan median %.2f, "
-              "p90 %.1f, p99 %.1f, max %.1f ms\n",
-              tally.tried, tally.by_paper, tally.by_chain, tally.none, quantile(tally.times_ms, 0.5),
-              quantile(tally.times_ms, 0.9), quantile(tally.times_ms, 0.99),
-              tally.times_ms.empty() ? 0.0 : tally.times_ms.back());
+void report(const Tally& tally) {
+  std::printf("%d replans: %d by the paper's planner, %d by the knot chain, %d no path", tally.tried, tally.by_paper,
+              tally.by_chain, tally.none);
+  const std::vector<double>& t = tally.times_ms;
+  if (!t.empty())
+    std::printf("; time per replan median %.2f, p90 %.1f, p99 %.1f, max %.1f ms", cli::percentile(t, 0.5),
+                cli::percentile(t, 0.9), cli::percentile(t, 0.99), cli::percentile(t, 1.0));
+  std::printf("\n");
 }
 
 }  // namespace
